@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.10)
+project(reset_uio)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+option(RUIO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+if(RUIO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(RUIO_CATKIN_DEPS
+  roscpp std_msgs geometry_msgs visualization_msgs diagnostic_msgs diagnostic_updater
+  dynamic_reconfigure tf2_ros message_generation)
+find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
+
+find_package(Eigen3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAMLCPP REQUIRED yaml-cpp)
+include(cmake/external.cmake)
+
+add_message_files(DIRECTORY msg)
+add_service_files(DIRECTORY srv)
+generate_messages(DEPENDENCIES std_msgs)
+generate_dynamic_reconfigure_options(cfg/ResetUIO.cfg)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES reset_uio_core reset_uio_ros
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs diagnostic_msgs
+                 diagnostic_updater dynamic_reconfigure tf2_ros message_runtime
+  DEPENDS EIGEN3)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS})
+
+# --- core: ROS-free maths (Eigen, CSDP, SLICOT, Ceres, yaml-cpp) ---------------------
+file(GLOB RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(reset_uio_core ${RUIO_CORE_SOURCES})
+target_link_libraries(reset_uio_core
+  PUBLIC ${YAMLCPP_LIBRARIES} Ceres::ceres Threads::Threads
+  PRIVATE ${RUIO_CSDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})
+target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_CSDP_INCLUDE_DIRS})
+
+# --- ROS wrapper library and nodes ---------------------------------------------------
+file(GLOB RUIO_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+if(RUIO_ROS_SOURCES)
+  add_library(reset_uio_ros ${RUIO_ROS_SOURCES})
+  add_dependencies(reset_uio_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  target_link_libraries(reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+else()
+  add_library(reset_uio_ros INTERFACE)
+endif()
+
+file(GLOB RUIO_NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp)
+foreach(node_src ${RUIO_NODE_SOURCES})
+  get_filename_component(node_name ${node_src} NAME_WE)
+  add_executable(${node_name} ${node_src})
+  add_dependencies(${node_name} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  target_link_libraries(${node_name} reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+  install(TARGETS ${node_name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+# --- companion design tool -----------------------------------------------------------
+file(GLOB RUIO_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
+add_executable(ruio_design ${RUIO_TOOL_SOURCES})
+target_link_libraries(ruio_design reset_uio_core)
+
+install(TARGETS reset_uio_core reset_uio_ros ruio_design
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/reset_uio/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+file(GLOB RUIO_PY_SCRIPTS CONFIGURE_DEPENDS scripts/*.py)
+if(RUIO_PY_SCRIPTS)
+  catkin_install_python(PROGRAMS ${RUIO_PY_SCRIPTS}
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+# --- tests and benchmarks ------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  include(cmake/tests.cmake)
+endif()
+include(cmake/bench.cmake)

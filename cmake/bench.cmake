@@ -1,0 +1,10 @@
+# Google Benchmark binaries, one per bench/*.cpp; built but never run by the tests.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB RUIO_BENCHES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  foreach(bench_src ${RUIO_BENCHES})
+    get_filename_component(bench_name ${bench_src} NAME_WE)
+    add_executable(${bench_name} ${bench_src})
+    target_link_libraries(${bench_name} reset_uio_core benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,28 @@
+# One gtest binary per file in test/unit (core only, no ROS master needed).
+file(GLOB RUIO_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
+foreach(test_src ${RUIO_UNIT_TESTS})
+  get_filename_component(test_name ${test_src} NAME_WE)
+  catkin_add_gtest(${test_name} ${test_src}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${test_name} reset_uio_core)
+  target_compile_definitions(${test_name} PRIVATE
+    RUIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RUIO_DESIGN_EXE="$<TARGET_FILE:ruio_design>")
+  add_dependencies(${test_name} ruio_design)
+endforeach()
+
+# rostest: each test/integration/NAME.test with a NAME.cpp is a gtest node; a .test
+# without one (python test nodes) is added as is.
+find_package(rostest REQUIRED)
+file(GLOB RUIO_ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/integration/*.test)
+foreach(launch_file ${RUIO_ROSTESTS})
+  get_filename_component(test_name ${launch_file} NAME_WE)
+  set(test_src ${PROJECT_SOURCE_DIR}/test/integration/${test_name}.cpp)
+  if(EXISTS ${test_src})
+    add_rostest_gtest(${test_name} ${launch_file} ${test_src})
+    add_dependencies(${test_name} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+    target_link_libraries(${test_name} reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+  else()
+    add_rostest(${launch_file})
+  endif()
+endforeach()

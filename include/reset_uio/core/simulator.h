@@ -1,0 +1,58 @@
+#pragma once
+// Exact hybrid simulation of the plant (general-sys) with the C-UIO (baseline) and the
+// R-UIO from the same x(0): the plant and each observer flow together by the exact
+// discretisation of [x; Z]' = [[A, 0], [L C, N]] [x; Z] + [[B, D], [G, 0]] [u; v] with u, v
+// held over a step; the R-UIO is driven by the very ResetObserver + VertexSupervisor the
+// node runs, and its reset instants are located inside a step (flowToEvent), so results
+// do not depend on dt. Errors flow by e' = N e exactly, which metrics.h integrates.
+#include <functional>
+#include <vector>
+
+#include "reset_uio/core/metrics.h"
+#include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/vertex_supervisor.h"
+
+namespace reset_uio {
+
+using SignalFn = std::function<Vector(double t)>;  // u(t) or v(t); empty = zero
+
+struct SimulationOptions {
+  Vector x0;                     // true initial state
+  Vector x_hat0;                 // observer's initial estimate (empty = 0)
+  Vector box_lower, box_upper;   // the known box of x(0) (Assumption 1)
+  SupervisorOptions supervisor;
+  SettlingOptions settling;
+  double t_end = 20.0;
+  double dt = 1e-2;              // recording/step size; resets are located inside a step
+  SignalFn u, v;
+  bool record = true;            // keep the trajectory (off for Monte Carlo)
+  void validate(int n) const;    // Error(kConfig/kSize) naming the option
+};
+
+struct ResetRecord {
+  int index = 0;                 // k = 1, 2, ...
+  double t = 0.0;
+  Vector V_before, V_after, V_tau;
+  Vector x_hat_before, x_hat_after;
+};
+
+struct Trajectory {
+  std::vector<double> t;
+  std::vector<Vector> x, x_hat, x_hat_baseline, e, V, s;  // V, s per vertex
+};
+
+struct RunMetrics {
+  double l2_norm = 0.0;
+  double settling_time = 0.0;
+};
+
+struct SimulationResult {
+  RunMetrics baseline, reset;
+  std::vector<ResetRecord> resets;
+  double firstResetTime() const;  // NaN without a reset
+  Trajectory trajectory;
+};
+
+SimulationResult simulate(const ObserverConfig& config, const SimulationOptions& options);
+
+}  // namespace reset_uio

@@ -1,0 +1,39 @@
+#pragma once
+// Conventional UIO (C-UIO), (C-Obs) with the parameters of (UIO-Cond):
+//   Z' = N Z + G u + L y,  x̂ = Z - E y,
+//   E = -D (CD)⁺ + Y (I - CD (CD)⁺),  M = I + E C (so M D = 0),
+//   N = M A - K C,  G = M B,  L = K (I + C E) - M A E.
+// The error e = x̂ - x obeys e' = N e and e = Z - M x at all times.
+#include "reset_uio/core/linear_system.h"
+
+namespace reset_uio {
+
+struct GainSpec {
+  enum class Method { kLqr, kGiven, kOptimal };
+  Method method = Method::kLqr;
+  Matrix Q, R;   // LQR weights on the dual problem (empty = identity)
+  Matrix K;      // method kGiven
+  double weight = 1.0;        // kOptimal: weight of the noise term (see gain_optimizer.h)
+  double noise_sigma = 0.0;   // kOptimal: σ of white measurement noise on y
+};
+
+struct CuioDesign {
+  Matrix E, M, N, G, L, K;
+  Matrix Y;  // the free matrix the design used
+};
+
+// E from (UIO-Cond); checks D full column rank and rank(CD) = rank(D).
+Matrix uioE(const LinearSystem& sys, const Matrix& Y);
+
+// LQR on the dual: X solves the CARE for ((MA)ᵀ, Cᵀ, Q, R), K = X Cᵀ R⁻¹.
+Matrix lqrObserverGain(const Matrix& MA, const Matrix& C, const Matrix& Q, const Matrix& R);
+
+// Completes (UIO-Cond) for a given K: N, G, L. Throws kNotHurwitz if N is not Hurwitz.
+CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& E,
+                        const Matrix& K);
+
+// Full design: validate, E and M, detectability of (C, MA), K by the spec, N Hurwitz.
+// Method kOptimal starts from LQR and needs gain_optimizer (designCuio handles it there).
+CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& gain);
+
+}  // namespace reset_uio

@@ -1,0 +1,85 @@
+#pragma once
+// Vertex-trajectory reset supervision (Assumption 1, Theorems 2-3).
+// The true error stays in the convex hull of the vertex trajectories e_vi (Theorem 3):
+// every vertex flows e_vi' = N e_vi and all jump together, e_vi⁺ = H e_vi.
+// Per vertex V_i = e_viᵀ P e_vi and s_i = e_viᵀ F e_vi. The rule (TAU_K, jump_all):
+//   τ_k = the first instant ≥ t_{k-1} at which the law's condition holds, one τ_k for all
+//   vertices, held while the condition stops holding; a reset at t when the law holds and
+//   V_i(t) ≤ (1 - ε) V_i(τ_k) for every vertex i  (Theorem 2, eq. (lyap-trm2)).
+//   After a reset τ_{k+1} = t_k if the condition still holds (TauRearm::kImmediate), or only
+//   at the next fresh entry, outside → inside (TauRearm::kFreshEntry, against chattering).
+// Use per sample: flow(dt); d = decide(); if (d.reset) jump();  The offline simulator uses
+// flowToEvent() instead, which locates the reset instant inside the step.
+#include <vector>
+
+#include "reset_uio/core/discretization.h"
+#include "reset_uio/core/reset_law.h"
+
+namespace reset_uio {
+
+enum class TauRearm { kImmediate, kFreshEntry };
+
+struct SupervisorOptions {
+  ResetLaw law = ResetLaw::kMax;
+  double epsilon = 0.005;   // ε ∈ (0, 1) of (lyap-trm2)
+  bool enable_reset = true;
+  TauRearm rearm = TauRearm::kImmediate;
+  void validate() const;    // Error(kConfig, "epsilon"/"law")
+};
+
+struct SupervisorDecision {
+  LawValue law;        // the law's condition at the current instant
+  bool tau_armed = false;
+  bool reset = false;  // all of (lyap-trm2) holds: jump now
+};
+
+// Box corners of [lower, upper] (duplicates dropped where lower_i = upper_i), as columns.
+Matrix boxVertices(const Vector& lower, const Vector& upper);
+// e_vi(0) = x̂(0) - v_i over the box corners v_i.
+Matrix initialVertexErrors(const Vector& x_hat0, const Vector& lower, const Vector& upper);
+
+class VertexSupervisor {
+ public:
+  VertexSupervisor(const Matrix& N, const Matrix& P, const Matrix& F, const Matrix& H,
+                   SupervisorOptions options = {});
+
+  // Starts at time t0 with the vertex errors as columns (n×N_v) and no reset yet.
+  void initialize(const Matrix& vertex_errors, double t0 = 0.0);
+  void flow(double dt);             // e_vi ← e^{N dt} e_vi
+  SupervisorDecision decide();      // updates τ_k at the current instant; never jumps
+  void jump();                      // e_vi ← H e_vi, k ← k + 1, τ per the re-arm rule
+  // Flows at most h seconds, stopping at the first reset instant inside the step (located
+  // by bisection to `time_tol`); returns the time flowed. decide() is then due.
+  double flowToEvent(double h, double time_tol = 1e-10);
+
+  void setOptions(const SupervisorOptions& options);  // takes effect at the next decide()
+
+  const SupervisorOptions& options() const { return options_; }
+  const Matrix& vertices() const { return vertices_; }
+  double time() const { return t_; }
+  int resetCount() const { return resets_; }
+  bool tauArmed() const { return tau_armed_; }
+  double tau() const { return tau_; }
+  Vector lyapunov() const;          // V_i = e_viᵀ P e_vi
+  Vector sector() const;            // s_i = e_viᵀ F e_vi
+  const Vector& lyapunovAtTau() const { return V_tau_; }  // V_i(τ_k); empty if not armed
+  const Matrix& P() const { return P_; }
+  const Matrix& F() const { return F_; }
+  const Matrix& H() const { return H_; }
+
+ private:
+  LawValue lawAt(const Matrix& vertices, double t) const;
+  bool resetAt(const Matrix& vertices, double t, const Vector& V_tau) const;
+  void arm(const Matrix& vertices, double t);
+
+  Matrix P_, F_, H_;
+  SupervisorOptions options_;
+  CachedDiscretizer flow_;   // of N (no input)
+  Matrix vertices_;
+  double t_ = 0.0, tau_ = 0.0;
+  bool tau_armed_ = false, law_held_ = false, need_exit_ = false;
+  int resets_ = 0;
+  Vector V_tau_;
+};
+
+}  // namespace reset_uio

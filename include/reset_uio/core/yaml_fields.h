@@ -1,0 +1,37 @@
+#pragma once
+// Typed reading of YAML fields with errors that name the key path and the expected shape.
+// Matrices are lists of rows ([[1, 0], [0, 1]]); a p×1 matrix may also be a flat list.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "reset_uio/core/linear_system.h"
+
+namespace reset_uio {
+
+// The child `key` of `node`, or Error(kConfig, path + "/" + key, "missing").
+YAML::Node requireKey(const YAML::Node& node, const std::string& key, const std::string& path);
+
+// rows/cols < 0: any. Error(kConfig/kSize/kNonFinite) naming path/key.
+Matrix readMatrix(const YAML::Node& node, const std::string& key, const std::string& path,
+                  long rows = -1, long cols = -1);
+Vector readVector(const YAML::Node& node, const std::string& key, const std::string& path,
+                  long size = -1);
+double readDouble(const YAML::Node& node, const std::string& key, const std::string& path);
+double readDouble(const YAML::Node& node, const std::string& key, const std::string& path,
+                  double fallback);  // fallback when absent
+int readInt(const YAML::Node& node, const std::string& key, const std::string& path, int fallback);
+std::string readString(const YAML::Node& node, const std::string& key, const std::string& path,
+                       const std::string& fallback);
+std::vector<double> readDoubleList(const YAML::Node& node, const std::string& key,
+                                   const std::string& path);
+
+// Writers: list-of-rows matrices and flow-style vectors, full double precision.
+void emitMatrix(YAML::Emitter& out, const std::string& key, const Matrix& M);
+void emitVector(YAML::Emitter& out, const std::string& key, const Vector& v);
+
+// Parses a file; Error(kConfig, path, "cannot read"/parser message with line) otherwise.
+YAML::Node loadYamlFile(const std::string& path);
+
+}  // namespace reset_uio

@@ -1,0 +1,63 @@
+// ruio_design: the companion design tool. Subcommands live in cmd_*.cpp and register
+// themselves (command.h); this file only dispatches and maps errors to exit codes.
+#include <iostream>
+
+#include "cli_args.h"
+#include "command.h"
+#include "reset_uio/core/errors.h"
+
+namespace reset_uio::tools {
+
+std::vector<Command>& commandRegistry() {
+  static std::vector<Command> registry;
+  return registry;
+}
+
+namespace {
+
+void printHelp(std::ostream& out) {
+  out << "usage: ruio_design COMMAND [ARGS...]   (ruio_design COMMAND --help for details)\n\n"
+         "Designs and checks Reset Unknown Input Observers (R-UIO).\n\ncommands:\n";
+  for (const auto& command : commandRegistry())
+    out << "  " << command.name << std::string(12 - std::min<size_t>(11, command.name.size()), ' ')
+        << command.summary << "\n";
+}
+
+}  // namespace
+}  // namespace reset_uio::tools
+
+int main(int argc, char** argv) {
+  using namespace reset_uio::tools;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printHelp(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? kBadArguments : kOk;
+  }
+  const std::string name = args[0];
+  args.erase(args.begin());
+  for (const auto& command : commandRegistry()) {
+    if (command.name != name) continue;
+    for (const auto& arg : args)
+      if (arg == "--help" || arg == "-h") {
+        std::cout << command.usage;
+        return kOk;
+      }
+    try {
+      return command.run(args);
+    } catch (const UsageError& err) {
+      std::cerr << "ruio_design " << name << ": " << err.what() << "\n\n" << command.usage;
+      return kBadArguments;
+    } catch (const reset_uio::Error& err) {
+      std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
+      if (err.kind() == reset_uio::ErrorKind::kConfig && err.field().rfind("--", 0) == 0)
+        return kBadArguments;
+      return kBadModel;
+    } catch (const std::exception& err) {
+      std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
+      return kIoError;
+    }
+  }
+  std::cerr << "ruio_design: unknown command '" << name << "'\n\n";
+  printHelp(std::cerr);
+  return kBadArguments;
+}
