@@ -76,7 +76,7 @@ class VertexSupervisor {
   SupervisorOptions options_;
   CachedDiscretizer flow_;   // of N (no input)
   Matrix vertices_;
-  double t_ = 0.0, tau_ = 0.0;
+  double t0_ = 0.0, t_ = 0.0, tau_ = 0.0;
   bool tau_armed_ = false, law_held_ = false, need_exit_ = false;
   int resets_ = 0;
   Vector V_tau_;

@@ -1,0 +1,164 @@
+#include "reset_uio/core/vertex_supervisor.h"
+
+#include <set>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "reset_uio/core/errors.h"
+
+namespace reset_uio {
+
+void SupervisorOptions::validate() const {
+  if (!(epsilon > 0.0 && epsilon < 1.0))
+    throw Error(ErrorKind::kConfig, "epsilon", "must lie in (0, 1) (lyap-trm2), got " +
+                                                   std::to_string(epsilon));
+  resetLawFromInt(static_cast<int>(law));
+}
+
+Matrix boxVertices(const Vector& lower, const Vector& upper) {
+  if (lower.size() != upper.size() || lower.size() == 0)
+    throw Error(ErrorKind::kSize, "initial_state_box", "lower and upper must have the same, non-zero size");
+  requireFinite(lower, "initial_state_box/lower");
+  requireFinite(upper, "initial_state_box/upper");
+  std::vector<long> free_axes;
+  for (long i = 0; i < lower.size(); ++i) {
+    if (lower(i) > upper(i))
+      throw Error(ErrorKind::kConfig, "initial_state_box",
+                  "lower > upper in component " + std::to_string(i + 1));
+    if (lower(i) < upper(i)) free_axes.push_back(i);
+  }
+  if (free_axes.size() > 20)
+    throw Error(ErrorKind::kConfig, "initial_state_box", "more than 2^20 corners; pin measured states");
+  const long count = 1L << free_axes.size();
+  Matrix corners(lower.size(), count);
+  for (long c = 0; c < count; ++c) {
+    corners.col(c) = lower;
+    for (size_t a = 0; a < free_axes.size(); ++a)
+      if (c & (1L << a)) corners(free_axes[a], c) = upper(free_axes[a]);
+  }
+  return corners;
+}
+
+Matrix initialVertexErrors(const Vector& x_hat0, const Vector& lower, const Vector& upper) {
+  const Matrix corners = boxVertices(lower, upper);
+  if (x_hat0.size() != corners.rows())
+    throw Error(ErrorKind::kSize, "x_hat0", "must have " + std::to_string(corners.rows()) + " entries");
+  return (-corners).colwise() + x_hat0;  // e_vi(0) = x̂(0) - v_i
+}
+
+VertexSupervisor::VertexSupervisor(const Matrix& N, const Matrix& P, const Matrix& F,
+                                   const Matrix& H, SupervisorOptions options)
+    : P_(P), F_(F), H_(H), options_(options), flow_(N, Matrix::Zero(N.rows(), 0)) {
+  const long n = N.rows();
+  requireShape(N, n, n, "N");
+  requireShape(P, n, n, "P");
+  requireShape(F, n, n, "F");
+  requireShape(H, n, n, "H");
+  options_.validate();
+}
+
+void VertexSupervisor::setOptions(const SupervisorOptions& options) {
+  options.validate();
+  options_ = options;
+}
+
+void VertexSupervisor::initialize(const Matrix& vertex_errors, double t0) {
+  requireShape(vertex_errors, P_.rows(), -1, "vertex errors");
+  if (vertex_errors.cols() < 1) throw Error(ErrorKind::kSize, "vertex errors", "need at least one vertex");
+  requireFinite(vertex_errors, "vertex errors");
+  vertices_ = vertex_errors;
+  t0_ = t_ = t0;
+  tau_ = t0;
+  tau_armed_ = law_held_ = need_exit_ = false;
+  resets_ = 0;
+  V_tau_.resize(0);
+}
+
+void VertexSupervisor::flow(double dt) {
+  vertices_ = flow_.step(dt).Phi * vertices_;  // e_vi' = N e_vi
+  t_ += dt;
+}
+
+Vector VertexSupervisor::lyapunov() const { return (vertices_.transpose() * P_ * vertices_).diagonal(); }
+Vector VertexSupervisor::sector() const { return (vertices_.transpose() * F_ * vertices_).diagonal(); }
+
+LawValue VertexSupervisor::lawAt(const Matrix& vertices, double t) const {
+  const Vector s = (vertices.transpose() * F_ * vertices).diagonal();  // s_i = e_viᵀ F e_vi
+  return evaluateLaw(options_.law, s, vertices, t - t0_, resets_);
+}
+
+bool VertexSupervisor::resetAt(const Matrix& vertices, double t, const Vector& V_tau) const {
+  if (!options_.enable_reset || V_tau.size() == 0 || !lawAt(vertices, t).holds()) return false;
+  const Vector V = (vertices.transpose() * P_ * vertices).diagonal();
+  // Theorem 2, eq. (lyap-trm2) for every vertex (jump_all).
+  return (V.array() <= (1.0 - options_.epsilon) * V_tau.array()).all();
+}
+
+void VertexSupervisor::arm(const Matrix& vertices, double t) {
+  tau_armed_ = true;
+  tau_ = t;  // (TAU_K)
+  V_tau_ = (vertices.transpose() * P_ * vertices).diagonal();
+}
+
+SupervisorDecision VertexSupervisor::decide() {
+  SupervisorDecision d;
+  d.law = lawAt(vertices_, t_);
+  if (!d.law.holds()) need_exit_ = false;
+  if (!tau_armed_ && d.law.holds() && !need_exit_) arm(vertices_, t_);
+  law_held_ = d.law.holds();
+  d.tau_armed = tau_armed_;
+  d.reset = resetAt(vertices_, t_, V_tau_);
+  return d;
+}
+
+void VertexSupervisor::jump() {
+  vertices_ = H_ * vertices_;  // e_vi⁺ = H e_vi, all vertices together (Theorem 3)
+  ++resets_;
+  tau_armed_ = false;
+  V_tau_.resize(0);
+  const bool inside = lawAt(vertices_, t_).holds();
+  if (inside && options_.rearm == TauRearm::kImmediate) arm(vertices_, t_);  // τ_{k+1} = t_k
+  need_exit_ = inside && options_.rearm == TauRearm::kFreshEntry;
+  law_held_ = inside;
+}
+
+double VertexSupervisor::flowToEvent(double h, double time_tol) {
+  const Matrix start = vertices_;
+  const Matrix end = flow_.step(h).Phi * start;
+  const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * start; };
+  double lo = 0.0;
+  Vector V_tau = V_tau_;
+  double tau = tau_;
+  bool armed = tau_armed_;
+  // An entry into the law's set inside the step arms τ_k at the located entry instant.
+  if (!armed && !need_exit_ && lawAt(end, t_ + h).holds()) {
+    double a = 0.0, b = h;
+    while (b - a > time_tol) {
+      const double mid = 0.5 * (a + b);
+      (lawAt(at(mid), t_ + mid).holds() ? b : a) = mid;
+    }
+    armed = true;
+    tau = t_ + b;
+    const Matrix e_tau = at(b);
+    V_tau = (e_tau.transpose() * P_ * e_tau).diagonal();
+    lo = b;
+  }
+  double flowed = h;
+  if (armed && resetAt(end, t_ + h, V_tau)) {
+    double a = lo, b = h;
+    while (b - a > time_tol) {
+      const double mid = 0.5 * (a + b);
+      (resetAt(at(mid), t_ + mid, V_tau) ? b : a) = mid;
+    }
+    flowed = b;
+  }
+  if (armed && !tau_armed_) {
+    tau_armed_ = true;
+    tau_ = tau;
+    V_tau_ = V_tau;
+  }
+  vertices_ = flowed == h ? end : at(flowed);
+  t_ += flowed;
+  return flowed;
+}
+
+}  // namespace reset_uio

@@ -1,0 +1,150 @@
+#include "reset_uio/core/yaml_fields.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "reset_uio/core/errors.h"
+
+namespace reset_uio {
+
+namespace {
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "/" + key;
+}
+
+double toDouble(const YAML::Node& node, const std::string& where) {
+  if (!node.IsScalar()) throw Error(ErrorKind::kConfig, where, "expected a number");
+  double value = 0.0;
+  try {
+    value = node.as<double>();
+  } catch (const YAML::Exception&) {
+    throw Error(ErrorKind::kConfig, where, "'" + node.Scalar() + "' is not a number");
+  }
+  if (!std::isfinite(value))
+    throw Error(ErrorKind::kNonFinite, where, "'" + node.Scalar() + "' is not a finite number");
+  return value;
+}
+
+std::string shapeText(long rows, long cols) {
+  return (rows >= 0 ? std::to_string(rows) : std::string("r")) + "x" +
+         (cols >= 0 ? std::to_string(cols) : std::string("c"));
+}
+
+}  // namespace
+
+YAML::Node requireKey(const YAML::Node& node, const std::string& key, const std::string& path) {
+  if (!node.IsMap()) throw Error(ErrorKind::kConfig, path.empty() ? "<root>" : path, "expected a mapping");
+  const YAML::Node child = node[key];
+  if (!child.IsDefined() || child.IsNull())
+    throw Error(ErrorKind::kConfig, join(path, key), "missing");
+  return child;
+}
+
+Matrix readMatrix(const YAML::Node& node, const std::string& key, const std::string& path,
+                  long rows, long cols) {
+  const std::string where = join(path, key);
+  const YAML::Node value = requireKey(node, key, path);
+  const std::string expected = " (expected a " + shapeText(rows, cols) + " matrix as a list of rows)";
+  if (!value.IsSequence()) throw Error(ErrorKind::kConfig, where, "not a list" + expected);
+  if (value.size() == 0) {
+    if (rows > 0 && cols != 0) throw Error(ErrorKind::kSize, where, "empty" + expected);
+    return Matrix(rows > 0 ? rows : 0, 0);
+  }
+  const bool flat = !value[0].IsSequence();
+  Matrix M;
+  if (flat) {  // a flat list is a column, or a row when one row is expected
+    const long len = static_cast<long>(value.size());
+    M = (rows == 1) ? Matrix(1, len) : Matrix(len, 1);
+    for (long i = 0; i < len; ++i)
+      M(rows == 1 ? 0 : i, rows == 1 ? i : 0) =
+          toDouble(value[i], where + "[" + std::to_string(i + 1) + "]");
+  } else {
+    const long r = static_cast<long>(value.size());
+    const long c = static_cast<long>(value[0].size());
+    M.resize(r, c);
+    for (long i = 0; i < r; ++i) {
+      if (!value[i].IsSequence() || static_cast<long>(value[i].size()) != c)
+        throw Error(ErrorKind::kSize, where,
+                    "row " + std::to_string(i + 1) + " has a different length than row 1" + expected);
+      for (long j = 0; j < c; ++j)
+        M(i, j) = toDouble(value[i][j],
+                           where + "(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")");
+    }
+  }
+  if ((rows >= 0 && M.rows() != rows) || (cols >= 0 && M.cols() != cols))
+    throw Error(ErrorKind::kSize, where, "is " + shapeText(M.rows(), M.cols()) + expected);
+  return M;
+}
+
+Vector readVector(const YAML::Node& node, const std::string& key, const std::string& path, long size) {
+  const Matrix M = readMatrix(node, key, path);
+  if (M.cols() != 1 && M.rows() != 1)
+    throw Error(ErrorKind::kSize, join(path, key), "expected a flat list of numbers");
+  Vector v = M.cols() == 1 ? Vector(M.col(0)) : Vector(M.row(0).transpose());
+  if (size >= 0 && v.size() != size)
+    throw Error(ErrorKind::kSize, join(path, key),
+                "has " + std::to_string(v.size()) + " entries, expected " + std::to_string(size));
+  return v;
+}
+
+double readDouble(const YAML::Node& node, const std::string& key, const std::string& path) {
+  return toDouble(requireKey(node, key, path), join(path, key));
+}
+
+double readDouble(const YAML::Node& node, const std::string& key, const std::string& path,
+                  double fallback) {
+  if (!node.IsMap() || !node[key].IsDefined() || node[key].IsNull()) return fallback;
+  return readDouble(node, key, path);
+}
+
+int readInt(const YAML::Node& node, const std::string& key, const std::string& path, int fallback) {
+  if (!node.IsMap() || !node[key].IsDefined() || node[key].IsNull()) return fallback;
+  const double value = readDouble(node, key, path);
+  if (value != std::floor(value) || std::abs(value) > 2e9)
+    throw Error(ErrorKind::kConfig, join(path, key), "expected an integer");
+  return static_cast<int>(value);
+}
+
+std::string readString(const YAML::Node& node, const std::string& key, const std::string& path,
+                       const std::string& fallback) {
+  if (!node.IsMap() || !node[key].IsDefined() || node[key].IsNull()) return fallback;
+  if (!node[key].IsScalar()) throw Error(ErrorKind::kConfig, join(path, key), "expected a string");
+  return node[key].Scalar();
+}
+
+std::vector<double> readDoubleList(const YAML::Node& node, const std::string& key,
+                                   const std::string& path) {
+  const Vector v = readVector(node, key, path);
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+void emitMatrix(YAML::Emitter& out, const std::string& key, const Matrix& M) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+  for (long i = 0; i < M.rows(); ++i) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (long j = 0; j < M.cols(); ++j) out << M(i, j);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq;
+}
+
+void emitVector(YAML::Emitter& out, const std::string& key, const Vector& v) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (long i = 0; i < v.size(); ++i) out << v(i);
+  out << YAML::EndSeq;
+}
+
+YAML::Node loadYamlFile(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw Error(ErrorKind::kConfig, path, "cannot read the file");
+  } catch (const YAML::ParserException& err) {
+    throw Error(ErrorKind::kConfig, path,
+                "YAML syntax error at line " + std::to_string(err.mark.line + 1) + ": " + err.msg);
+  }
+}
+
+}  // namespace reset_uio

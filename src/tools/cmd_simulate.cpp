@@ -1,0 +1,117 @@
+// ruio_design simulate OBSERVER.yaml ...: exact hybrid simulation, C-UIO vs R-UIO.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "cli_args.h"
+#include "command.h"
+#include "output_format.h"
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/simulator.h"
+
+namespace reset_uio::tools {
+namespace {
+
+const char* kUsage =
+    "usage: ruio_design simulate OBSERVER.yaml --x0=X --box-lower=LO --box-upper=HI\n"
+    "         [--xhat0=V] [--law=1..4] [--epsilon=E] [--rearm=immediate|fresh]\n"
+    "         [--t-end=T] [--dt=S] [--settling-threshold=0.02] [--relative-settling]\n"
+    "         [--csv=FILE] [--json]\n\n"
+    "Simulates the plant with the C-UIO (baseline) and the R-UIO from the same x(0), exactly:\n"
+    "flows by matrix exponential, reset instants located inside a step (the result does not\n"
+    "depend on --dt). Vectors are comma lists, e.g. --x0=-5,-5,10. The vertex set is the box\n"
+    "[LO, HI] (Assumption 1); x_hat(0) defaults to 0. --json prints\n"
+    "{\"baseline\": {\"l2_norm\", \"settling_time\"}, \"reset\": {\"law\", \"epsilon\",\n"
+    "\"first_reset_time\", \"l2_norm\", \"settling_time\", \"reset_count\", \"reset_times\"}}.\n"
+    "--csv writes t, x, x_hat, x_hat_baseline, e, V_i, s_i per step (and both sides of a reset).\n";
+
+void writeCsv(const std::string& path, const SimulationResult& r) {
+  std::ofstream out(path);
+  if (!out) throw Error(ErrorKind::kConfig, "--csv", "cannot write " + path);
+  const Trajectory& tr = r.trajectory;
+  const long n = tr.x.empty() ? 0 : tr.x[0].size(), nv = tr.V.empty() ? 0 : tr.V[0].size();
+  out << "t";
+  for (const char* name : {"x", "xhat", "xhat_baseline", "e"})
+    for (long i = 1; i <= n; ++i) out << "," << name << i;
+  for (const char* name : {"V", "s"})
+    for (long i = 1; i <= nv; ++i) out << "," << name << i;
+  out << "\n" << std::setprecision(12);
+  for (size_t k = 0; k < tr.t.size(); ++k) {
+    out << tr.t[k];
+    for (const Vector* v : {&tr.x[k], &tr.x_hat[k], &tr.x_hat_baseline[k], &tr.e[k], &tr.V[k], &tr.s[k]})
+      for (long i = 0; i < v->size(); ++i) out << "," << (*v)(i);
+    out << "\n";
+  }
+}
+
+SimulationOptions options(const CliArgs& cli) {
+  SimulationOptions o;
+  const auto need = [&](const char* flag) {
+    auto v = cli.getVector(flag);
+    if (!v) throw UsageError(std::string("missing --") + flag);
+    return *v;
+  };
+  o.x0 = need("x0");
+  o.box_lower = need("box-lower");
+  o.box_upper = need("box-upper");
+  if (auto v = cli.getVector("xhat0")) o.x_hat0 = *v;
+  o.supervisor.law = resetLawFromInt(static_cast<int>(cli.getInt("law", 1)));
+  o.supervisor.epsilon = cli.getDouble("epsilon", 0.005);
+  const std::string rearm = cli.get("rearm", "immediate");
+  if (rearm != "immediate" && rearm != "fresh") throw UsageError("--rearm must be immediate or fresh");
+  o.supervisor.rearm = rearm == "fresh" ? TauRearm::kFreshEntry : TauRearm::kImmediate;
+  o.t_end = cli.getDouble("t-end", 20.0);
+  o.dt = cli.getDouble("dt", 1e-2);
+  o.settling.threshold = cli.getDouble("settling-threshold", 0.02);
+  o.settling.relative = cli.has("relative-settling");
+  o.record = cli.has("csv");
+  return o;
+}
+
+int run(const std::vector<std::string>& args) {
+  const CliArgs cli(args,
+                    {"x0", "box-lower", "box-upper", "xhat0", "law", "epsilon", "rearm", "t-end",
+                     "dt", "settling-threshold", "csv"},
+                    {"json", "relative-settling"});
+  const std::string path = cli.positional(0, "OBSERVER.yaml");
+  const SimulationOptions opts = options(cli);
+  const ObserverConfig config = loadObserverConfig(path);
+  const SimulationResult r = simulate(config, opts);
+  if (cli.has("csv")) writeCsv(cli.get("csv", ""), r);
+  nlohmann::json times = nlohmann::json::array();
+  for (const auto& rec : r.resets) times.push_back(rec.t);
+  if (cli.has("json")) {
+    nlohmann::json out;
+    out["baseline"] = {{"l2_norm", r.baseline.l2_norm}, {"settling_time", r.baseline.settling_time}};
+    out["reset"] = {{"law", static_cast<int>(opts.supervisor.law)},
+                    {"epsilon", opts.supervisor.epsilon},
+                    {"first_reset_time", numberOrNull(r.firstResetTime())},
+                    {"l2_norm", r.reset.l2_norm},
+                    {"settling_time", r.reset.settling_time},
+                    {"reset_count", r.resets.size()},
+                    {"reset_times", times}};
+    std::cout << out.dump(2) << "\n";
+    return kOk;
+  }
+  const auto pct = [](double base, double value) { return 100.0 * (base - value) / base; };
+  std::cout << std::fixed << std::setprecision(4)
+            << "law " << describe(opts.supervisor.law) << ", epsilon " << opts.supervisor.epsilon << "\n"
+            << "                     C-UIO     R-UIO   improvement\n"
+            << "||e||_2           " << std::setw(8) << r.baseline.l2_norm << "  " << std::setw(8)
+            << r.reset.l2_norm << "   " << std::setw(7) << std::setprecision(2)
+            << pct(r.baseline.l2_norm, r.reset.l2_norm) << " %\n" << std::setprecision(4)
+            << "settling time (s) " << std::setw(8) << r.baseline.settling_time << "  " << std::setw(8)
+            << r.reset.settling_time << "   " << std::setw(7) << std::setprecision(2)
+            << pct(r.baseline.settling_time, r.reset.settling_time) << " %\n" << std::setprecision(4)
+            << "first reset (s)         -  " << std::setw(8) << r.firstResetTime() << "\n"
+            << "resets: " << r.resets.size();
+  for (size_t k = 0; k < r.resets.size() && k < 10; ++k) std::cout << (k ? ", " : " at ") << r.resets[k].t;
+  std::cout << (r.resets.size() > 10 ? ", ..." : "") << "\n";
+  return kOk;
+}
+
+const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs R-UIO", kUsage, run});
+
+}  // namespace
+}  // namespace reset_uio::tools
