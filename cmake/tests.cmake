@@ -4,7 +4,7 @@ foreach(test_src ${RUIO_UNIT_TESTS})
   get_filename_component(test_name ${test_src} NAME_WE)
   catkin_add_gtest(${test_name} ${test_src}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${test_name} reset_uio_core)
+  target_link_libraries(${test_name} reset_uio_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(${test_name} PRIVATE
     RUIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RUIO_DESIGN_EXE="$<TARGET_FILE:ruio_design>")

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       return kBadArguments;
     } catch (const reset_uio::Error& err) {
       std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
-      if (err.kind() == reset_uio::ErrorKind::kConfig && err.field().rfind("--", 0) == 0)
+      if (err.field().rfind("--", 0) == 0)  // a flag's value is wrong: bad arguments
         return kBadArguments;
       return kBadModel;
     } catch (const std::exception& err) {
