@@ -81,6 +81,7 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
     tr.e.push_back(tr.x_hat.back() - x);
     tr.V.push_back(supervisor.lyapunov());
     tr.s.push_back(supervisor.sector());
+    tr.vertices.push_back(supervisor.vertices());
   };
   record(0.0);
   supervisor.decide();

@@ -24,7 +24,8 @@ const char* kUsage =
     "[LO, HI] (Assumption 1); x_hat(0) defaults to 0. --json prints\n"
     "{\"baseline\": {\"l2_norm\", \"settling_time\"}, \"reset\": {\"law\", \"epsilon\",\n"
     "\"first_reset_time\", \"l2_norm\", \"settling_time\", \"reset_count\", \"reset_times\"}}.\n"
-    "--csv writes t, x, x_hat, x_hat_baseline, e, V_i, s_i per step (and both sides of a reset).\n";
+    "--csv writes t, x, x_hat, x_hat_baseline, e, V_i, s_i and the vertex errors ev<j>_<i> per step\n"
+    "(a reset appears as two rows with the same t: before and after the jump).\n";
 
 void writeCsv(const std::string& path, const SimulationResult& r) {
   std::ofstream out(path);
@@ -36,11 +37,16 @@ void writeCsv(const std::string& path, const SimulationResult& r) {
     for (long i = 1; i <= n; ++i) out << "," << name << i;
   for (const char* name : {"V", "s"})
     for (long i = 1; i <= nv; ++i) out << "," << name << i;
+  for (long j = 1; j <= nv; ++j)
+    for (long i = 1; i <= n; ++i) out << ",ev" << j << "_" << i;  // vertex j, component i
   out << "\n" << std::setprecision(12);
   for (size_t k = 0; k < tr.t.size(); ++k) {
     out << tr.t[k];
     for (const Vector* v : {&tr.x[k], &tr.x_hat[k], &tr.x_hat_baseline[k], &tr.e[k], &tr.V[k], &tr.s[k]})
       for (long i = 0; i < v->size(); ++i) out << "," << (*v)(i);
+    const Matrix& ev = tr.vertices[k];
+    for (long j = 0; j < ev.cols(); ++j)
+      for (long i = 0; i < ev.rows(); ++i) out << "," << ev(i, j);
     out << "\n";
   }
 }

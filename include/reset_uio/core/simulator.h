@@ -39,6 +39,7 @@ struct ResetRecord {
 struct Trajectory {
   std::vector<double> t;
   std::vector<Vector> x, x_hat, x_hat_baseline, e, V, s;  // V, s per vertex
+  std::vector<Matrix> vertices;                            // e_vi as columns
 };
 
 struct RunMetrics {

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# The main job (called by `./scripts/ruio demo` after the build, with devel/setup.bash sourced):
+# the paper example live — plant_sim_node + reset_uio_node via paper_example.launch, headless,
+# recorded to a bag — then the summary table and the figures in demo_output/, and the exact
+# offline reproduction of the paper's Table tble-ISE by `ruio_design simulate`.
+#   ./scripts/ruio demo [--law 1..4] [--epsilon E] [--observer FILE] [--duration S] [--rviz]
+set -eo pipefail
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="${RUIO_DEMO_OUTPUT:-$REPO/demo_output}"
+LAW=1 EPSILON=0.005 DURATION=20 RVIZ=false
+OBSERVER="$REPO/config/paper_example_observer.yaml"
+
+usage() { sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --law) LAW="$2"; shift 2 ;;
+    --epsilon) EPSILON="$2"; shift 2 ;;
+    --observer) OBSERVER="$(realpath "$2")"; shift 2 ;;
+    --duration) DURATION="$2"; shift 2 ;;
+    --rviz) RVIZ=true; shift ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "demo: unknown option $1" >&2; usage; exit 2 ;;
+  esac
+done
+case "$LAW" in 1|2|3|4) ;; *) echo "demo: --law must be 1..4" >&2; exit 2 ;; esac
+[ -f "$OBSERVER" ] || { echo "demo: observer file $OBSERVER not found" >&2; exit 2; }
+if [ "$RVIZ" = true ] && [ -z "${DISPLAY:-}" ]; then
+  echo "demo: --rviz needs a display (DISPLAY is empty); running headless" >&2; RVIZ=false
+fi
+
+mkdir -p "$OUT"
+rm -f "$OUT/run.bag" "$OUT"/run.bag.active
+export ROS_HOME="$OUT/ros_home" ROS_LOG_DIR="$OUT/ros_home/log"
+PORT="${RUIO_DEMO_PORT:-$((11400 + RANDOM % 400))}"
+export ROS_MASTER_URI="http://127.0.0.1:$PORT"
+
+echo "== live run: paper_example.launch (law $LAW, epsilon $EPSILON, ${DURATION} s of ROS time)"
+roslaunch -p "$PORT" --wait reset_uio paper_example.launch record:=true bag:="$OUT/run.bag" \
+  law:="$LAW" epsilon:="$EPSILON" observer:="$OBSERVER" rviz:="$RVIZ" \
+  >"$OUT/roslaunch.log" 2>&1 &
+LAUNCH_PID=$!
+trap 'kill -INT $LAUNCH_PID 2>/dev/null || true' EXIT
+roscore_up=false
+for _ in $(seq 1 60); do
+  if rostopic list >/dev/null 2>&1; then roscore_up=true; break; fi
+  sleep 0.5
+done
+$roscore_up || { echo "demo: the ROS master did not come up (see $OUT/roslaunch.log)" >&2; exit 1; }
+rostopic echo -n 1 /reset_uio/estimate >/dev/null 2>&1 || true   # blocks until the first estimate
+sleep "$DURATION"
+kill -INT $LAUNCH_PID 2>/dev/null || true
+wait $LAUNCH_PID 2>/dev/null || true
+trap - EXIT
+[ -f "$OUT/run.bag" ] || { echo "demo: no bag was recorded (see $OUT/roslaunch.log)" >&2; exit 1; }
+
+echo
+echo "== summary of the live run (measured against ~true_state)"
+/usr/bin/python3 "$REPO/scripts/plot_run.py" "$OUT/run.bag" -o "$OUT" --observer "$OBSERVER" \
+  --summary-json "$OUT/summary.json"
+
+echo
+echo "== offline, exact: Table tble-ISE (x(0) = (-5,-5,10), x2 in [-5,5], t_end = 20 s)"
+printf '  law  first reset (s)   ||e||_2   settling (s)   paper: first reset / ||e||_2 / settling\n'
+PAPER=("0.236 / 5.1992 / 3.356" "0.182 / 4.8050 / 3.106" "0.193 / 5.1783 / 4.229" "0.148 / 4.3270 / 3.071")
+for law in 1 2 3 4; do
+  rosrun reset_uio ruio_design simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
+    --box-upper=-5,5,10 --law=$law --epsilon="$EPSILON" --json |
+    /usr/bin/python3 -c "import json,sys; r=json.load(sys.stdin); b=r['baseline']; r=r['reset']; \
+print('  %d    %9.3f       %8.4f   %8.3f       %s' % ($law, r['first_reset_time'] or float('nan'), \
+r['l2_norm'], r['settling_time'], '${PAPER[$((law - 1))]}')); \
+open('$OUT/offline_cuio.txt','w').write('%.4f %.3f' % (b['l2_norm'], b['settling_time']))"
+done
+read -r cl2 cts < "$OUT/offline_cuio.txt"
+printf '  C-UIO        -         %8.4f   %8.3f       paper: - / 8.1944 / 6.715\n' "$cl2" "$cts"
+rosrun reset_uio ruio_design simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
+  --box-upper=-5,5,10 --law="$LAW" --epsilon="$EPSILON" --csv="$OUT/offline_law$LAW.csv" >/dev/null
+/usr/bin/python3 "$REPO/scripts/plot_run.py" "$OUT/offline_law$LAW.csv" -o "$OUT/offline" \
+  --observer "$OBSERVER" >/dev/null
+echo "  offline figures: $OUT/offline/*.png"
+
+/usr/bin/python3 - "$OUT/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+ok = s["samples"] > 0 and s["reset"]["reset_count"] > 0
+print("\ndemo: OK (estimates and resets recorded)" if ok else "\ndemo: FAILED: no estimates or no resets")
+sys.exit(0 if ok else 1)
+PY

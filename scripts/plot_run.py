@@ -1,0 +1,327 @@
+#!/usr/bin/env python3
+"""Figures and a summary of an R-UIO run, from a rosbag of the node or the CSV of
+`ruio_design simulate --csv`.
+
+  rosrun reset_uio plot_run.py RUN.bag|RUN.csv -o DIR [--observer observer.yaml]
+         [--plane 1,2] [--summary-json FILE]
+
+Writes into DIR (the paper's figures, from the real run):
+  states_errors.png  states and estimates (truth, R-UIO, C-UIO) and the errors per state,
+                     reset instants marked                        (Figure sts-reset-law-max)
+  error_plane.png    vertex error trajectories (CSV) or the true error (bag) in an error
+                     plane, with the jump sector e'Fe <= 0 shaded (Figures Sec_err_traj_max,
+                     bound-traj); F comes from --observer (or the CSV's s columns are used)
+  lyapunov.png       V_i(e_vi) per vertex with the jumps            (Figure lyap_max)
+  rse.png            root square error ||e(t)|| of both observers   (Figure RSE_max)
+and prints a summary table: resets (t, law, max V before -> after), ||e||_2 and the 2 %
+settling time of R-UIO and C-UIO, and the improvement in percent.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+BAG_TOPICS = {
+    "truth": "/plant_sim/true_state",
+    "estimate": "/reset_uio/estimate",
+    "baseline": "/reset_uio/baseline_estimate",
+    "resets": "/reset_uio/reset_events",
+    "lyapunov": "/reset_uio/lyapunov",
+    "design": "/reset_uio/design",
+}
+
+
+class RunData:
+    """Time series of one run, all on the estimate's time base (seconds from the start)."""
+
+    def __init__(self):
+        self.t = np.zeros(0)
+        self.x = self.x_hat = self.x_base = None   # (T, n)
+        self.vertices = None                       # (T, Nv, n) or None
+        self.V = None                              # (T_V, Nv)
+        self.t_V = None
+        self.resets = []                           # dicts: t, law, V_before, V_after
+        self.law = None
+
+
+def fail(message):
+    print(f"plot_run.py: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_csv(path):
+    with open(path, newline="") as handle:
+        rows = list(csv.reader(handle))
+    if len(rows) < 3 or rows[0][0] != "t":
+        fail(f"{path} is not a `ruio_design simulate --csv` file (no 't' header or no rows)")
+    header, values = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
+    col = {name: i for i, name in enumerate(header)}
+    n = sum(1 for h in header if h.startswith("x") and h[1:].isdigit())
+    nv = sum(1 for h in header if h.startswith("V") and h[1:].isdigit())
+
+    def block(prefix):
+        return values[:, [col[f"{prefix}{i}"] for i in range(1, n + 1)]]
+
+    run = RunData()
+    run.t = values[:, 0]
+    run.x, run.x_hat, run.x_base = block("x"), block("xhat"), block("xhat_baseline")
+    run.V = values[:, [col[f"V{j}"] for j in range(1, nv + 1)]]
+    run.t_V = run.t
+    if f"ev1_1" in col:
+        run.vertices = np.stack([values[:, [col[f"ev{j}_{i}"] for i in range(1, n + 1)]]
+                                 for j in range(1, nv + 1)], axis=1)
+    for k in range(1, len(run.t)):  # a reset is written as two rows with the same t
+        if run.t[k] == run.t[k - 1]:
+            run.resets.append({"t": run.t[k], "law": None,
+                               "V_before": run.V[k - 1].tolist(), "V_after": run.V[k].tolist()})
+    return run
+
+
+def stamp(msg):
+    return msg.header.stamp.to_sec()
+
+
+def read_bag(path):
+    try:
+        import rosbag  # noqa: WPS433 (only needed for bags)
+    except ImportError:
+        fail("reading a bag needs python3-rosbag (apt-get install python3-rosbag)")
+    series = {key: [] for key in BAG_TOPICS}
+    topic_to_key = {topic: key for key, topic in BAG_TOPICS.items()}
+    with rosbag.Bag(path) as bag:
+        present = set(bag.get_type_and_topic_info().topics)
+        missing = [BAG_TOPICS[k] for k in ("truth", "estimate", "baseline") if BAG_TOPICS[k] not in present]
+        if missing:
+            fail(f"{path} lacks the topics {', '.join(missing)} (record with paper_example.launch record:=true)")
+        for topic, msg, _ in bag.read_messages(topics=list(topic_to_key)):
+            series[topic_to_key[topic]].append(msg)
+    if not series["estimate"]:
+        fail(f"{path} has no messages on {BAG_TOPICS['estimate']}")
+    truth = {round(stamp(m), 6): np.array(m.data) for m in series["truth"]}
+    base = {round(stamp(m), 6): np.array(m.x_hat) for m in series["baseline"]}
+    rows = [(stamp(m), truth.get(round(stamp(m), 6)), np.array(m.x_hat), base.get(round(stamp(m), 6)))
+            for m in series["estimate"]]
+    rows = [r for r in rows if r[1] is not None and r[3] is not None]
+    if len(rows) < 2:
+        fail(f"{path}: estimates and {BAG_TOPICS['truth']} share no stamps (clock mismatch?)")
+    t0 = rows[0][0]
+    run = RunData()
+    run.t = np.array([r[0] - t0 for r in rows])
+    run.x = np.array([r[1] for r in rows])
+    run.x_hat = np.array([r[2] for r in rows])
+    run.x_base = np.array([r[3] for r in rows])
+    if series["lyapunov"]:
+        run.t_V = np.array([stamp(m) - t0 for m in series["lyapunov"]])
+        width = max(len(m.V) for m in series["lyapunov"])
+        run.V = np.array([list(m.V) + [math.nan] * (width - len(m.V)) for m in series["lyapunov"]])
+    for m in series["resets"]:
+        run.resets.append({"t": stamp(m) - t0, "law": int(m.law),
+                           "V_before": list(m.V_before), "V_after": list(m.V_after)})
+    if series["design"]:
+        run.law = int(series["design"][-1].law)
+    return run
+
+
+def settling_time(t, err_norm, threshold=0.02):
+    """The last instant with ||e(t)|| > threshold (absolute 2 % band, DESIGN.md §3)."""
+    above = np.nonzero(err_norm > threshold)[0]
+    if len(above) == 0:
+        return 0.0
+    k = above[-1]
+    return float(t[min(k + 1, len(t) - 1)])
+
+
+def l2_norm(t, err_norm):
+    return float(math.sqrt(np.trapz(err_norm ** 2, t)))
+
+
+def summarize(run):
+    e_r = np.linalg.norm(run.x_hat - run.x, axis=1)
+    e_b = np.linalg.norm(run.x_base - run.x, axis=1)
+    out = {"duration": float(run.t[-1] - run.t[0]), "samples": int(len(run.t)),
+           "reset": {"l2_norm": l2_norm(run.t, e_r), "settling_time": settling_time(run.t, e_r),
+                     "reset_count": len(run.resets), "final_error": float(e_r[-1])},
+           "baseline": {"l2_norm": l2_norm(run.t, e_b), "settling_time": settling_time(run.t, e_b),
+                        "final_error": float(e_b[-1])},
+           "resets": run.resets}
+    for key in ("l2_norm", "settling_time"):
+        base = out["baseline"][key]
+        out[f"{key}_improvement_percent"] = 100.0 * (base - out["reset"][key]) / base if base > 0 else 0.0
+    return out
+
+
+def print_summary(summary, out=sys.stdout):
+    r, b = summary["reset"], summary["baseline"]
+    print(f"run: {summary['duration']:.2f} s, {summary['samples']} estimates, "
+          f"{r['reset_count']} resets", file=out)
+    if summary["resets"]:
+        print("  k      t (s)  law   max V before -> after", file=out)
+        for k, rec in enumerate(summary["resets"][:15], start=1):
+            law = rec["law"] if rec["law"] is not None else "-"
+            print(f"  {k:<3} {rec['t']:8.3f}  {law!s:>3}   {max(rec['V_before']):10.4f} -> "
+                  f"{max(rec['V_after']):10.4f}", file=out)
+        if len(summary["resets"]) > 15:
+            print(f"  ... {len(summary['resets']) - 15} more", file=out)
+    print("                      C-UIO      R-UIO   improvement", file=out)
+    print(f"  ||e||_2          {b['l2_norm']:9.4f}  {r['l2_norm']:9.4f}   "
+          f"{summary['l2_norm_improvement_percent']:7.2f} %", file=out)
+    print(f"  settling 2% (s)  {b['settling_time']:9.3f}  {r['settling_time']:9.3f}   "
+          f"{summary['settling_time_improvement_percent']:7.2f} %", file=out)
+
+
+def mark_resets(ax, run):
+    for k, rec in enumerate(run.resets):
+        ax.axvline(rec["t"], color="tab:red", lw=0.6, ls=":", label="reset" if k == 0 else None)
+
+
+def plot_states(run, path):
+    n = run.x.shape[1]
+    fig, axes = plt.subplots(n, 2, figsize=(11, 2.6 * n), sharex=True, squeeze=False)
+    for i in range(n):
+        ax = axes[i][0]
+        ax.plot(run.t, run.x[:, i], "k", lw=1.6, label="plant $x$")
+        ax.plot(run.t, run.x_hat[:, i], "tab:blue", lw=1.2, label="R-UIO $\\hat x$")
+        ax.plot(run.t, run.x_base[:, i], "tab:orange", lw=1.2, ls="--", label="C-UIO $\\hat x$")
+        mark_resets(ax, run)
+        ax.set_ylabel(f"$x_{i + 1}$")
+        ax = axes[i][1]
+        ax.plot(run.t, run.x_hat[:, i] - run.x[:, i], "tab:blue", lw=1.2, label="R-UIO")
+        ax.plot(run.t, run.x_base[:, i] - run.x[:, i], "tab:orange", lw=1.2, ls="--", label="C-UIO")
+        mark_resets(ax, run)
+        ax.set_ylabel(f"$e_{i + 1} = \\hat x_{i + 1} - x_{i + 1}$")
+    axes[0][0].set_title("states and estimates")
+    axes[0][1].set_title("estimation errors")
+    axes[0][0].legend(loc="best", fontsize=8)
+    axes[0][1].legend(loc="best", fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def load_F(observer_path):
+    if not observer_path:
+        return None
+    import yaml
+    with open(observer_path) as handle:
+        doc = yaml.safe_load(handle)
+    try:
+        return np.array(doc["reset"]["F"], dtype=float)
+    except (KeyError, TypeError):
+        fail(f"{observer_path} has no reset/F matrix")
+
+
+def plot_error_plane(run, F, plane, path):
+    i, j = plane
+    fig, ax = plt.subplots(figsize=(6.5, 5.5))
+    if run.vertices is not None:
+        curves = [(run.vertices[:, v, :], f"vertex $e_{{v_{v + 1}}}$") for v in range(run.vertices.shape[1])]
+    else:
+        curves = []
+    curves.append((run.x_hat - run.x, "true error $e$"))
+    lo = min(c[0][:, [i, j]].min() for c in curves)
+    hi = max(c[0][:, [i, j]].max() for c in curves)
+    pad = 0.1 * (hi - lo + 1e-9)
+    if F is not None:
+        grid = np.linspace(lo - pad, hi + pad, 300)
+        g1, g2 = np.meshgrid(grid, grid)
+        q = F[i, i] * g1 ** 2 + 2 * F[i, j] * g1 * g2 + F[j, j] * g2 ** 2
+        ax.contourf(g1, g2, q, levels=[q.min() - 1, 0], colors=["tab:red"], alpha=0.15)
+        ax.contour(g1, g2, q, levels=[0], colors=["tab:red"], linewidths=1.0)
+        ax.plot([], [], color="tab:red", alpha=0.4, lw=6,
+                label=f"jump sector $e^TFe\\leq0$ (slice, other $e_k=0$)")
+    for k, (curve, label) in enumerate(curves):
+        style = "-" if label.startswith("vertex") else "k--"
+        line, = ax.plot(curve[:, i], curve[:, j], style, lw=1.3, label=label)
+        ax.plot(curve[0, i], curve[0, j], "*", color=line.get_color(), ms=10)
+    ax.set_xlabel(f"$e_{i + 1}$")
+    ax.set_ylabel(f"$e_{j + 1}$")
+    ax.set_title("error trajectories and the jump sector (start: star)")
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_lyapunov(run, path):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    if run.V is not None and len(run.V):
+        for v in range(run.V.shape[1]):
+            ax.plot(run.t_V, run.V[:, v], lw=1.3, label=f"$V(e_{{v_{v + 1}}})$")
+    mark_resets(ax, run)
+    ax.set_yscale("log")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("$V = e^TPe$")
+    ax.set_title("vertex Lyapunov values (jumps at resets)")
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_rse(run, path):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(run.t, np.linalg.norm(run.x_hat - run.x, axis=1), "tab:blue", label="R-UIO")
+    ax.plot(run.t, np.linalg.norm(run.x_base - run.x, axis=1), "tab:orange", ls="--", label="C-UIO")
+    ax.axhline(0.02, color="gray", lw=0.8, ls=":", label="2 % band (0.02)")
+    mark_resets(ax, run)
+    ax.set_yscale("log")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("$\\|e(t)\\|_2$")
+    ax.set_title("root square error")
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    parser.add_argument("run", help="a .bag from reset_uio_node or a CSV of `ruio_design simulate --csv`")
+    parser.add_argument("-o", "--output", required=True, help="folder for the PNG files")
+    parser.add_argument("--observer", help="observer.yaml, for F (the jump sector)")
+    parser.add_argument("--plane", default="1,2", help="error coordinates to draw, 1-based (default 1,2)")
+    parser.add_argument("--summary-json", help="also write the summary as JSON here")
+    return parser.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    if not os.path.exists(args.run):
+        fail(f"{args.run} does not exist")
+    run = read_bag(args.run) if args.run.endswith(".bag") else read_csv(args.run)
+    try:
+        plane = [int(v) - 1 for v in args.plane.split(",")]
+    except ValueError:
+        fail("--plane expects two 1-based indices, e.g. 1,2")
+    if len(plane) != 2 or min(plane) < 0 or max(plane) >= run.x.shape[1]:
+        fail(f"--plane must name two of the {run.x.shape[1]} error coordinates")
+    os.makedirs(args.output, exist_ok=True)
+    files = {name: os.path.join(args.output, name) for name in
+             ("states_errors.png", "error_plane.png", "lyapunov.png", "rse.png")}
+    plot_states(run, files["states_errors.png"])
+    plot_error_plane(run, load_F(args.observer), plane, files["error_plane.png"])
+    plot_lyapunov(run, files["lyapunov.png"])
+    plot_rse(run, files["rse.png"])
+    summary = summarize(run)
+    print_summary(summary)
+    if args.summary_json:
+        with open(args.summary_json, "w") as handle:
+            json.dump(summary, handle, indent=2)
+    print("figures:")
+    for path in files.values():
+        print(f"  {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,83 @@
+// scripts/plot_run.py on a real run (the CSV of `ruio_design simulate --csv`): the four
+// figures exist and are non-trivial PNGs, and the summary it prints/parses has the run's
+// numbers; a bag without the node's topics is refused with a clear message.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "paper_fixture.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Output {
+  int code;
+  std::string text;
+};
+
+Output run(const std::string& cmd) {
+  Output out{0, ""};
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe)) out.text += buf;
+  out.code = WEXITSTATUS(pclose(pipe));
+  return out;
+}
+
+const std::string kPlot = "/usr/bin/python3 " + reset_uio::test::sourcePath("scripts/plot_run.py");
+
+class PlotRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ruio_plot_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(PlotRun, WritesFiguresAndSummaryFromSimulateCsv) {
+  const fs::path csv = dir_ / "run.csv", json = dir_ / "summary.json";
+  const std::string observer = reset_uio::test::sourcePath("config/paper_example_observer.yaml");
+  ASSERT_EQ(run(std::string(RUIO_DESIGN_EXE) + " simulate " + observer +
+                " --x0=-5,-5,10 --box-lower=-5,-5,10 --box-upper=-5,5,10 --csv=" + csv.string())
+                .code, 0);
+  const Output out = run(kPlot + " " + csv.string() + " -o " + (dir_ / "fig").string() +
+                         " --observer " + observer + " --summary-json " + json.string());
+  ASSERT_EQ(out.code, 0) << out.text;
+  for (const char* name : {"states_errors.png", "error_plane.png", "lyapunov.png", "rse.png"}) {
+    const fs::path png = dir_ / "fig" / name;
+    ASSERT_TRUE(fs::exists(png)) << name;
+    EXPECT_GT(fs::file_size(png), 20000u) << name << " looks empty";
+    std::ifstream file(png, std::ios::binary);
+    char sig[8];
+    file.read(sig, 8);
+    EXPECT_EQ(std::string(sig + 1, 3), "PNG") << name;
+  }
+  EXPECT_NE(out.text.find("||e||_2"), std::string::npos);
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(json));
+  // Sampled at dt = 0.01, the trapezoid ‖e‖₂ agrees with the exact one to 0.5 %.
+  EXPECT_NEAR(s["baseline"]["l2_norm"].get<double>(), 8.1957, 0.04);
+  EXPECT_NEAR(s["reset"]["l2_norm"].get<double>(), 5.1926, 0.03);
+  EXPECT_EQ(s["reset"]["reset_count"].get<int>(), 7);
+  EXPECT_NEAR(s["resets"][0]["t"].get<double>(), 0.2354, 1e-3);
+  EXPECT_GT(s["l2_norm_improvement_percent"].get<double>(), 30.0);
+}
+
+TEST_F(PlotRun, RefusesBagWithoutTheNodeTopics) {
+  const fs::path bag = dir_ / "empty.bag";
+  ASSERT_EQ(run("/usr/bin/python3 -c \"import rosbag; rosbag.Bag('" + bag.string() + "', 'w').close()\"").code, 0);
+  const Output out = run(kPlot + " " + bag.string() + " -o " + (dir_ / "fig").string());
+  EXPECT_EQ(out.code, 2);
+  EXPECT_NE(out.text.find("lacks the topics"), std::string::npos) << out.text;
+  const Output missing = run(kPlot + " /nonexistent.csv -o " + dir_.string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.text.find("does not exist"), std::string::npos);
+}
