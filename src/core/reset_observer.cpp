@@ -23,6 +23,7 @@ ResetObserver::ResetObserver(const CuioDesign& cuio, const Matrix& C, const Matr
     jumpY_ = -(Matrix::Identity(n, n) - A_R) * cuio.M * cuio.E;           // (R-Obs)
   }
   Z_ = Vector::Zero(n);
+  work_ = Vector::Zero(n);
   w0_ = Vector::Zero(inputMap_.cols());
   w1_ = w0_;
 }
@@ -39,12 +40,18 @@ void ResetObserver::flow(double dt, const Vector& u, const Vector& y0, const Vec
   w1_.tail(y1.size()) = y1;
   const DiscreteStep& s = flow_.step(dt);
   // Z' = N Z + G u + L y, exact for u held and y linear over the step.
-  Z_ = s.Phi * Z_ + s.Gamma0 * w0_ + s.Gamma1 * (w1_ - w0_);
+  work_.noalias() = s.Phi * Z_;
+  work_.noalias() += s.Gamma0 * w0_;
+  w1_ -= w0_;
+  work_.noalias() += s.Gamma1 * w1_;
+  Z_.swap(work_);
 }
 
 void ResetObserver::jump(const Vector& y) {
   if (!canReset()) throw Error(ErrorKind::kConfig, "A_R", "this observer has no reset map");
-  Z_ = jumpZ_ * Z_ + jumpY_ * y;  // (R-Obs) Z⁺ = (M - A_R E C) Z - (I - A_R) M E y
+  work_.noalias() = jumpZ_ * Z_;  // (R-Obs) Z⁺ = (M - A_R E C) Z - (I - A_R) M E y
+  work_.noalias() += jumpY_ * y;
+  Z_.swap(work_);
 }
 
 }  // namespace reset_uio

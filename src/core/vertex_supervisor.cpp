@@ -70,33 +70,50 @@ void VertexSupervisor::initialize(const Matrix& vertex_errors, double t0) {
   tau_ = t0;
   tau_armed_ = law_held_ = need_exit_ = false;
   resets_ = 0;
-  V_tau_.resize(0);
+  V_tau_.setZero(vertex_errors.cols());
+  work_.setZero(vertex_errors.rows(), vertex_errors.cols());
+  s_.setZero(vertex_errors.cols());
+  V_.setZero(vertex_errors.cols());
 }
 
 void VertexSupervisor::flow(double dt) {
-  vertices_ = flow_.step(dt).Phi * vertices_;  // e_vi' = N e_vi
+  work_.noalias() = flow_.step(dt).Phi * vertices_;  // e_vi' = N e_vi
+  vertices_.swap(work_);
   t_ += dt;
 }
 
-Vector VertexSupervisor::lyapunov() const { return (vertices_.transpose() * P_ * vertices_).diagonal(); }
-Vector VertexSupervisor::sector() const { return (vertices_.transpose() * F_ * vertices_).diagonal(); }
+Vector VertexSupervisor::lyapunov() const {
+  return (P_ * vertices_).cwiseProduct(vertices_).colwise().sum().transpose();
+}
+Vector VertexSupervisor::sector() const {
+  return (F_ * vertices_).cwiseProduct(vertices_).colwise().sum().transpose();
+}
+Vector VertexSupervisor::lyapunovAtTau() const { return tau_armed_ ? V_tau_ : Vector(); }
 
-LawValue VertexSupervisor::lawAt(const Matrix& vertices, double t) const {
-  const Vector s = (vertices.transpose() * F_ * vertices).diagonal();  // s_i = e_viᵀ F e_vi
-  return evaluateLaw(options_.law, s, vertices, t - t0_, resets_);
+void VertexSupervisor::quadraticForms(const Matrix& S, const Matrix& vertices, Vector& out) {
+  if (work_.rows() != vertices.rows() || work_.cols() != vertices.cols())
+    work_.resize(vertices.rows(), vertices.cols());
+  work_.noalias() = S * vertices;
+  out.resize(vertices.cols());
+  for (long i = 0; i < vertices.cols(); ++i) out(i) = vertices.col(i).dot(work_.col(i));
 }
 
-bool VertexSupervisor::resetAt(const Matrix& vertices, double t, const Vector& V_tau) const {
+LawValue VertexSupervisor::lawAt(const Matrix& vertices, double t) {
+  quadraticForms(F_, vertices, s_);  // s_i = e_viᵀ F e_vi
+  return evaluateLaw(options_.law, s_, vertices, t - t0_, resets_);
+}
+
+bool VertexSupervisor::resetAt(const Matrix& vertices, double t, const Vector& V_tau) {
   if (!options_.enable_reset || V_tau.size() == 0 || !lawAt(vertices, t).holds()) return false;
-  const Vector V = (vertices.transpose() * P_ * vertices).diagonal();
+  quadraticForms(P_, vertices, V_);
   // Theorem 2, eq. (lyap-trm2) for every vertex (jump_all).
-  return (V.array() <= (1.0 - options_.epsilon) * V_tau.array()).all();
+  return (V_.array() <= (1.0 - options_.epsilon) * V_tau.array()).all();
 }
 
 void VertexSupervisor::arm(const Matrix& vertices, double t) {
   tau_armed_ = true;
   tau_ = t;  // (TAU_K)
-  V_tau_ = (vertices.transpose() * P_ * vertices).diagonal();
+  quadraticForms(P_, vertices, V_tau_);
 }
 
 SupervisorDecision VertexSupervisor::decide() {
@@ -106,15 +123,15 @@ SupervisorDecision VertexSupervisor::decide() {
   if (!tau_armed_ && d.law.holds() && !need_exit_) arm(vertices_, t_);
   law_held_ = d.law.holds();
   d.tau_armed = tau_armed_;
-  d.reset = resetAt(vertices_, t_, V_tau_);
+  d.reset = tau_armed_ && resetAt(vertices_, t_, V_tau_);
   return d;
 }
 
 void VertexSupervisor::jump() {
-  vertices_ = H_ * vertices_;  // e_vi⁺ = H e_vi, all vertices together (Theorem 3)
+  work_.noalias() = H_ * vertices_;  // e_vi⁺ = H e_vi, all vertices together (Theorem 3)
+  vertices_.swap(work_);
   ++resets_;
   tau_armed_ = false;
-  V_tau_.resize(0);
   const bool inside = lawAt(vertices_, t_).holds();
   if (inside && options_.rearm == TauRearm::kImmediate) arm(vertices_, t_);  // τ_{k+1} = t_k
   need_exit_ = inside && options_.rearm == TauRearm::kFreshEntry;
@@ -126,7 +143,7 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
   const Matrix end = flow_.step(h).Phi * start;
   const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * start; };
   double lo = 0.0;
-  Vector V_tau = V_tau_;
+  Vector V_tau = tau_armed_ ? V_tau_ : Vector();
   double tau = tau_;
   bool armed = tau_armed_;
   // An entry into the law's set inside the step arms τ_k at the located entry instant.
@@ -138,8 +155,7 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
     }
     armed = true;
     tau = t_ + b;
-    const Matrix e_tau = at(b);
-    V_tau = (e_tau.transpose() * P_ * e_tau).diagonal();
+    quadraticForms(P_, at(b), V_tau);
     lo = b;
   }
   double flowed = h;

@@ -34,7 +34,7 @@ class ResetObserver {
   Matrix E_, jumpZ_, jumpY_;     // jumpZ_ = M - A_R E C, jumpY_ = -(I - A_R) M E
   Matrix inputMap_;              // [G L]
   CachedDiscretizer flow_;       // of (N, [G L])
-  Vector Z_, w0_, w1_;
+  Vector Z_, w0_, w1_, work_;    // work_: scratch, so flow() never allocates
 };
 
 }  // namespace reset_uio

@@ -62,14 +62,17 @@ class VertexSupervisor {
   double tau() const { return tau_; }
   Vector lyapunov() const;          // V_i = e_viᵀ P e_vi
   Vector sector() const;            // s_i = e_viᵀ F e_vi
-  const Vector& lyapunovAtTau() const { return V_tau_; }  // V_i(τ_k); empty if not armed
+  Vector lyapunovAtTau() const;     // V_i(τ_k); empty if not armed
   const Matrix& P() const { return P_; }
   const Matrix& F() const { return F_; }
   const Matrix& H() const { return H_; }
 
  private:
-  LawValue lawAt(const Matrix& vertices, double t) const;
-  bool resetAt(const Matrix& vertices, double t, const Vector& V_tau) const;
+  // The per-sample path (flow, decide, jump) reuses the buffers below: no heap allocation
+  // and O(n² N_v) work per step (the quadratic forms are column-wise, never Eᵀ F E).
+  LawValue lawAt(const Matrix& vertices, double t);
+  bool resetAt(const Matrix& vertices, double t, const Vector& V_tau);
+  void quadraticForms(const Matrix& S, const Matrix& vertices, Vector& out);  // e_viᵀ S e_vi
   void arm(const Matrix& vertices, double t);
 
   Matrix P_, F_, H_;
@@ -79,7 +82,9 @@ class VertexSupervisor {
   double t0_ = 0.0, t_ = 0.0, tau_ = 0.0;
   bool tau_armed_ = false, law_held_ = false, need_exit_ = false;
   int resets_ = 0;
-  Vector V_tau_;
+  Vector V_tau_;                 // valid while tau_armed_
+  Matrix work_;                  // n×N_v scratch
+  Vector s_, V_;                 // N_v scratch
 };
 
 }  // namespace reset_uio
