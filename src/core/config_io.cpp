@@ -42,6 +42,15 @@ GainSpec readGain(const YAML::Node& uio, int n, int p) {
     gain.method = GainSpec::Method::kOptimal;
     gain.weight = readDouble(node, "weight", "uio/gain", gain.weight);
     gain.noise_sigma = readDouble(node, "noise_sigma", "uio/gain", gain.noise_sigma);
+    const YAML::Node box = requireKey(node, "initial_state_box", "uio/gain");  // W₀'s box of x(0)
+    gain.initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
+    gain.initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
+    if (node["x_hat0"]) gain.x_hat0 = readVector(node, "x_hat0", "uio/gain", n);
+    const std::string set = readString(node, "initial_set", "uio/gain", "uniform");
+    if (set != "uniform" && set != "vertices")
+      throw Error(ErrorKind::kConfig, "uio/gain/initial_set",
+                  "must be uniform or vertices (got '" + set + "')");
+    gain.initial_vertices = set == "vertices";
   } else {
     throw Error(ErrorKind::kConfig, "uio/gain/method",
                 "must be lqr, given or optimal (got '" + method + "')");

@@ -1,6 +1,7 @@
 #include "reset_uio/core/uio_design.h"
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/gain_optimizer.h"
 #include "reset_uio/core/riccati.h"
 
 namespace reset_uio {
@@ -71,10 +72,19 @@ CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& 
       requireShape(R, p, p, "uio/gain/R");
       return cuioFromGain(sys, Y, E, lqrObserverGain(MA, sys.C, Q, R));
     }
-    case GainSpec::Method::kOptimal:
-      break;
+    case GainSpec::Method::kOptimal: {
+      // Ceres minimisation of J(K) = trace(X W₀) + w trace Σ from the LQR gain (gain_optimizer.h).
+      const Matrix K_lqr =
+          lqrObserverGain(MA, sys.C, gain.Q.size() ? gain.Q : Matrix::Identity(n, n),
+                          gain.R.size() ? gain.R : Matrix::Identity(p, p));
+      const Matrix W0 = initialErrorMoment(gain.x_hat0.size() ? gain.x_hat0 : Vector::Zero(n),
+                                           gain.initial_lower, gain.initial_upper,
+                                           gain.initial_vertices);
+      const GainObjective objective(sys, E, W0, gain.noise_sigma, gain.weight);
+      return cuioFromGain(sys, Y, E, optimizeObserverGain(objective, K_lqr).K);
+    }
   }
-  throw Error(ErrorKind::kConfig, "uio/gain/method", "'optimal' is not available in this build");
+  throw Error(ErrorKind::kConfig, "uio/gain/method", "unknown gain method");
 }
 
 }  // namespace reset_uio

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# Runs reset_uio's Google Benchmark binaries (called by `./scripts/ruio bench` after the build).
+#   bench/run_benchmarks.sh [extra google-benchmark flags, e.g. --benchmark_filter=n:3/]
+# Workspace: $RUIO_WS (default <repo>/build); binaries in $WS/devel/lib/reset_uio/bench_*.
+# Prints each binary's table and writes bench/RESULTS.md: a machine line (nproc, CPU model,
+# date), the raw table, and for bench_observer_step the per-step time of the core beside the
+# bare-Eigen floor, their ratio and the heap allocations per step.
+# Env: RUIO_BENCH_MIN_TIME (seconds per benchmark, default 0.2), RUIO_BENCH_REPS (default 3;
+# the median is reported).
+set -eo pipefail
+export PATH="/usr/bin:/bin:${PATH}"
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+WS="${RUIO_WS:-$REPO/build}"
+BIN_DIR="$WS/devel/lib/reset_uio"
+MIN_TIME="${RUIO_BENCH_MIN_TIME:-0.2}"
+REPS="${RUIO_BENCH_REPS:-3}"
+RESULTS="$REPO/bench/RESULTS.md"
+OUT_DIR="$WS/bench_results"
+mkdir -p "$OUT_DIR"
+
+shopt -s nullglob
+bins=("$BIN_DIR"/bench_*)
+[ ${#bins[@]} -gt 0 ] || { echo "no benchmark binaries in $BIN_DIR (is libbenchmark-dev installed?)" >&2; exit 1; }
+
+cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')"
+machine="nproc $(nproc), CPU: ${cpu:-unknown}, load average $(cut -d' ' -f1-3 /proc/loadavg), $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
+echo "machine: $machine"
+
+{
+  echo "# reset_uio benchmark results"
+  echo
+  echo "Written by \`bench/run_benchmarks.sh\` (\`./scripts/ruio bench\`); measured, not edited by hand."
+  echo
+  echo "- machine: $machine"
+  echo "- build: \`$WS\` (catkin, CMAKE_BUILD_TYPE=Release)"
+  echo "- each benchmark: min time ${MIN_TIME}s, $REPS repetitions, median shown"
+  echo
+} >"$RESULTS.tmp"
+
+for bin in "${bins[@]}"; do
+  name="$(basename "$bin")"
+  json="$OUT_DIR/$name.json"
+  echo "== $name"
+  "$bin" --benchmark_min_time="$MIN_TIME" --benchmark_repetitions="$REPS" \
+    --benchmark_report_aggregates_only=true --benchmark_out="$json" --benchmark_out_format=json "$@"
+  python3 - "$json" "$name" >>"$RESULTS.tmp" <<'PY'
+import json, re, sys
+path, name = sys.argv[1], sys.argv[2]
+med = {}
+for b in json.load(open(path))["benchmarks"]:
+    if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+        continue
+    med[b.get("run_name", b["name"])] = b
+def ns(b, key="cpu_time"):
+    # CPU time: on a shared machine the wall time includes other processes' time slices.
+    scale = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+    return b[key] * scale
+def fmt(t):
+    return f"{t/1e6:.2f} ms" if t >= 1e6 else f"{t/1e3:.2f} µs" if t >= 1e3 else f"{t:.0f} ns"
+print(f"## {name}\n")
+core = {k.split("/", 1)[1]: v for k, v in med.items() if k.startswith("BM_CoreStep/")}
+floor = {k.split("/", 1)[1]: v for k, v in med.items() if k.startswith("BM_Floor/")}
+parts = {k: v for k, v in med.items() if "AllocBreakdown" in k}
+if core:
+    print("Times are CPU time per step (median of the repetitions); wall time in brackets.\n")
+    print("| n | vertices | core step | floor | ratio | core allocs/step | core bytes/step | floor allocs/step | law held |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for key, c in core.items():
+        f = floor.get(key)
+        m = dict(kv.split(":") for kv in key.split("/"))
+        ratio = f"{ns(c)/ns(f):.1f}×" if f else "–"
+        print(f"| {m['n']} | {m['Nv']} | {fmt(ns(c))} ({fmt(ns(c, 'real_time'))}) | "
+              f"{fmt(ns(f)) + ' (' + fmt(ns(f, 'real_time')) + ')' if f else '–'} | {ratio} | "
+              f"{c.get('allocs_per_step', float('nan')):.1f} | {c.get('bytes_per_step', float('nan')):.0f} | "
+              f"{f.get('allocs_per_step', float('nan')) if f else float('nan'):.1f} | {c.get('law_holds', float('nan')):.2f} |")
+    print()
+if parts:
+    print("Heap allocations per call (BM_CoreStepAllocBreakdown):\n")
+    print("| case | ResetObserver::flow | VertexSupervisor::flow | decide (law false) | decide (law true) |")
+    print("|---|---|---|---|---|")
+    for k, b in parts.items():
+        print(f"| {k.split('/', 1)[1]} | {b['obs_flow_allocs']:.1f} | {b['sup_flow_allocs']:.1f} | "
+              f"{b['decide_allocs_law_false']:.1f} | {b['decide_allocs_law_true']:.1f} |")
+    print()
+if not core and not parts:
+    print("| benchmark | time |\n|---|---|")
+    for k, b in med.items():
+        print(f"| {k} | {fmt(ns(b))} |")
+    print()
+PY
+done
+mv "$RESULTS.tmp" "$RESULTS"
+echo "wrote $RESULTS"
+cat "$RESULTS"

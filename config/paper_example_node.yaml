@@ -1,0 +1,27 @@
+# reset_uio_node params for the paper example (Section Simulation): x(0) = (-5, -5, 10) is
+# known except x2 ∈ [-5, 5] (Assumption 1), the observer starts at x̂(0) = 0.
+# Loaded beside config/paper_example_observer.yaml (the `ruio_design design` output).
+x_hat0: [0.0, 0.0, 0.0]
+initial_state_box:
+  lower: [-5.0, -5.0, 10.0]
+  upper: [-5.0, 5.0, 10.0]
+reset_law: 1                # (reset-laws) 1..4; only law 1 is proven (Theorem 3)
+epsilon: 0.005              # (lyap-trm2)
+enable_reset: true
+rearm_on_fresh_entry: false
+publish_baseline: true      # ~baseline_estimate: the C-UIO on the same samples
+max_gap: 1.0                # s between y samples before the observer reinitialises
+max_future: 0.5             # s a stamp may lead ROS time
+input_history: 5.0          # s of u samples kept
+frame_id: reset_uio_error
+tf:
+  enabled: false
+  parent_frame: world
+  child_frame: reset_uio_estimate
+  position_indices: [0, 1, 2]
+markers:
+  enabled: true
+  indices: [0, 1, 2]        # error coordinates drawn as x, y, z
+  history: 10.0             # s of vertex trajectories
+  period: 0.1               # s between ~markers messages
+  scale: 0.2                # rviz metres per error unit

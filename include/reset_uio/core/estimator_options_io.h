@@ -1,0 +1,20 @@
+#pragma once
+// The run-time options of SampledEstimator read from YAML: the same keys the ROS node takes
+// as private params (config/paper_example_node.yaml) and `ruio_design replay --params` reads:
+//   x_hat0: [..]                       x̂(0), n entries (default 0)
+//   initial_state_box: {lower: [..], upper: [..]}   the box of x(0), n entries each (required)
+//   reset_law: 1..4   epsilon: 0.005   enable_reset: true   rearm_on_fresh_entry: false
+//   max_gap: 1.0                       seconds; a longer gap between y samples reinitialises
+// Every error names the key (Error kConfig/kSize/kNonFinite).
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "reset_uio/core/sampled_estimator.h"
+
+namespace reset_uio {
+
+// path: the key prefix used in error messages ("" for the root, "~" for private params).
+EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std::string& path);
+
+}  // namespace reset_uio

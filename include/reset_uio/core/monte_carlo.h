@@ -1,0 +1,90 @@
+#pragma once
+// Monte Carlo comparison of the R-UIO against its C-UIO (Section Simulation, Tables
+// feas-sol and performance-index-percent), over simulate() (simulator.h):
+//   x(0) ~ U[box] (default [-20, 20]ⁿ, fixed seed), x̂(0) = 0; each uncertain state's
+//   interval is its true value ± half_width (default 5), the other states are pinned to
+//   their true value; per run ‖e‖₂ and the 2 % settling time of both observers and the
+//   improvement 100·(C-UIO - R-UIO)/C-UIO in percent.
+// Reported: the share of runs improving ‖e‖₂ / T_s / both by more than 1 % (Table
+// feas-sol rows 5-6), the bands 0-20 … 80-100 % (runs below 20 %, worse ones included,
+// fall in the first band, ≥ 80 % in the last; as the paper's rows, which sum to 100), the
+// averages, and the share that got worse by more than 1 % (the paper omits it).
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/simulator.h"
+
+namespace reset_uio {
+
+struct MonteCarloOptions {
+  int trials = 1000;
+  std::uint64_t seed = 1;
+  Vector box_lower, box_upper;     // of x(0); empty = [-20, 20]ⁿ
+  double half_width = 5.0;         // interval of an uncertain state around its true value
+  std::vector<int> uncertain;      // 0-based state indices; empty = defaultUncertainStates(C)
+  bool uncertain_given = false;    // true: use `uncertain` even if empty (all pinned)
+  SupervisorOptions supervisor;    // law, ε
+  SettlingOptions settling;
+  double t_end = 20.0, dt = 0.05;  // dt only sets the step; resets are located inside it
+  double improvement_threshold = 1.0;  // percent: "improved" means by more than this
+  int jobs = 1;                    // threads (simulate() is re-entrant)
+  void validate(int n) const;      // Error(kConfig, "monte_carlo/...") naming the option
+};
+
+// States not measured directly: i whose unit vector e_iᵀ is not a row of C (paper: x2).
+std::vector<int> defaultUncertainStates(const Matrix& C);
+
+// `monte_carlo:` section of plant.yaml (all optional):
+//   {trials: 1000, seed: 1, initial_state_box: {lower: [...], upper: [...]},
+//    half_width: 5, uncertain: [2] (1-based state numbers), t_end: 20, dt: 0.05}
+MonteCarloOptions parseMonteCarloSection(const YAML::Node& plant_root, const Matrix& C);
+
+struct RunComparison {
+  RunMetrics baseline, reset;
+  double l2_improvement = 0.0, ts_improvement = 0.0;  // percent
+  int resets = 0;
+};
+
+struct MonteCarloSummary {
+  int trials = 0;
+  ResetLaw law = ResetLaw::kMax;
+  // percent of runs
+  double l2_improved_share = 0.0, ts_improved_share = 0.0, both_improved_share = 0.0;
+  double l2_worse_share = 0.0, ts_worse_share = 0.0, worse_share = 0.0;  // worse: either
+  std::array<double, 5> l2_bands{}, ts_bands{};
+  // averages over runs (improvements in percent)
+  double avg_l2_improvement = 0.0, avg_ts_improvement = 0.0;
+  double avg_l2_baseline = 0.0, avg_l2_reset = 0.0, avg_ts_baseline = 0.0, avg_ts_reset = 0.0;
+  double avg_resets = 0.0;
+};
+
+// Band index of an improvement in percent: < 20 → 0, [20, 40) → 1, … , ≥ 80 → 4.
+int improvementBand(double improvement_percent);
+
+// The x(0) of every trial, in order (n × trials); the same for every design and law.
+Matrix monteCarloInitialStates(int n, const MonteCarloOptions& options);
+
+using TrialProgress = std::function<void(int done, int total)>;
+MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOptions& options,
+                                const TrialProgress& progress = {},
+                                std::vector<RunComparison>* runs = nullptr);
+
+// Ranking of designs by their Monte Carlo summary (design command).
+enum class RankCriterion {
+  kBoth,      // share improving both ‖e‖₂ and T_s by > 1 % (the paper's choice), ties: avg ‖e‖₂
+  kL2Share,   // share improving ‖e‖₂ by > 1 %, ties: avg ‖e‖₂
+  kAvgL2,     // average ‖e‖₂ improvement, ties: share improving both
+  kAvgTs      // average T_s improvement, ties: avg ‖e‖₂
+};
+RankCriterion rankCriterionFromString(const std::string& name);  // Error(kConfig, "--criterion")
+std::string toString(RankCriterion criterion);
+// true when a ranks strictly better than b.
+bool ranksBetter(const MonteCarloSummary& a, const MonteCarloSummary& b, RankCriterion criterion);
+
+}  // namespace reset_uio

@@ -1,0 +1,113 @@
+#pragma once
+// The R-UIO run on a stream of samples, as the ROS node and `ruio_design replay` both run
+// it (one copy of the maths): the hybrid observer (R-Obs) with vertex-trajectory reset
+// supervision (Theorems 2-3) beside the C-UIO baseline (C-Obs) on the same samples.
+// Per accepted sample k at t_k (seconds, any clock that only moves forward):
+//   flow both observers over [t_{k-1}, t_k] (u held, y linear between samples) and the
+//   vertex errors e_vi' = N e_vi; the reset instant t_j where (lyap-trm2) first holds is
+//   located inside the interval (VertexSupervisor::flowToEvent, as the offline simulator
+//   does), where the observer and all vertices jump together (e⁺ = H e, y(t_j) on the
+//   line between the samples), then the flow goes on to t_k.
+// The first sample (and the first after reinitialize() or a gap > max_gap) only starts
+// the observers at x̂(0) and the vertices at e_vi(0) = x̂(0) - v_i over the box corners.
+// Bad samples are rejected with a reason and leave the state untouched: never a throw,
+// never a non-finite estimate.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/reset_observer.h"
+#include "reset_uio/core/simulator.h"
+#include "reset_uio/core/vertex_supervisor.h"
+
+namespace reset_uio {
+
+struct EstimatorOptions {
+  Vector x_hat0;                  // x̂(0); empty = 0
+  Vector box_lower, box_upper;    // the known box of x(0) (Assumption 1), n entries each
+  SupervisorOptions supervisor;
+  double max_gap = 1.0;           // seconds; a longer gap between samples reinitialises
+  void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
+};
+
+// One measurement: y(t) and the known input u held over [t_{k-1}, t_k] (ZOH). u may be
+// empty when B = 0 (or q = 0); it is unused on a sample that (re)initialises.
+struct Sample {
+  double t = 0.0;
+  Vector u, y;
+};
+
+enum class SampleStatus { kInitialized, kFlowed, kReset, kRejected };
+
+// Why a sample was rejected, or (kGap, kReinitRequested) why it restarted the observer.
+enum class RejectReason {
+  kNone,
+  kOutputSize,        // y.size() != p
+  kOutputNonFinite,   // NaN/Inf in y
+  kInputSize,         // u.size() != q
+  kInputNonFinite,    // NaN/Inf in u
+  kInputMissing,      // B ≠ 0 and no u held over the interval (the caller's HeldInput)
+  kStampNonFinite,    // t is NaN/Inf
+  kStampNotIncreasing,// t ≤ the last accepted t
+  kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)
+  kGap,               // t - t_{k-1} > max_gap: restarted at this sample (not a rejection)
+  kNumerical          // the estimate would turn non-finite: restarted at the next sample
+};
+constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kNumerical) + 1;
+const char* toString(RejectReason reason);  // snake_case: "output_size", "gap", ...
+
+struct EstimatorStep {
+  SampleStatus status = SampleStatus::kRejected;
+  RejectReason reason = RejectReason::kNone;
+  std::string detail;               // human-readable reason ("y has 3 entries, expected 2")
+  double dt = 0.0;                  // seconds flowed (0 on (re)initialisation)
+  SupervisorDecision decision;      // the law and (lyap-trm2) at t_k
+  std::vector<ResetRecord> resets;  // the jumps inside (t_{k-1}, t_k], in order (usually 0 or 1)
+  std::vector<Matrix> vertices_before;  // e_vi(t_j^-) as columns, per jump
+};
+
+class SampledEstimator {
+ public:
+  SampledEstimator(const ObserverConfig& config, const EstimatorOptions& options);
+
+  EstimatorStep process(const Sample& sample);
+  // The next accepted sample restarts the observers and the vertex set (reset count 0),
+  // with a new x̂(0) and/or box where given (non-empty); validated, Error(kConfig) if bad.
+  void reinitialize(const Vector& x_hat0 = Vector(), const Vector& box_lower = Vector(),
+                    const Vector& box_upper = Vector());
+  void setSupervisorOptions(const SupervisorOptions& options);  // from the next sample on
+
+  bool initialized() const { return initialized_; }
+  bool needsInput() const;               // B ≠ 0: u is required to flow
+  double lastTime() const { return t_last_; }  // t_k of the last accepted sample
+  double timeSinceStart() const { return supervisor_.time(); }  // t - t_0 (seconds)
+  double startTime() const { return t_start_; }   // t_0 of the last (re)initialisation
+  double lastResetTime() const { return t_last_reset_; }        // NaN before the first
+  const Vector& estimate() const { return x_hat_; }             // x̂(t_k) of the R-UIO
+  const Vector& baselineEstimate() const { return x_hat_baseline_; }  // x̂(t_k), C-UIO
+  const VertexSupervisor& supervisor() const { return supervisor_; }
+  const SupervisorDecision& lastDecision() const { return decision_; }
+  const EstimatorOptions& options() const { return options_; }
+  const ObserverConfig& config() const { return config_; }
+  int n() const { return config_.plant.n(); }
+  int p() const { return config_.plant.p(); }
+  int q() const { return config_.plant.q(); }
+
+ private:
+  std::optional<EstimatorStep> validate(const Sample& sample) const;
+  EstimatorStep start(const Sample& sample, RejectReason why);
+  EstimatorStep advance(const Sample& sample, const Vector& u);
+  ResetRecord jump(const Vector& y);
+
+  ObserverConfig config_;
+  EstimatorOptions options_;
+  ResetObserver observer_, baseline_;
+  VertexSupervisor supervisor_;
+  SupervisorDecision decision_;
+  bool initialized_ = false, restart_pending_ = true;
+  double t_last_ = 0.0, t_start_ = 0.0, t_last_reset_;
+  Vector y_last_, x_hat_, x_hat_baseline_;
+};
+
+}  // namespace reset_uio

@@ -1,0 +1,44 @@
+#pragma once
+// /diagnostics of reset_uio_node (diagnostic_updater), three statuses:
+//   "reset_uio: inputs"    y and u rates (Hz, ROS time), rejected samples by reason
+//                          (RejectReason names, plus time_jump_back); WARN while samples
+//                          are being rejected or no y arrived for 2 s, OK otherwise
+//   "reset_uio: observer"  initialised, reset count, time since last reset, law, epsilon
+//   "reset_uio: design"    lambda_f, lambda_j, tau_j, margin, max Re eig(N), vertex count
+#include <array>
+#include <string>
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+
+#include "reset_uio/core/sampled_estimator.h"
+
+namespace reset_uio::ros_io {
+
+class EstimatorDiagnostics {
+ public:
+  EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SampledEstimator& est);
+
+  void countY(const ros::Time& now) { ++y_count_; last_y_ = now; }
+  void countU() { ++u_count_; }
+  void countRejected(RejectReason reason) { ++rejected_[static_cast<int>(reason)]; }
+  void countTimeJumpBack() { ++time_jumps_back_; }
+  int rejected(RejectReason reason) const { return rejected_[static_cast<int>(reason)]; }
+  void update() { updater_.update(); }
+  void forceUpdate() { updater_.force_update(); }
+
+ private:
+  void inputs(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void observer(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void design(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  const SampledEstimator& est_;
+  diagnostic_updater::Updater updater_;
+  std::array<int, kRejectReasonCount> rejected_{};
+  int time_jumps_back_ = 0;
+  long y_count_ = 0, u_count_ = 0, y_count_prev_ = 0, u_count_prev_ = 0;
+  int rejected_total_prev_ = 0;
+  ros::Time last_y_, last_report_;
+};
+
+}  // namespace reset_uio::ros_io

@@ -1,0 +1,25 @@
+#pragma once
+// Core results → reset_uio messages. Pure functions: no publishing, no params.
+#include <std_msgs/Header.h>
+
+#include "reset_uio/DesignSummary.h"
+#include "reset_uio/LyapunovValues.h"
+#include "reset_uio/ResetEvent.h"
+#include "reset_uio/StateEstimate.h"
+#include "reset_uio/core/sampled_estimator.h"
+
+namespace reset_uio::ros_io {
+
+std::vector<double> toStd(const Vector& v);
+
+// The R-UIO estimate with its reset count, jump-set flag and max_i V_i.
+StateEstimate toEstimateMsg(const SampledEstimator& est, const std_msgs::Header& header);
+// The C-UIO baseline (reset_count 0, no jump set).
+StateEstimate toBaselineMsg(const SampledEstimator& est, const std_msgs::Header& header);
+LyapunovValues toLyapunovMsg(const SampledEstimator& est, const std_msgs::Header& header);
+ResetEvent toResetEventMsg(const ResetRecord& record, const SupervisorOptions& options,
+                           const std_msgs::Header& header);
+DesignSummary toDesignSummaryMsg(const ObserverConfig& config, const EstimatorOptions& options,
+                                 const std_msgs::Header& header);
+
+}  // namespace reset_uio::ros_io

@@ -1,0 +1,50 @@
+#pragma once
+// Everything reset_uio_node reads from its private params, parsed from one YAML tree by
+// the core loaders (parseObserverConfig, parseEstimatorOptions) plus the ROS-only keys:
+//   frame_id: reset_uio            header.frame_id of the published messages
+//   max_future: 0.5                s; a y/u stamp further ahead of ROS time is rejected
+//   publish_baseline: true         ~baseline_estimate (the C-UIO on the same samples)
+//   input_history: 5.0             s of u samples kept to pick the held u (held_input.h)
+//   tf: {enabled: false, parent_frame: world, child_frame: reset_uio_estimate,
+//        position_indices: [0, 1, 2]}      x̂ entries used as translation x, y, z
+//   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0}
+// Errors are reset_uio::Error naming the key ("~tf/position_indices").
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/sampled_estimator.h"
+
+namespace reset_uio::ros_io {
+
+struct TfOptions {
+  bool enabled = false;
+  std::string parent_frame = "world", child_frame = "reset_uio_estimate";
+  std::vector<int> position_indices{0, 1, 2};
+};
+
+struct MarkerOptions {
+  bool enabled = true;
+  std::vector<int> indices{0, 1, 2};   // which 2-3 error coordinates are drawn as x, y, z
+  double history = 10.0;               // seconds of vertex trajectories kept
+  double period = 0.1;                 // seconds between ~markers messages (ROS time)
+  double scale = 1.0;                  // metres per error unit in rviz
+};
+
+struct NodeConfig {
+  ObserverConfig observer;
+  EstimatorOptions estimator;
+  std::string frame_id = "reset_uio";
+  double max_future = 0.5;
+  double input_history = 5.0;
+  bool publish_baseline = true;
+  TfOptions tf;
+  MarkerOptions markers;
+};
+
+// root: the private param tree (param_tree.h). Throws reset_uio::Error naming the key.
+NodeConfig parseNodeConfig(const YAML::Node& root);
+
+}  // namespace reset_uio::ros_io

@@ -1,0 +1,66 @@
+#pragma once
+// reset_uio_node: the thin ROS face of SampledEstimator (the very observer + supervisor the
+// offline tools run). On each y (reset_uio/Signal) it passes the sample with the u held
+// since the previous y (held_input.h) to the estimator and publishes what it did:
+//   ~estimate, ~baseline_estimate (StateEstimate), ~reset_events (ResetEvent),
+//   ~lyapunov (LyapunovValues), ~design (DesignSummary, latched), ~markers, /diagnostics,
+//   optional tf. Services: ~reinitialize. dynamic_reconfigure: cfg/ResetUIO.cfg.
+// Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s),
+// ROS time jumping backwards (reinitialises, e.g. a looping rosbag); a zero stamp means
+// "now". Time is ROS time (/use_sim_time works).
+#include <memory>
+#include <optional>
+
+#include <dynamic_reconfigure/server.h>
+#include <ros/ros.h>
+
+#include "reset_uio/Reinitialize.h"
+#include "reset_uio/ResetUIOConfig.h"
+#include "reset_uio/Signal.h"
+#include "reset_uio/core/held_input.h"
+#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/ros/estimator_diagnostics.h"
+#include "reset_uio/ros/node_config.h"
+#include "reset_uio/ros/state_transform.h"
+#include "reset_uio/ros/vertex_markers.h"
+
+namespace reset_uio::ros_io {
+
+class ResetUioNode {
+ public:
+  // Loads and checks every param first; throws reset_uio::Error naming the key, before
+  // any topic is subscribed or advertised.
+  ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void onU(const Signal::ConstPtr& msg);
+  void onY(const Signal::ConstPtr& msg);
+  void onReconfigure(ResetUIOConfig& config, uint32_t level);
+  bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
+  void onMarkerTimer(const ros::TimerEvent&);
+
+  double stampOf(const Signal& msg) const;       // seconds; zero stamp → now
+  bool stampInFuture(double t, const char* topic);
+  void checkTimeJump();
+  void reject(const EstimatorStep& step, const char* topic);
+  void publish(const EstimatorStep& step, const ros::Time& stamp);
+  void publishDesign();
+  void restartViews();
+
+  ros::NodeHandle nh_, pnh_;
+  NodeConfig config_;
+  SampledEstimator estimator_;
+  HeldInput held_input_;
+  bool publish_baseline_;
+  ros::Time last_now_;
+  EstimatorDiagnostics diagnostics_;
+  StateTransformPublisher tf_;
+  VertexMarkers markers_;
+  ros::Publisher estimate_pub_, baseline_pub_, reset_pub_, lyapunov_pub_, design_pub_, marker_pub_;
+  ros::Subscriber u_sub_, y_sub_;
+  ros::ServiceServer reinit_srv_;
+  ros::Timer marker_timer_, diagnostics_timer_;
+  std::unique_ptr<dynamic_reconfigure::Server<ResetUIOConfig>> reconfigure_;
+};
+
+}  // namespace reset_uio::ros_io

@@ -1,0 +1,42 @@
+#pragma once
+// ~markers for rviz (visualization_msgs/MarkerArray), in ~frame_id, drawing 2-3 chosen
+// error coordinates (~markers/indices) as x, y, z:
+//   ns "vertex_trajectories"  one LINE_STRIP per vertex e_vi(t) over the last `history` s
+//   ns "vertex_polytope"      LINE_LIST of the current vertex set (images of the box edges:
+//                             the hull of Theorem 3 that contains the true error)
+//   ns "resets"               SPHERE_LIST of every vertex at each reset instant t_k^-
+#include <deque>
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "reset_uio/core/linear_system.h"
+#include "reset_uio/ros/node_config.h"
+
+namespace reset_uio::ros_io {
+
+class VertexMarkers {
+ public:
+  VertexMarkers(const MarkerOptions& options, std::string frame_id)
+      : options_(options), frame_id_(std::move(frame_id)) {}
+
+  // box: the initial box (its corners, in boxVertices order, define the polytope edges).
+  void restart(const Vector& box_lower, const Vector& box_upper);
+  void add(const ros::Time& stamp, const Matrix& vertices);        // n×N_v at stamp
+  void addReset(const Matrix& vertices_before);
+  visualization_msgs::MarkerArray build(const ros::Time& stamp);  // DELETEALL once after restart()
+  bool empty() const { return history_.empty(); }
+
+ private:
+  geometry_msgs::Point point(const Matrix& vertices, long column) const;
+  visualization_msgs::Marker base(const std::string& ns, int id, int type,
+                                  const ros::Time& stamp) const;
+
+  MarkerOptions options_;
+  std::string frame_id_;
+  std::vector<std::pair<long, long>> edges_;  // vertex pairs differing in one box coordinate
+  std::deque<std::pair<ros::Time, Matrix>> history_;
+  std::vector<geometry_msgs::Point> reset_points_;
+  bool restarted_ = false;  // a DELETEALL goes out with the next array
+};
+
+}  // namespace reset_uio::ros_io

@@ -1,0 +1,22 @@
+<!-- The paper example end to end: plant_sim_node (x(0) = (-5, -5, 10), unknown sine v) and
+     reset_uio_node (box x2 in [-5, 5], law 1).
+     roslaunch reset_uio paper_example.launch [rviz:=true] [record:=true] [law:=2] [epsilon:=0.01] -->
+<launch>
+  <arg name="rviz" default="false"/>
+  <arg name="record" default="false"/>
+  <arg name="bag" default="$(env HOME)/.ros/reset_uio_paper_example.bag"/>
+  <arg name="observer" default="$(find reset_uio)/config/paper_example_observer.yaml"/>
+  <arg name="law" default="1"/>
+  <arg name="epsilon" default="0.005"/>
+
+  <include file="$(find reset_uio)/launch/observer.launch">
+    <arg name="observer" value="$(arg observer)"/>
+    <arg name="law" value="$(arg law)"/>
+    <arg name="epsilon" value="$(arg epsilon)"/>
+  </include>
+  <include file="$(find reset_uio)/launch/plant_sim.launch"/>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find reset_uio)/rviz/reset_uio.rviz"/>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-O $(arg bag) /u /y /plant_sim/true_state /plant_sim/unknown_input /reset_uio/estimate /reset_uio/baseline_estimate /reset_uio/reset_events /reset_uio/lyapunov /reset_uio/design /diagnostics"/>
+</launch>

@@ -1,0 +1,23 @@
+# What the running observer is (latched on ~design, for whoever joins late).
+std_msgs/Header header
+uint32 n                 # states
+uint32 p                 # outputs y
+uint32 q                 # known inputs u
+uint32 m                 # unknown inputs v
+float64 lambda_f         # Theorem 1 grid point (LMI-stab1, LMI-stab2)
+float64 lambda_j
+float64 tau_j
+float64 margin           # SDP margin t of the design (0 if unknown)
+float64 spectral_abscissa_N   # max Re eig(N) of the C-UIO error dynamics e' = N e
+uint8 law                # current reset law 1..4
+string law_description
+bool law_proven          # only law 1 has the stability proof (Theorem 3)
+float64 epsilon
+bool enable_reset
+bool rearm_on_fresh_entry
+uint32 vertex_count      # N_v, vertex trajectories of the initial box
+float64[] x_hat0
+float64[] box_lower
+float64[] box_upper
+string[] note_keys       # observer.yaml notes: (design report summary)
+string[] note_values

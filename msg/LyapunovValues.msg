@@ -1,0 +1,11 @@
+# The vertex Lyapunov and sector values at a y sample (Theorems 2-3), for rqt_plot:
+#   rqt_plot /reset_uio/lyapunov/max /reset_uio/lyapunov/V[0] /reset_uio/lyapunov/law_margin
+std_msgs/Header header
+float64[] V              # V_i = e_vi' P e_vi per vertex trajectory
+float64 max              # max_i V_i
+float64[] s              # s_i = e_vi' F e_vi (inside the jump sector when < 0)
+float64[] V_tau          # V_i(tau_k); empty while tau_k is not armed
+float64 law_lhs          # the law's condition is law_lhs < law_rhs (reset_law.h)
+float64 law_rhs
+float64 law_margin       # law_rhs - law_lhs: > 0 inside the jump set
+bool in_jump_set

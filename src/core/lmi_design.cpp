@@ -1,0 +1,515 @@
+#include "reset_uio/core/lmi_design.h"
+
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio {
+
+// ---------------------------------------------------------------------------------------
+// Grid and options
+
+std::vector<LmiGridPoint> LmiGrid::points() const {
+  std::vector<LmiGridPoint> out;
+  out.reserve(size());
+  for (double lf : lambda_f)
+    for (double lj : lambda_j)
+      for (double tj : tau_j) out.push_back({lf, lj, tj});
+  return out;
+}
+
+LmiGrid defaultLmiGrid() {
+  LmiGrid grid;
+  for (int i = 0; i < 10; ++i) {
+    grid.lambda_f.push_back(0.1 + 1.0 * i);
+    grid.lambda_j.push_back(0.1 + 0.1 * i);
+    grid.tau_j.push_back(1.0 + i);
+  }
+  return grid;
+}
+
+void LmiOptions::validate() const {
+  if (!(margin >= 0.0) || !std::isfinite(margin))
+    throw Error(ErrorKind::kConfig, "lmi/margin", "must be a finite number >= 0");
+  if (sector_samples < 1)
+    throw Error(ErrorKind::kConfig, "lmi/sector_samples", "must be >= 1");
+  if (jobs < 1) throw Error(ErrorKind::kConfig, "--jobs", "must be >= 1");
+}
+
+namespace {
+
+std::vector<double> readAxis(const YAML::Node& grid, const std::string& key,
+                             const std::vector<double>& fallback) {
+  const std::string path = "lmi/grid";
+  if (!grid.IsMap() || !grid[key].IsDefined() || grid[key].IsNull()) return fallback;
+  const YAML::Node axis = grid[key];
+  std::vector<double> values;
+  if (axis.IsMap()) {  // {start, step, count}
+    const std::string where = path + "/" + key;
+    const double start = readDouble(axis, "start", where);
+    const double step = readDouble(axis, "step", where);
+    const int count = readInt(axis, "count", where, -1);
+    if (count < 0) throw Error(ErrorKind::kConfig, where + "/count", "missing (expected an integer >= 1)");
+    for (int i = 0; i < count; ++i) values.push_back(start + step * i);
+  } else if (axis.IsSequence() && axis.size() == 0) {
+    values.clear();
+  } else {
+    values = readDoubleList(grid, key, path);
+  }
+  if (values.empty())
+    throw Error(ErrorKind::kConfig, path + "/" + key, "has no grid point (a grid of zero points)");
+  for (double v : values)
+    if (!(v > 0.0))
+      throw Error(ErrorKind::kConfig, path + "/" + key,
+                  "every value must be > 0 (Theorem 1), got " + std::to_string(v));
+  if (key == "lambda_j")
+    for (double v : values)
+      if (v > 1.0)
+        throw Error(ErrorKind::kConfig, path + "/lambda_j",
+                    "Theorem 1 needs 0 < lambda_j <= 1, got " + std::to_string(v));
+  return values;
+}
+
+}  // namespace
+
+LmiSection parseLmiSection(const YAML::Node& plant_root) {
+  LmiSection section;
+  section.grid = defaultLmiGrid();
+  if (!plant_root.IsMap() || !plant_root["lmi"].IsDefined() || plant_root["lmi"].IsNull())
+    return section;
+  const YAML::Node lmi = plant_root["lmi"];
+  if (!lmi.IsMap()) throw Error(ErrorKind::kConfig, "lmi", "expected a mapping");
+  section.options.margin = readDouble(lmi, "margin", "lmi", section.options.margin);
+  section.options.sector_samples = readInt(lmi, "sector_samples", "lmi", section.options.sector_samples);
+  if (lmi["grid"].IsDefined() && !lmi["grid"].IsNull()) {
+    const YAML::Node grid = lmi["grid"];
+    if (!grid.IsMap()) throw Error(ErrorKind::kConfig, "lmi/grid", "expected a mapping with lambda_f, lambda_j, tau_j");
+    section.grid.lambda_f = readAxis(grid, "lambda_f", section.grid.lambda_f);
+    section.grid.lambda_j = readAxis(grid, "lambda_j", section.grid.lambda_j);
+    section.grid.tau_j = readAxis(grid, "tau_j", section.grid.tau_j);
+  }
+  section.options.validate();
+  return section;
+}
+
+// ---------------------------------------------------------------------------------------
+// Checks on a solution
+
+namespace {
+
+double minEig(const Matrix& S) {
+  return Eigen::SelfAdjointEigenSolver<Matrix>(0.5 * (S + S.transpose()), Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .minCoeff();
+}
+double maxEig(const Matrix& S) {
+  return Eigen::SelfAdjointEigenSolver<Matrix>(0.5 * (S + S.transpose()), Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+}  // namespace
+
+Stab3Result bestStab3(const Matrix& H, const Matrix& F) {
+  const Matrix HFH = H.transpose() * F * H;
+  auto f = [&](double tau) { return minEig(HFH + tau * F); };  // (LMI-stab3), concave in τ_w
+  double hi = 1.0;
+  while (hi < 1e8 && f(2.0 * hi) >= f(hi)) hi *= 2.0;
+  double lo = 1e-9;
+  hi *= 2.0;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+  double fa = f(a), fb = f(b);
+  for (int it = 0; it < 200 && hi - lo > 1e-10 * (1.0 + hi); ++it) {
+    if (fa < fb) {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + g * (hi - lo);
+      fb = f(b);
+    } else {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - g * (hi - lo);
+      fa = f(a);
+    }
+  }
+  Stab3Result result;
+  result.tau_w = 0.5 * (lo + hi);
+  result.lambda_min = f(result.tau_w);
+  const double normH = H.operatorNorm();
+  result.tolerance = 1e-6 * F.operatorNorm() * std::max(1.0, normH * normH);
+  result.holds = result.lambda_min > result.tolerance;
+  result.marginal = !result.holds && result.lambda_min >= -result.tolerance;
+  return result;
+}
+
+namespace {
+
+// Isotropic Gaussian columns: their directions are uniform on the unit sphere.
+Matrix sphereSamples(long n, int samples, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Matrix S(n, samples);
+  for (long k = 0; k < S.cols(); ++k)
+    for (long i = 0; i < n; ++i) S(i, k) = normal(rng);
+  return S;
+}
+
+// The jump set eᵀFe ≤ 0 is a cone, so the share of directions is that of the samples.
+double sectorShare(const Matrix& F, const Matrix& samples) {
+  if (samples.cols() == 0) return 0.0;
+  const Eigen::RowVectorXd q = (F * samples).cwiseProduct(samples).colwise().sum();
+  return static_cast<double>((q.array() <= 0.0).count()) / static_cast<double>(samples.cols());
+}
+
+}  // namespace
+
+double sectorShare(const Matrix& F, int samples, std::uint64_t seed) {
+  return sectorShare(F, sphereSamples(F.rows(), samples, seed));
+}
+
+bool isIndefinite(const Matrix& F) {
+  const Vector ev = Eigen::SelfAdjointEigenSolver<Matrix>(0.5 * (F + F.transpose()),
+                                                          Eigen::EigenvaluesOnly).eigenvalues();
+  const double tol = 1e-12 * std::max(1.0, ev.cwiseAbs().maxCoeff());
+  return ev.minCoeff() < -tol && ev.maxCoeff() > tol;
+}
+
+Theorem1Margins theorem1Margins(const Matrix& N, const Matrix& P, const Matrix& F,
+                                const Matrix& H, const LmiGridPoint& pt) {
+  const long n = N.rows();
+  Theorem1Margins m;
+  m.lmi1 = -maxEig(N.transpose() * P + P * N + pt.lambda_f * P + F);  // (LMI-stab1)
+  Matrix L2(2 * n, 2 * n);                                            // (LMI-stab2), Q - QM + PM = PH
+  L2 << pt.lambda_j * P + pt.tau_j * F, (P * H).transpose(), P * H, P;
+  m.lmi2 = minEig(L2);
+  m.p = minEig(P);
+  return m;
+}
+
+void Theorem1Data::validate() const {
+  const long n = N.rows();
+  if (n < 1 || N.cols() != n) throw Error(ErrorKind::kSize, "N", "must be square and non-empty");
+  requireShape(M, n, n, "M");
+  if (E.rows() != n || E.cols() < 1) throw Error(ErrorKind::kSize, "E", "must be n x p with n = " + std::to_string(n));
+  requireShape(C, E.cols(), n, "C");
+  requireFinite(N, "N");
+  requireFinite(M, "M");
+  requireFinite(E, "E");
+  requireFinite(C, "C");
+  if (!isHurwitz(N)) throw Error(ErrorKind::kNotHurwitz, "N", "N = MA - KC must be Hurwitz for Theorem 1");
+  if (numericalRank(E) != E.cols())
+    throw Error(ErrorKind::kRank, "E", "must have full column rank so that Q = R E+ recovers R = QE");
+}
+
+// ---------------------------------------------------------------------------------------
+// The SDP of one grid point
+
+namespace {
+
+// Variable layout: P (trace-free part, n(n+1)/2 - 1), F (n(n+1)/2), R (n·p), t.
+struct Layout {
+  long n = 0, p = 0;
+  long nP() const { return n * (n + 1) / 2 - 1; }
+  long nF() const { return n * (n + 1) / 2; }
+  long nR() const { return n * p; }
+  long offF() const { return nP(); }
+  long offR() const { return nP() + nF(); }
+  long t() const { return nP() + nF() + nR(); }
+  long size() const { return t() + 1; }
+};
+
+// P = I/n + Σ y_k B_k with trace B_k = 0 (so trace P = 1): diagonal e_i e_iᵀ - e_n e_nᵀ,
+// then the off-diagonal pairs.
+std::vector<Matrix> pBasis(long n) {
+  std::vector<Matrix> basis;
+  for (long i = 0; i + 1 < n; ++i) {
+    Matrix B = Matrix::Zero(n, n);
+    B(i, i) = 1.0;
+    B(n - 1, n - 1) = -1.0;
+    basis.push_back(B);
+  }
+  for (long i = 0; i < n; ++i)
+    for (long j = i + 1; j < n; ++j) {
+      Matrix B = Matrix::Zero(n, n);
+      B(i, j) = B(j, i) = 1.0;
+      basis.push_back(B);
+    }
+  return basis;
+}
+
+std::vector<Matrix> symBasis(long n) {
+  std::vector<Matrix> basis;
+  for (long i = 0; i < n; ++i)
+    for (long j = i; j < n; ++j) {
+      Matrix B = Matrix::Zero(n, n);
+      B(i, j) = B(j, i) = 1.0;
+      basis.push_back(B);
+    }
+  return basis;
+}
+
+Matrix sym(const Matrix& A) { return 0.5 * (A + A.transpose()); }
+
+SdpProblem buildProblem(const Theorem1Data& d, const LmiGridPoint& pt) {
+  Layout L{d.N.rows(), d.C.rows()};
+  const long n = L.n, m = L.size();
+  const Matrix I = Matrix::Identity(n, n), I2 = Matrix::Identity(2 * n, 2 * n);
+  const Matrix Z = Matrix::Zero(n, n), Z2 = Matrix::Zero(2 * n, 2 * n);
+  const auto P_basis = pBasis(n), S_basis = symBasis(n);
+
+  // Block 1, (LMI-stab1) with margin: -(NᵀP + PN + λ_f P + F) - tI ⪰ 0.
+  // Block 2, (LMI-stab2) with margin: [[λ_j P + τ_j F, (PM - RC)ᵀ], [PM - RC, P]] - tI ⪰ 0.
+  // Block 3: P - tI ⪰ 0.
+  auto lmi1P = [&](const Matrix& P) -> Matrix {
+    return sym(-(d.N.transpose() * P + P * d.N + pt.lambda_f * P));
+  };
+  auto lmi2P = [&](const Matrix& P) -> Matrix {
+    Matrix S(2 * n, 2 * n);
+    const Matrix PM = P * d.M;
+    S << pt.lambda_j * P, PM.transpose(), PM, P;
+    return sym(S);
+  };
+  SdpProblem prob;
+  prob.cost = Vector::Zero(m);
+  prob.cost(L.t()) = -1.0;  // maximise t
+  LmiBlock b1{"LMI-stab1", lmi1P(I / n), std::vector<Matrix>(m, Z)};
+  LmiBlock b2{"LMI-stab2", lmi2P(I / n), std::vector<Matrix>(m, Z2)};
+  LmiBlock b3{"P>0", I / n, std::vector<Matrix>(m, Z)};
+  for (long k = 0; k < L.nP(); ++k) {
+    b1.F[k] = lmi1P(P_basis[k]);
+    b2.F[k] = lmi2P(P_basis[k]);
+    b3.F[k] = P_basis[k];
+  }
+  for (long k = 0; k < L.nF(); ++k) {
+    b1.F[L.offF() + k] = -S_basis[k];
+    Matrix S = Z2;
+    S.topLeftCorner(n, n) = pt.tau_j * S_basis[k];
+    b2.F[L.offF() + k] = S;
+  }
+  for (long i = 0; i < n; ++i)
+    for (long j = 0; j < L.p; ++j) {
+      Matrix G = Matrix::Zero(n, L.p);
+      G(i, j) = 1.0;
+      const Matrix GC = -G * d.C;  // the R part of PM - RC
+      Matrix S = Z2;
+      S.bottomLeftCorner(n, n) = GC;
+      S.topRightCorner(n, n) = GC.transpose();
+      b2.F[L.offR() + i * L.p + j] = S;
+    }
+  b1.F[L.t()] = -I;
+  b2.F[L.t()] = -I2;
+  b3.F[L.t()] = -I;
+  prob.blocks = {b1, b2, b3};
+  return prob;
+}
+
+struct RawSolution {
+  SdpStatus status = SdpStatus::kFailed;
+  Vector y;
+};
+
+RawSolution solveRaw(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptions& o) {
+  const SdpResult r = solveSdp(buildProblem(d, pt), o.sdp);
+  return {r.status, r.y};
+}
+
+LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptions& o,
+                   const RawSolution& raw, const Matrix& sphere) {
+  LmiSolution s;
+  s.point = pt;
+  s.status = raw.status;
+  const bool usable = raw.status == SdpStatus::kSolved || raw.status == SdpStatus::kReducedAccuracy;
+  if (!usable || raw.y.size() == 0) return s;
+  Layout L{d.N.rows(), d.C.rows()};
+  const long n = L.n;
+  const auto P_basis = pBasis(n), S_basis = symBasis(n);
+  s.P = Matrix::Identity(n, n) / n;
+  for (long k = 0; k < L.nP(); ++k) s.P += raw.y(k) * P_basis[k];
+  s.F = Matrix::Zero(n, n);
+  for (long k = 0; k < L.nF(); ++k) s.F += raw.y(L.offF() + k) * S_basis[k];
+  s.R = Matrix(n, L.p);
+  for (long i = 0; i < n; ++i)
+    for (long j = 0; j < L.p; ++j) s.R(i, j) = raw.y(L.offR() + i * L.p + j);
+  s.t = raw.y(L.t());
+  s.Q = s.R * d.E.completeOrthogonalDecomposition().pseudoInverse();  // Q = R E⁺
+  s.A_R = s.P.llt().solve(s.Q);                                        // A_R = P⁻¹Q
+  s.H = s.A_R - s.A_R * d.M + d.M;                                     // (error-dynamic)
+  s.margins = theorem1Margins(d.N, s.P, s.F, s.H, pt);
+  s.feasible = s.t > o.margin && s.margins.min() > 0.0;
+  s.f_indefinite = isIndefinite(s.F);
+  s.stab3 = bestStab3(s.H, s.F);
+  s.sector_share = sectorShare(s.F, sphere);
+  return s;
+}
+
+// Worker protocol: per point, (m + 2) doubles: index, status, y.
+int statusToInt(SdpStatus s) { return static_cast<int>(s); }
+SdpStatus statusFromInt(int i) { return static_cast<SdpStatus>(i); }
+
+bool writeAll(int fd, const void* data, size_t bytes) {
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0) {
+    const ssize_t w = ::write(fd, p, bytes);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    bytes -= static_cast<size_t>(w);
+  }
+  return true;
+}
+
+}  // namespace
+
+LmiSolution solveTheorem1(const Theorem1Data& data, const LmiGridPoint& point,
+                          const LmiOptions& options) {
+  data.validate();
+  options.validate();
+  return finish(data, point, options, solveRaw(data, point, options),
+                sphereSamples(data.N.rows(), options.sector_samples, options.sector_seed));
+}
+
+std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid,
+                                   const LmiOptions& options, const GridProgress& progress) {
+  data.validate();
+  options.validate();
+  const std::vector<LmiGridPoint> points = grid.points();
+  if (points.empty())
+    throw Error(ErrorKind::kConfig, "lmi/grid", "has zero points (every axis needs at least one value)");
+  const size_t total = points.size();
+  const long m = Layout{data.N.rows(), data.C.rows()}.size();
+  std::vector<RawSolution> raw(total);
+  std::vector<bool> have(total, false);
+  size_t done = 0;
+  auto report = [&] {
+    if (progress) progress(done, total);
+  };
+
+  // Workers w = 1..jobs-1 take the points i ≡ w (mod jobs); the parent takes i ≡ 0.
+  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(options.jobs), total));
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;
+    std::vector<char> buffer;
+  };
+  std::vector<Worker> workers;
+  for (int w = 1; w < jobs; ++w) {
+    int fds[2];
+    if (::pipe(fds) != 0) break;
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      break;
+    }
+    if (pid == 0) {  // child: solve its share, stream it, leave without running destructors
+      ::close(fds[0]);
+      for (const Worker& other : workers) ::close(other.fd);
+      std::vector<double> record(static_cast<size_t>(m) + 2);
+      bool ok = true;
+      for (size_t i = static_cast<size_t>(w); i < total && ok; i += static_cast<size_t>(jobs)) {
+        RawSolution r;
+        try {
+          r = solveRaw(data, points[i], options);
+        } catch (...) {
+          r.status = SdpStatus::kFailed;
+        }
+        record.assign(record.size(), 0.0);
+        record[0] = static_cast<double>(i);
+        record[1] = statusToInt(r.status);
+        for (long k = 0; k < r.y.size() && k < m; ++k) record[2 + k] = r.y(k);
+        ok = writeAll(fds[1], record.data(), record.size() * sizeof(double));
+      }
+      ::close(fds[1]);
+      ::_exit(ok ? 0 : 1);
+    }
+    ::close(fds[1]);
+    workers.push_back({pid, fds[0], {}});
+  }
+  const int stride = static_cast<int>(workers.size()) + 1;
+  // If fewer workers started than planned, the parent picks up their shares at the end.
+  const size_t record_bytes = (static_cast<size_t>(m) + 2) * sizeof(double);
+  auto drain = [&](bool block) {
+    std::vector<pollfd> fds;
+    std::vector<Worker*> owners;
+    for (Worker& wk : workers)
+      if (wk.fd >= 0) {
+        fds.push_back({wk.fd, POLLIN, 0});
+        owners.push_back(&wk);
+      }
+    if (fds.empty()) return;
+    if (::poll(fds.data(), fds.size(), block ? -1 : 0) <= 0) return;
+    for (size_t f = 0; f < fds.size(); ++f) {
+      if (fds[f].revents == 0) continue;  // only read what poll() says is ready
+      Worker& wk = *owners[f];
+      char chunk[65536];
+      const ssize_t got = ::read(wk.fd, chunk, sizeof(chunk));
+      if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+      if (got <= 0) {
+        ::close(wk.fd);
+        wk.fd = -1;
+        continue;
+      }
+      wk.buffer.insert(wk.buffer.end(), chunk, chunk + got);
+      size_t used = 0;
+      while (wk.buffer.size() - used >= record_bytes) {
+        std::vector<double> rec(static_cast<size_t>(m) + 2);
+        std::memcpy(rec.data(), wk.buffer.data() + used, record_bytes);
+        used += record_bytes;
+        const size_t i = static_cast<size_t>(rec[0]);
+        if (i >= total || have[i]) continue;
+        raw[i].status = statusFromInt(static_cast<int>(rec[1]));
+        raw[i].y = Eigen::Map<Vector>(rec.data() + 2, m);
+        have[i] = true;
+        ++done;
+      }
+      wk.buffer.erase(wk.buffer.begin(), wk.buffer.begin() + static_cast<long>(used));
+    }
+  };
+  for (size_t i = 0; i < total; i += static_cast<size_t>(stride)) {
+    raw[i] = solveRaw(data, points[i], options);
+    have[i] = true;
+    ++done;
+    if (!workers.empty()) drain(false);
+    report();
+  }
+  auto anyOpen = [&] {
+    for (const Worker& wk : workers)
+      if (wk.fd >= 0) return true;
+    return false;
+  };
+  while (anyOpen()) {
+    drain(true);
+    report();
+  }
+  for (const Worker& wk : workers) {
+    int status = 0;
+    while (::waitpid(wk.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  // Anything a worker did not deliver (it died, or never started) is solved here.
+  for (size_t i = 0; i < total; ++i)
+    if (!have[i]) {
+      raw[i] = solveRaw(data, points[i], options);
+      have[i] = true;
+      ++done;
+      report();
+    }
+  std::vector<LmiSolution> out;
+  out.reserve(total);
+  const Matrix sphere = sphereSamples(data.N.rows(), options.sector_samples, options.sector_seed);
+  for (size_t i = 0; i < total; ++i) out.push_back(finish(data, points[i], options, raw[i], sphere));
+  return out;
+}
+
+}  // namespace reset_uio

@@ -1,0 +1,243 @@
+#include "reset_uio/core/monte_carlo.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio {
+
+void MonteCarloOptions::validate(int n) const {
+  if (trials < 1) throw Error(ErrorKind::kConfig, "monte_carlo/trials", "must be >= 1");
+  if (box_lower.size() != box_upper.size() || (box_lower.size() != 0 && box_lower.size() != n))
+    throw Error(ErrorKind::kSize, "monte_carlo/initial_state_box",
+                "lower and upper need " + std::to_string(n) + " entries each");
+  requireFinite(box_lower, "monte_carlo/initial_state_box/lower");
+  requireFinite(box_upper, "monte_carlo/initial_state_box/upper");
+  for (long i = 0; i < box_lower.size(); ++i)
+    if (box_lower(i) > box_upper(i))
+      throw Error(ErrorKind::kConfig, "monte_carlo/initial_state_box",
+                  "lower > upper for state " + std::to_string(i + 1));
+  if (!(half_width >= 0.0) || !std::isfinite(half_width))
+    throw Error(ErrorKind::kConfig, "monte_carlo/half_width", "must be a finite number >= 0");
+  for (int i : uncertain)
+    if (i < 0 || i >= n)
+      throw Error(ErrorKind::kConfig, "monte_carlo/uncertain",
+                  "state " + std::to_string(i + 1) + " is not in 1.." + std::to_string(n));
+  if (!(t_end > 0.0) || !std::isfinite(t_end)) throw Error(ErrorKind::kConfig, "monte_carlo/t_end", "must be > 0");
+  if (!(dt > 0.0) || !(dt <= t_end)) throw Error(ErrorKind::kConfig, "monte_carlo/dt", "must be in (0, t_end]");
+  if (!(improvement_threshold >= 0.0) || !std::isfinite(improvement_threshold))
+    throw Error(ErrorKind::kConfig, "monte_carlo/improvement_threshold", "must be >= 0");
+  if (jobs < 1) throw Error(ErrorKind::kConfig, "--jobs", "must be >= 1");
+  supervisor.validate();
+}
+
+std::vector<int> defaultUncertainStates(const Matrix& C) {
+  std::vector<int> out;
+  for (long i = 0; i < C.cols(); ++i) {
+    bool measured = false;
+    for (long r = 0; r < C.rows() && !measured; ++r) {
+      Vector unit = Vector::Zero(C.cols());
+      unit(i) = 1.0;
+      measured = (C.row(r).transpose() - unit).cwiseAbs().maxCoeff() == 0.0;
+    }
+    if (!measured) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C) {
+  MonteCarloOptions o;
+  const long n = C.cols();
+  if (!root.IsMap() || !root["monte_carlo"].IsDefined() || root["monte_carlo"].IsNull()) {
+    o.validate(static_cast<int>(n));
+    return o;
+  }
+  const YAML::Node mc = root["monte_carlo"];
+  const std::string path = "monte_carlo";
+  if (!mc.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a mapping");
+  o.trials = readInt(mc, "trials", path, o.trials);
+  const double seed = readDouble(mc, "seed", path, 1.0);
+  if (seed < 0 || seed != std::floor(seed)) throw Error(ErrorKind::kConfig, path + "/seed", "expected an integer >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  if (mc["initial_state_box"].IsDefined() && !mc["initial_state_box"].IsNull()) {
+    const YAML::Node box = mc["initial_state_box"];
+    const std::string bp = path + "/initial_state_box";
+    if (!box.IsMap()) throw Error(ErrorKind::kConfig, bp, "expected {lower: [...], upper: [...]}");
+    o.box_lower = readVector(box, "lower", bp, n);
+    o.box_upper = readVector(box, "upper", bp, n);
+  }
+  o.half_width = readDouble(mc, "half_width", path, o.half_width);
+  if (mc["uncertain"].IsDefined() && !mc["uncertain"].IsNull()) {
+    o.uncertain_given = true;
+    if (mc["uncertain"].IsSequence() && mc["uncertain"].size() == 0) {
+      o.uncertain.clear();
+    } else {
+      for (double v : readDoubleList(mc, "uncertain", path)) {
+        if (v != std::floor(v) || v < 1 || v > static_cast<double>(n))
+          throw Error(ErrorKind::kConfig, path + "/uncertain",
+                      "state numbers are 1-based in 1.." + std::to_string(n));
+        o.uncertain.push_back(static_cast<int>(v) - 1);
+      }
+    }
+  }
+  o.t_end = readDouble(mc, "t_end", path, o.t_end);
+  o.dt = readDouble(mc, "dt", path, o.dt);
+  o.supervisor.epsilon = readDouble(mc, "epsilon", path, o.supervisor.epsilon);
+  o.supervisor.law = resetLawFromInt(readInt(mc, "law", path, static_cast<int>(o.supervisor.law)));
+  o.validate(static_cast<int>(n));
+  return o;
+}
+
+int improvementBand(double improvement) {
+  if (!(improvement >= 20.0)) return 0;
+  return std::min(4, static_cast<int>(improvement / 20.0));
+}
+
+Matrix monteCarloInitialStates(int n, const MonteCarloOptions& o) {
+  const Vector lo = o.box_lower.size() ? o.box_lower : Vector::Constant(n, -20.0);
+  const Vector hi = o.box_upper.size() ? o.box_upper : Vector::Constant(n, 20.0);
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Matrix X(n, o.trials);
+  for (int k = 0; k < o.trials; ++k)
+    for (int i = 0; i < n; ++i) X(i, k) = lo(i) + (hi(i) - lo(i)) * unit(rng);
+  return X;
+}
+
+namespace {
+
+double improvement(double baseline, double reset) {
+  return baseline > 0.0 ? 100.0 * (baseline - reset) / baseline : 0.0;
+}
+
+}  // namespace
+
+MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOptions& o,
+                                const TrialProgress& progress, std::vector<RunComparison>* runs_out) {
+  const int n = config.plant.n();
+  o.validate(n);
+  const Matrix X0 = monteCarloInitialStates(n, o);
+  const std::vector<int> uncertain = o.uncertain_given || !o.uncertain.empty()
+                                         ? o.uncertain
+                                         : defaultUncertainStates(config.plant.C);
+  std::vector<RunComparison> runs(static_cast<size_t>(o.trials));
+  std::atomic<int> next{0}, done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+
+  auto worker = [&] {
+    SimulationOptions sim;
+    sim.x_hat0 = Vector::Zero(n);  // x̂(0) = 0
+    sim.supervisor = o.supervisor;
+    sim.settling = o.settling;
+    sim.t_end = o.t_end;
+    sim.dt = o.dt;
+    sim.record = false;
+    for (int k = next++; k < o.trials; k = next++) {
+      try {
+        sim.x0 = X0.col(k);
+        sim.box_lower = sim.x0;  // measured states pinned to their true value
+        sim.box_upper = sim.x0;
+        for (int i : uncertain) {
+          sim.box_lower(i) -= o.half_width;
+          sim.box_upper(i) += o.half_width;
+        }
+        const SimulationResult r = simulate(config, sim);
+        RunComparison& c = runs[static_cast<size_t>(k)];
+        c.baseline = r.baseline;
+        c.reset = r.reset;
+        c.l2_improvement = improvement(r.baseline.l2_norm, r.reset.l2_norm);
+        c.ts_improvement = improvement(r.baseline.settling_time, r.reset.settling_time);
+        c.resets = static_cast<int>(r.resets.size());
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = o.trials;
+      }
+      ++done;
+    }
+  };
+  const int jobs = std::max(1, std::min(o.jobs, o.trials));
+  if (jobs == 1 && !progress) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    if (progress) {
+      // Progress is reported from the calling thread only.
+      while (done < o.trials && !error) {
+        progress(done, o.trials);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
+    for (auto& t : threads) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  if (progress) progress(o.trials, o.trials);
+
+  MonteCarloSummary s;
+  s.trials = o.trials;
+  s.law = o.supervisor.law;
+  const double thr = o.improvement_threshold, pct = 100.0 / o.trials;
+  for (const RunComparison& c : runs) {
+    const bool l2_up = c.l2_improvement > thr, ts_up = c.ts_improvement > thr;
+    const bool l2_down = c.l2_improvement < -thr, ts_down = c.ts_improvement < -thr;
+    s.l2_improved_share += l2_up * pct;
+    s.ts_improved_share += ts_up * pct;
+    s.both_improved_share += (l2_up && ts_up) * pct;
+    s.l2_worse_share += l2_down * pct;
+    s.ts_worse_share += ts_down * pct;
+    s.worse_share += (l2_down || ts_down) * pct;
+    s.l2_bands[improvementBand(c.l2_improvement)] += pct;
+    s.ts_bands[improvementBand(c.ts_improvement)] += pct;
+    s.avg_l2_improvement += c.l2_improvement / o.trials;
+    s.avg_ts_improvement += c.ts_improvement / o.trials;
+    s.avg_l2_baseline += c.baseline.l2_norm / o.trials;
+    s.avg_l2_reset += c.reset.l2_norm / o.trials;
+    s.avg_ts_baseline += c.baseline.settling_time / o.trials;
+    s.avg_ts_reset += c.reset.settling_time / o.trials;
+    s.avg_resets += static_cast<double>(c.resets) / o.trials;
+  }
+  if (runs_out) *runs_out = std::move(runs);
+  return s;
+}
+
+RankCriterion rankCriterionFromString(const std::string& name) {
+  if (name == "both") return RankCriterion::kBoth;
+  if (name == "l2_share") return RankCriterion::kL2Share;
+  if (name == "avg_l2") return RankCriterion::kAvgL2;
+  if (name == "avg_ts") return RankCriterion::kAvgTs;
+  throw Error(ErrorKind::kConfig, "--criterion",
+              "unknown criterion '" + name + "' (expected both, l2_share, avg_l2 or avg_ts)");
+}
+
+std::string toString(RankCriterion c) {
+  switch (c) {
+    case RankCriterion::kBoth: return "both";
+    case RankCriterion::kL2Share: return "l2_share";
+    case RankCriterion::kAvgL2: return "avg_l2";
+    case RankCriterion::kAvgTs: return "avg_ts";
+  }
+  return "both";
+}
+
+bool ranksBetter(const MonteCarloSummary& a, const MonteCarloSummary& b, RankCriterion c) {
+  auto key = [c](const MonteCarloSummary& s) -> std::pair<double, double> {
+    switch (c) {
+      case RankCriterion::kBoth: return {s.both_improved_share, s.avg_l2_improvement};
+      case RankCriterion::kL2Share: return {s.l2_improved_share, s.avg_l2_improvement};
+      case RankCriterion::kAvgL2: return {s.avg_l2_improvement, s.both_improved_share};
+      case RankCriterion::kAvgTs: return {s.avg_ts_improvement, s.avg_l2_improvement};
+    }
+    return {0.0, 0.0};
+  };
+  return key(a) > key(b);
+}
+
+}  // namespace reset_uio

@@ -1,0 +1,208 @@
+#include "reset_uio/core/sampled_estimator.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "reset_uio/core/errors.h"
+
+namespace reset_uio {
+
+namespace {
+
+constexpr int kMaxResetsPerSample = 100;  // beyond this the rest of the interval only flows
+
+bool allFinite(const Matrix& M) { return M.allFinite(); }
+
+std::string sizeDetail(const char* what, long got, long expected) {
+  std::ostringstream out;
+  out << what << " has " << got << " entries, expected " << expected;
+  return out.str();
+}
+
+EstimatorStep rejected(RejectReason reason, std::string detail) {
+  EstimatorStep step;
+  step.reason = reason;
+  step.detail = std::move(detail);
+  return step;
+}
+
+}  // namespace
+
+const char* toString(RejectReason reason) {
+  switch (reason) {
+    case RejectReason::kNone: return "none";
+    case RejectReason::kOutputSize: return "output_size";
+    case RejectReason::kOutputNonFinite: return "output_non_finite";
+    case RejectReason::kInputSize: return "input_size";
+    case RejectReason::kInputNonFinite: return "input_non_finite";
+    case RejectReason::kInputMissing: return "input_missing";
+    case RejectReason::kStampNonFinite: return "stamp_non_finite";
+    case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
+    case RejectReason::kStampInFuture: return "stamp_in_future";
+    case RejectReason::kGap: return "gap";
+    case RejectReason::kNumerical: return "numerical";
+  }
+  return "unknown";
+}
+
+void EstimatorOptions::validate(int n) const {
+  if (x_hat0.size() != 0) {
+    requireShape(x_hat0, n, 1, "x_hat0");
+    requireFinite(x_hat0, "x_hat0");
+  }
+  requireShape(box_lower, n, 1, "initial_state_box/lower");
+  requireShape(box_upper, n, 1, "initial_state_box/upper");
+  requireFinite(box_lower, "initial_state_box/lower");
+  requireFinite(box_upper, "initial_state_box/upper");
+  for (int i = 0; i < n; ++i)
+    if (box_lower(i) > box_upper(i))
+      throw Error(ErrorKind::kConfig, "initial_state_box",
+                  "lower[" + std::to_string(i) + "] > upper[" + std::to_string(i) + "]");
+  if (!(std::isfinite(max_gap) && max_gap > 0.0))
+    throw Error(ErrorKind::kConfig, "max_gap", "must be a positive number of seconds");
+  supervisor.validate();
+}
+
+SampledEstimator::SampledEstimator(const ObserverConfig& config, const EstimatorOptions& options)
+    : config_(config),
+      options_(options),
+      observer_(config.cuio, config.plant.C, config.reset.A_R),
+      baseline_(config.cuio, config.plant.C),
+      supervisor_(config.cuio.N, config.reset.P, config.reset.F, config.H, options.supervisor),
+      t_last_reset_(std::numeric_limits<double>::quiet_NaN()) {
+  if (options_.x_hat0.size() == 0) options_.x_hat0 = Vector::Zero(n());
+  options_.validate(n());
+  x_hat_ = options_.x_hat0;
+  x_hat_baseline_ = options_.x_hat0;
+}
+
+bool SampledEstimator::needsInput() const {
+  return q() > 0 && config_.plant.B.cwiseAbs().maxCoeff() > 0.0;
+}
+
+void SampledEstimator::reinitialize(const Vector& x_hat0, const Vector& box_lower,
+                                    const Vector& box_upper) {
+  EstimatorOptions next = options_;
+  if (x_hat0.size() != 0) next.x_hat0 = x_hat0;
+  if (box_lower.size() != 0) next.box_lower = box_lower;
+  if (box_upper.size() != 0) next.box_upper = box_upper;
+  next.validate(n());  // throws before anything changes
+  options_ = next;
+  restart_pending_ = true;
+}
+
+void SampledEstimator::setSupervisorOptions(const SupervisorOptions& options) {
+  options.validate();
+  options_.supervisor = options;
+  supervisor_.setOptions(options);
+}
+
+std::optional<EstimatorStep> SampledEstimator::validate(const Sample& sample) const {
+  if (!std::isfinite(sample.t)) return rejected(RejectReason::kStampNonFinite, "stamp is not finite");
+  if (sample.y.size() != p())
+    return rejected(RejectReason::kOutputSize, sizeDetail("y", sample.y.size(), p()));
+  if (!allFinite(sample.y)) return rejected(RejectReason::kOutputNonFinite, "y has NaN/Inf");
+  if (initialized_ && !restart_pending_ && sample.t <= t_last_) {
+    std::ostringstream out;
+    out << "stamp " << sample.t << " s is not after the last accepted " << t_last_ << " s";
+    return rejected(RejectReason::kStampNotIncreasing, out.str());
+  }
+  return std::nullopt;
+}
+
+EstimatorStep SampledEstimator::process(const Sample& sample) {
+  if (auto bad = validate(sample)) return *bad;
+  if (!initialized_ || restart_pending_)
+    return start(sample, RejectReason::kNone);
+  if (sample.t - t_last_ > options_.max_gap) {
+    std::ostringstream out;
+    out << "gap of " << sample.t - t_last_ << " s > max_gap " << options_.max_gap << " s";
+    EstimatorStep step = start(sample, RejectReason::kGap);
+    step.detail = out.str();
+    return step;
+  }
+  Vector u = sample.u;
+  if (u.size() == 0 && !needsInput()) u = Vector::Zero(q());
+  if (u.size() == 0)
+    return rejected(RejectReason::kInputMissing, "no u held over the interval (B != 0)");
+  if (u.size() != q()) return rejected(RejectReason::kInputSize, sizeDetail("u", u.size(), q()));
+  if (!allFinite(u)) return rejected(RejectReason::kInputNonFinite, "u has NaN/Inf");
+  return advance(sample, u);
+}
+
+EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
+  observer_.initialize(options_.x_hat0, sample.y);   // Z(0) = x̂(0) + E y(0)
+  baseline_.initialize(options_.x_hat0, sample.y);
+  supervisor_.setOptions(options_.supervisor);
+  supervisor_.initialize(
+      initialVertexErrors(options_.x_hat0, options_.box_lower, options_.box_upper), 0.0);
+  initialized_ = true;
+  restart_pending_ = false;
+  t_last_ = t_start_ = sample.t;
+  t_last_reset_ = std::numeric_limits<double>::quiet_NaN();
+  y_last_ = sample.y;
+  x_hat_ = observer_.estimate(sample.y);
+  x_hat_baseline_ = baseline_.estimate(sample.y);
+  decision_ = supervisor_.decide();   // τ_1 = t_0 if the law holds at the start
+  EstimatorStep step;
+  step.status = SampleStatus::kInitialized;
+  step.reason = why;
+  return step;
+}
+
+EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
+  const double dt = sample.t - t_last_;
+  baseline_.flow(dt, u, y_last_, sample.y);   // (C-Obs), u held, y linear between samples
+  EstimatorStep step;
+  step.dt = dt;
+  step.status = SampleStatus::kFlowed;
+  double flowed = 0.0;
+  Vector y_from = y_last_;
+  for (int events = 0; flowed < dt; ++events) {
+    const double rest = dt - flowed;
+    // e_vi' = N e_vi up to the first reset instant inside the interval (located), if any
+    const double h = options_.supervisor.enable_reset && events < kMaxResetsPerSample
+                         ? supervisor_.flowToEvent(rest)
+                         : (supervisor_.flow(rest), rest);
+    flowed = h >= rest ? dt : flowed + h;
+    const Vector y_to = flowed == dt ? sample.y : Vector(y_last_ + (sample.y - y_last_) * (flowed / dt));
+    observer_.flow(h, u, y_from, y_to);       // (R-Obs) flow over the same piece
+    y_from = y_to;
+    step.decision = supervisor_.decide();     // τ_k and (lyap-trm2)
+    if (step.decision.reset && options_.supervisor.enable_reset) {
+      step.vertices_before.push_back(supervisor_.vertices());
+      step.resets.push_back(jump(y_to));
+      step.status = SampleStatus::kReset;
+      step.decision = supervisor_.decide();   // τ_{k+1} = t_k if the law still holds
+    }
+  }
+  const Vector x_hat = observer_.estimate(sample.y), x_hat_baseline = baseline_.estimate(sample.y);
+  if (!x_hat.allFinite() || !x_hat_baseline.allFinite() || !supervisor_.vertices().allFinite()) {
+    restart_pending_ = true;  // the state is lost; the estimates keep their last values
+    return rejected(RejectReason::kNumerical, "estimate turned non-finite; restarting");
+  }
+  if (!step.resets.empty()) t_last_reset_ = t_start_ + step.resets.back().t;
+  t_last_ = sample.t;
+  y_last_ = sample.y;
+  x_hat_ = x_hat;
+  x_hat_baseline_ = x_hat_baseline;
+  decision_ = step.decision;
+  return step;
+}
+
+ResetRecord SampledEstimator::jump(const Vector& y) {
+  ResetRecord record;
+  record.V_before = supervisor_.lyapunov();
+  record.V_tau = supervisor_.lyapunovAtTau();
+  record.x_hat_before = observer_.estimate(y);
+  observer_.jump(y);    // Z⁺ = (M - A_R E C) Z - (I - A_R) M E y
+  supervisor_.jump();   // e_vi⁺ = H e_vi
+  record.index = supervisor_.resetCount();
+  record.t = supervisor_.time();
+  record.V_after = supervisor_.lyapunov();
+  record.x_hat_after = observer_.estimate(y);
+  return record;
+}
+
+}  // namespace reset_uio

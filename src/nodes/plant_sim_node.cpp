@@ -1,0 +1,17 @@
+// plant_sim_node: the plant simulator (include/reset_uio/ros/plant_sim_node.h).
+#include <ros/ros.h>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/ros/plant_sim_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "plant_sim");
+  try {
+    reset_uio::ros_io::PlantSimNode node{ros::NodeHandle(), ros::NodeHandle("~")};
+    node.run();
+  } catch (const reset_uio::Error& err) {
+    ROS_FATAL_STREAM("plant_sim_node: bad parameters: " << err.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,76 @@
+#include "reset_uio/ros/estimator_diagnostics.h"
+
+#include <numeric>
+
+#include "reset_uio/core/reset_law.h"
+#include "reset_uio/core/vertex_supervisor.h"
+
+namespace reset_uio::ros_io {
+
+namespace {
+constexpr double kStaleSeconds = 2.0;
+}
+
+EstimatorDiagnostics::EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh,
+                                           const SampledEstimator& est)
+    : est_(est), updater_(nh, pnh) {
+  updater_.setHardwareID("none");
+  updater_.add("reset_uio: inputs", this, &EstimatorDiagnostics::inputs);
+  updater_.add("reset_uio: observer", this, &EstimatorDiagnostics::observer);
+  updater_.add("reset_uio: design", this, &EstimatorDiagnostics::design);
+}
+
+void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const ros::Time now = ros::Time::now();
+  const double window = last_report_.isZero() ? 0.0 : (now - last_report_).toSec();
+  const double y_rate = window > 0.0 ? (y_count_ - y_count_prev_) / window : 0.0;
+  const double u_rate = window > 0.0 ? (u_count_ - u_count_prev_) / window : 0.0;
+  const int total = std::accumulate(rejected_.begin(), rejected_.end(), 0) -
+                    rejected_[static_cast<int>(RejectReason::kGap)] + time_jumps_back_;
+  status.add("y rate (Hz)", y_rate);
+  status.add("u rate (Hz)", u_rate);
+  status.add("y received", y_count_);
+  status.add("u received", u_count_);
+  for (int r = 1; r < kRejectReasonCount; ++r)
+    status.add(std::string("rejected ") + toString(static_cast<RejectReason>(r)), rejected_[r]);
+  status.add("rejected time_jump_back", time_jumps_back_);
+  if (y_count_ == 0 || (now - last_y_).toSec() > kStaleSeconds)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no y samples");
+  else if (total > rejected_total_prev_)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "rejecting samples (see counts)");
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "receiving samples");
+  y_count_prev_ = y_count_;
+  u_count_prev_ = u_count_;
+  rejected_total_prev_ = total;
+  last_report_ = now;
+}
+
+void EstimatorDiagnostics::observer(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const SupervisorOptions& o = est_.options().supervisor;
+  status.add("initialized", est_.initialized());
+  status.add("reset count", est_.supervisor().resetCount());
+  const double since = est_.lastTime() - est_.lastResetTime();
+  status.add("time since last reset (s)", std::isfinite(since) ? since : -1.0);
+  status.add("time since start (s)", est_.timeSinceStart());
+  status.add("reset law", describe(o.law));
+  status.add("epsilon", o.epsilon);
+  status.add("enable_reset", o.enable_reset);
+  status.add("rearm on fresh entry", o.rearm == TauRearm::kFreshEntry);
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                 est_.initialized() ? "running" : "waiting for the first y");
+}
+
+void EstimatorDiagnostics::design(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const ResetDesign& r = est_.config().reset;
+  status.add("lambda_f", r.lambda_f);
+  status.add("lambda_j", r.lambda_j);
+  status.add("tau_j", r.tau_j);
+  status.add("LMI margin", r.margin);
+  status.add("max Re eig(N)", spectralAbscissa(est_.config().cuio.N));
+  status.add("vertices", est_.supervisor().vertices().cols());
+  status.add("law proven", isProven(est_.options().supervisor.law));
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK, "R-UIO design loaded");
+}
+
+}  // namespace reset_uio::ros_io

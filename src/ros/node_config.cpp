@@ -1,0 +1,104 @@
+#include "reset_uio/ros/node_config.h"
+
+#include <cmath>
+
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/estimator_options_io.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio::ros_io {
+
+namespace {
+
+const char* kRoot = "~";
+
+bool readBool(const YAML::Node& node, const std::string& key, const std::string& path,
+              bool fallback) {
+  if (!node[key]) return fallback;
+  try {
+    return node[key].as<bool>();
+  } catch (const YAML::Exception&) {
+    throw Error(ErrorKind::kConfig, path + "/" + key, "expected true or false");
+  }
+}
+
+std::vector<int> readIndices(const YAML::Node& node, const std::string& key,
+                             const std::string& path, int n, std::vector<int> fallback) {
+  if (!node[key]) return fallback;
+  std::vector<int> indices;
+  for (double value : readDoubleList(node, key, path)) {
+    if (value != std::floor(value) || value < 0 || value >= n)
+      throw Error(ErrorKind::kConfig, path + "/" + key,
+                  "entries must be state indices 0.." + std::to_string(n - 1));
+    indices.push_back(static_cast<int>(value));
+  }
+  if (indices.empty() || indices.size() > 3)
+    throw Error(ErrorKind::kConfig, path + "/" + key, "expected 1 to 3 state indices");
+  return indices;
+}
+
+double readPositive(const YAML::Node& node, const std::string& key, const std::string& path,
+                    double fallback) {
+  const double value = readDouble(node, key, path, fallback);
+  if (!(std::isfinite(value) && value > 0.0))
+    throw Error(ErrorKind::kConfig, path + "/" + key, "must be a positive number");
+  return value;
+}
+
+// The observer.yaml sections only, so node-only keys never reach the core loader.
+YAML::Node observerSections(const YAML::Node& root) {
+  YAML::Node sections(YAML::NodeType::Map);
+  for (const char* key : {"plant", "uio", "reset", "notes"})
+    if (root[key]) sections[key] = root[key];
+  return sections;
+}
+
+TfOptions parseTf(const YAML::Node& root, int n) {
+  TfOptions tf;
+  const YAML::Node node = root["tf"];
+  if (!node) return tf;
+  const std::string path = std::string(kRoot) + "/tf";
+  tf.enabled = readBool(node, "enabled", path, tf.enabled);
+  tf.parent_frame = readString(node, "parent_frame", path, tf.parent_frame);
+  tf.child_frame = readString(node, "child_frame", path, tf.child_frame);
+  tf.position_indices = readIndices(node, "position_indices", path, n, {0, 1, 2});
+  return tf;
+}
+
+MarkerOptions parseMarkers(const YAML::Node& root, int n) {
+  MarkerOptions markers;
+  if (n < 3) markers.indices.resize(n);
+  const YAML::Node node = root["markers"];
+  if (!node) return markers;
+  const std::string path = std::string(kRoot) + "/markers";
+  markers.enabled = readBool(node, "enabled", path, markers.enabled);
+  markers.indices = readIndices(node, "indices", path, n, markers.indices);
+  markers.history = readPositive(node, "history", path, markers.history);
+  markers.period = readPositive(node, "period", path, markers.period);
+  markers.scale = readPositive(node, "scale", path, markers.scale);
+  return markers;
+}
+
+}  // namespace
+
+NodeConfig parseNodeConfig(const YAML::Node& root) {
+  NodeConfig config;
+  for (const char* key : {"plant", "uio", "reset"})
+    if (!root[key])
+      throw Error(ErrorKind::kConfig, std::string(kRoot) + "/" + key,
+                  "missing: load the observer YAML of `ruio_design design` as private params "
+                  "(<rosparam file=\"observer.yaml\"/> inside the node tag)");
+  config.observer = parseObserverConfig(observerSections(root));
+  const int n = config.observer.plant.n();
+  config.estimator = parseEstimatorOptions(root, n, kRoot);
+  config.frame_id = readString(root, "frame_id", kRoot, config.frame_id);
+  config.max_future = readPositive(root, "max_future", kRoot, config.max_future);
+  config.input_history = readPositive(root, "input_history", kRoot, config.input_history);
+  config.publish_baseline = readBool(root, "publish_baseline", kRoot, config.publish_baseline);
+  config.tf = parseTf(root, n);
+  config.markers = parseMarkers(root, n);
+  return config;
+}
+
+}  // namespace reset_uio::ros_io

@@ -1,0 +1,119 @@
+#include "reset_uio/ros/plant_sim_node.h"
+
+#include <rosgraph_msgs/Clock.h>
+
+#include <cmath>
+
+#include "reset_uio/Signal.h"
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/ros/msg_conversions.h"
+#include "reset_uio/ros/param_tree.h"
+
+namespace reset_uio::ros_io {
+
+namespace {
+const char* kRoot = "~";
+
+PlantConfig plantFrom(const YAML::Node& params) {
+  const std::string file = readString(params, "plant_file", kRoot, "");
+  return file.empty() ? parsePlantConfig(params) : loadPlantConfig(file);
+}
+
+double readPositive(const YAML::Node& node, const char* key, double fallback) {
+  const double value = readDouble(node, key, kRoot, fallback);
+  if (!(std::isfinite(value) && value > 0.0))
+    throw Error(ErrorKind::kConfig, std::string(kRoot) + "/" + key, "must be a positive number");
+  return value;
+}
+}  // namespace
+
+PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  const YAML::Node params = paramTree(pnh_);
+  const LinearSystem sys = plantFrom(params).sys;
+  rate_ = readPositive(params, "rate", rate_);
+  const Vector x0 = params["x0"] ? readVector(params, "x0", kRoot, sys.n()) : Vector::Zero(sys.n());
+  const double sigma = readDouble(params, "noise_sigma", kRoot, 0.0);
+  const int seed = readInt(params, "seed", kRoot, 1);
+  plant_.emplace(sys, 1.0 / rate_, x0, sigma, static_cast<unsigned long>(seed));
+  u_ = SignalGenerator::fromYaml(params["u"], "~/u", sys.q());
+  v_ = SignalGenerator::fromYaml(params["v"], "~/v", sys.m());
+  duration_ = readDouble(params, "duration", kRoot, 0.0);
+  start_time_ = readPositive(params, "start_time", start_time_);
+  time_scale_ = readPositive(params, "time_scale", time_scale_);
+  start_delay_ = readDouble(params, "start_delay", kRoot, 0.0);
+  wait_for_subscribers_ = readInt(params, "wait_for_subscribers", kRoot, 0);
+  frame_id_ = readString(params, "frame_id", kRoot, frame_id_);
+  if (params["publish_clock"]) publish_clock_ = params["publish_clock"].as<bool>(false);
+
+  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  u_pub_ = nh_.advertise<Signal>("u", 100);
+  y_pub_ = nh_.advertise<Signal>("y", 100);
+  state_pub_ = pnh_.advertise<Signal>("true_state", 100);
+  v_pub_ = pnh_.advertise<Signal>("unknown_input", 100);
+}
+
+void PlantSimNode::publishClock(const ros::Time& stamp) {
+  rosgraph_msgs::Clock clock;
+  clock.clock = stamp;
+  clock_pub_.publish(clock);
+}
+
+void PlantSimNode::waitForSubscribers() {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  while (ros::ok() && static_cast<int>(y_pub_.getNumSubscribers()) < wait_for_subscribers_ &&
+         ros::WallTime::now() < deadline) {
+    if (publish_clock_) publishClock(ros::Time(start_time_));
+    ros::WallDuration(0.05).sleep();
+  }
+  if (y_pub_.getNumSubscribers() < static_cast<uint32_t>(wait_for_subscribers_))
+    ROS_WARN("plant_sim_node: starting with %u < %d subscribers on %s", y_pub_.getNumSubscribers(),
+             wait_for_subscribers_, y_pub_.getTopic().c_str());
+  const ros::WallTime delay_end = ros::WallTime::now() + ros::WallDuration(std::max(0.0, start_delay_));
+  while (ros::ok() && ros::WallTime::now() < delay_end) {
+    if (publish_clock_) publishClock(ros::Time(start_time_));
+    ros::WallDuration(0.02).sleep();
+  }
+}
+
+void PlantSimNode::publishSample(const ros::Time& stamp, const Vector& u, const Vector& v) {
+  Signal msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame_id_;
+  msg.data = toStd(u);
+  u_pub_.publish(msg);
+  msg.data = toStd(v);
+  v_pub_.publish(msg);
+  msg.data = toStd(plant_->state());
+  state_pub_.publish(msg);
+  msg.data = toStd(plant_->output());
+  y_pub_.publish(msg);  // last: u_k is on its way before y_k
+}
+
+void PlantSimNode::run() {
+  waitForSubscribers();
+  const double h = 1.0 / rate_;
+  const double t0 = publish_clock_ ? start_time_ : ros::Time::now().toSec();
+  const ros::WallTime wall0 = ros::WallTime::now();
+  ROS_INFO("plant_sim_node: simulating at %.1f Hz from t0 = %.3f s%s", rate_, t0,
+           publish_clock_ ? " (publishing /clock)" : "");
+  for (long k = 0; ros::ok(); ++k) {
+    const double t = k * h;                          // seconds since t0
+    if (duration_ > 0.0 && t > duration_ + 1e-9) break;
+    const ros::Time stamp(t0 + t);
+    if (publish_clock_) {
+      publishClock(stamp);
+      const ros::WallTime due = wall0 + ros::WallDuration(t / time_scale_);
+      if (due > ros::WallTime::now()) (due - ros::WallTime::now()).sleep();
+    } else {
+      while (ros::ok() && ros::Time::now() < stamp) ros::Duration(std::min(h, (stamp - ros::Time::now()).toSec())).sleep();
+    }
+    const Vector u = u_.at(t), v = v_.at(t);
+    publishSample(stamp, u, v);
+    plant_->step(u, v);                               // x_{k+1} = Φ x_k + Γ₀ [u_k; v_k]
+    ros::spinOnce();
+  }
+}
+
+}  // namespace reset_uio::ros_io

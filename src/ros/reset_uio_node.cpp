@@ -1,0 +1,203 @@
+#include "reset_uio/ros/reset_uio_node.h"
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/reset_law.h"
+#include "reset_uio/ros/msg_conversions.h"
+#include "reset_uio/ros/param_tree.h"
+
+namespace reset_uio::ros_io {
+
+namespace {
+constexpr double kTimeJumpTolerance = 1e-3;  // s of ROS time going back before we restart
+constexpr double kLogPeriod = 2.0;           // s between throttled warnings
+
+Vector toVector(const std::vector<double>& data) {
+  return Eigen::Map<const Vector>(data.data(), static_cast<long>(data.size()));
+}
+}  // namespace
+
+ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      config_(parseNodeConfig(paramTree(pnh))),
+      estimator_(config_.observer, config_.estimator),
+      held_input_(config_.input_history),
+      publish_baseline_(config_.publish_baseline),
+      diagnostics_(nh_, pnh_, estimator_),
+      tf_(config_.tf),
+      markers_(config_.markers, config_.frame_id) {
+  restartViews();
+  estimate_pub_ = pnh_.advertise<StateEstimate>("estimate", 10);
+  baseline_pub_ = pnh_.advertise<StateEstimate>("baseline_estimate", 10);
+  reset_pub_ = pnh_.advertise<ResetEvent>("reset_events", 100);
+  lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", 10);
+  design_pub_ = pnh_.advertise<DesignSummary>("design", 1, true);
+  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ResetUIOConfig>>(pnh_);
+  reconfigure_->setCallback([this](ResetUIOConfig& c, uint32_t level) { onReconfigure(c, level); });
+  reinit_srv_ = pnh_.advertiseService("reinitialize", &ResetUioNode::onReinitialize, this);
+  publishDesign();
+  if (config_.markers.enabled)
+    marker_timer_ = nh_.createTimer(ros::Duration(config_.markers.period), &ResetUioNode::onMarkerTimer, this);
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  const auto hints = ros::TransportHints().tcpNoDelay();
+  u_sub_ = nh_.subscribe<Signal>("u", 100, &ResetUioNode::onU, this, hints);
+  y_sub_ = nh_.subscribe<Signal>("y", 100, &ResetUioNode::onY, this, hints);
+  ROS_INFO_STREAM("reset_uio_node: n=" << estimator_.n() << " p=" << estimator_.p() << " q="
+                  << estimator_.q() << ", law " << describe(config_.estimator.supervisor.law)
+                  << ", epsilon " << config_.estimator.supervisor.epsilon << ", "
+                  << boxVertices(config_.estimator.box_lower, config_.estimator.box_upper).cols()
+                  << " vertices; listening on " << y_sub_.getTopic() << " and " << u_sub_.getTopic());
+}
+
+double ResetUioNode::stampOf(const Signal& msg) const {
+  return msg.header.stamp.isZero() ? ros::Time::now().toSec() : msg.header.stamp.toSec();
+}
+
+bool ResetUioNode::stampInFuture(double t, const char* topic) {
+  const ros::Time now = ros::Time::now();
+  if (now.isZero() || t <= now.toSec() + config_.max_future) return false;
+  EstimatorStep step;
+  step.reason = RejectReason::kStampInFuture;
+  step.detail = "stamp " + std::to_string(t) + " s is more than max_future = " +
+                std::to_string(config_.max_future) + " s ahead of ROS time " + std::to_string(now.toSec());
+  reject(step, topic);
+  return true;
+}
+
+void ResetUioNode::checkTimeJump() {
+  const ros::Time now = ros::Time::now();
+  if (!last_now_.isZero() && now.toSec() < last_now_.toSec() - kTimeJumpTolerance) {
+    ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << last_now_.toSec() << " to "
+                    << now.toSec() << " s: reinitialising at the next y");
+    diagnostics_.countTimeJumpBack();
+    estimator_.reinitialize();
+    held_input_.clear();
+    restartViews();
+  }
+  last_now_ = now;
+}
+
+void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
+  diagnostics_.countRejected(step.reason);
+  ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: rejected a " << topic << " sample ("
+                           << toString(step.reason) << "): " << step.detail
+                           << " [counts in /diagnostics]");
+}
+
+void ResetUioNode::onU(const Signal::ConstPtr& msg) {
+  checkTimeJump();
+  diagnostics_.countU();
+  const double t = stampOf(*msg);
+  EstimatorStep bad;
+  if (static_cast<int>(msg->data.size()) != estimator_.q()) {
+    bad.reason = RejectReason::kInputSize;
+    bad.detail = "u has " + std::to_string(msg->data.size()) + " entries, expected q = " +
+                 std::to_string(estimator_.q());
+  } else if (!toVector(msg->data).allFinite()) {
+    bad.reason = RejectReason::kInputNonFinite;
+    bad.detail = "u has NaN/Inf";
+  }
+  if (bad.reason != RejectReason::kNone) return reject(bad, "u");
+  if (stampInFuture(t, "u")) return;
+  held_input_.push(t, toVector(msg->data));
+}
+
+void ResetUioNode::onY(const Signal::ConstPtr& msg) {
+  checkTimeJump();
+  diagnostics_.countY(ros::Time::now());
+  Sample sample;
+  sample.t = stampOf(*msg);
+  sample.y = toVector(msg->data);
+  if (stampInFuture(sample.t, "y")) return;
+  if (estimator_.initialized())
+    sample.u = held_input_.heldOver(estimator_.lastTime(), sample.t).value_or(Vector());
+  const EstimatorStep step = estimator_.process(sample);
+  if (step.status == SampleStatus::kRejected) {
+    if (step.reason == RejectReason::kInputMissing)
+      ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: waiting for u on %s (B != 0)", u_sub_.getTopic().c_str());
+    return reject(step, "y");
+  }
+  if (step.reason == RejectReason::kGap) {
+    diagnostics_.countRejected(step.reason);
+    ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << step.detail << ": reinitialised");
+  }
+  publish(step, ros::Time(sample.t));
+}
+
+void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = config_.frame_id;
+  if (step.status == SampleStatus::kInitialized) {
+    restartViews();
+    ROS_INFO_STREAM("reset_uio_node: observer (re)started at t = " << stamp.toSec() << " s");
+  }
+  for (size_t j = 0; j < step.resets.size(); ++j) {
+    const ResetRecord& r = step.resets[j];
+    std_msgs::Header at_reset = header;
+    at_reset.stamp = ros::Time(estimator_.startTime() + r.t);  // located inside the interval
+    reset_pub_.publish(toResetEventMsg(r, estimator_.options().supervisor, at_reset));
+    markers_.addReset(step.vertices_before[j]);
+    ROS_INFO_STREAM("reset_uio_node: reset k = " << r.index << " at t = " << r.t
+                    << " s since start, max V " << r.V_before.maxCoeff() << " -> " << r.V_after.maxCoeff());
+  }
+  estimate_pub_.publish(toEstimateMsg(estimator_, header));
+  if (publish_baseline_) baseline_pub_.publish(toBaselineMsg(estimator_, header));
+  lyapunov_pub_.publish(toLyapunovMsg(estimator_, header));
+  tf_.publish(estimator_.estimate(), stamp);
+  if (config_.markers.enabled) markers_.add(stamp, estimator_.supervisor().vertices());
+}
+
+void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
+  if (marker_pub_.getNumSubscribers() == 0) return;
+  marker_pub_.publish(markers_.build(ros::Time::now()));
+}
+
+void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
+  SupervisorOptions options = estimator_.options().supervisor;
+  options.law = resetLawFromInt(c.reset_law);
+  options.epsilon = c.epsilon;
+  options.enable_reset = c.enable_reset;
+  options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
+  try {
+    estimator_.setSupervisorOptions(options);
+  } catch (const Error& err) {
+    ROS_ERROR_STREAM("reset_uio_node: reconfigure refused: " << err.what());
+    return;
+  }
+  publish_baseline_ = c.publish_baseline;
+  ROS_INFO_STREAM("reset_uio_node: from the next sample: law " << describe(options.law)
+                  << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset
+                  << ", rearm_on_fresh_entry " << c.rearm_on_fresh_entry << ", publish_baseline "
+                  << publish_baseline_);
+  if (design_pub_) publishDesign();
+}
+
+bool ResetUioNode::onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res) {
+  try {
+    estimator_.reinitialize(toVector(req.x_hat0), toVector(req.box_lower), toVector(req.box_upper));
+  } catch (const Error& err) {
+    res.success = false;
+    res.message = err.what();
+    return true;
+  }
+  publishDesign();
+  res.success = true;
+  res.message = "the observer restarts at the next y sample";
+  ROS_INFO("reset_uio_node: ~reinitialize: %s", res.message.c_str());
+  return true;
+}
+
+void ResetUioNode::publishDesign() {
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = config_.frame_id;
+  design_pub_.publish(toDesignSummaryMsg(estimator_.config(), estimator_.options(), header));
+}
+
+void ResetUioNode::restartViews() {
+  markers_.restart(estimator_.options().box_lower, estimator_.options().box_upper);
+}
+
+}  // namespace reset_uio::ros_io

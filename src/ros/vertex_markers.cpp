@@ -1,0 +1,97 @@
+#include "reset_uio/ros/vertex_markers.h"
+
+#include "reset_uio/core/vertex_supervisor.h"
+
+namespace reset_uio::ros_io {
+
+namespace {
+constexpr size_t kMaxResetPoints = 10000;
+
+std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
+  std_msgs::ColorRGBA c;
+  c.r = r; c.g = g; c.b = b; c.a = a;
+  return c;
+}
+}  // namespace
+
+void VertexMarkers::restart(const Vector& box_lower, const Vector& box_upper) {
+  const Matrix corners = boxVertices(box_lower, box_upper);
+  edges_.clear();
+  for (long i = 0; i < corners.cols(); ++i)
+    for (long j = i + 1; j < corners.cols(); ++j)
+      if (((corners.col(i) - corners.col(j)).array() != 0.0).count() == 1) edges_.emplace_back(i, j);
+  history_.clear();
+  reset_points_.clear();
+  restarted_ = true;
+}
+
+void VertexMarkers::add(const ros::Time& stamp, const Matrix& vertices) {
+  history_.emplace_back(stamp, vertices);
+  while (!history_.empty() && (stamp - history_.front().first).toSec() > options_.history)
+    history_.pop_front();
+}
+
+void VertexMarkers::addReset(const Matrix& vertices_before) {
+  for (long i = 0; i < vertices_before.cols() && reset_points_.size() < kMaxResetPoints; ++i)
+    reset_points_.push_back(point(vertices_before, i));
+}
+
+geometry_msgs::Point VertexMarkers::point(const Matrix& vertices, long column) const {
+  double xyz[3] = {0.0, 0.0, 0.0};
+  for (size_t axis = 0; axis < options_.indices.size() && axis < 3; ++axis)
+    xyz[axis] = options_.scale * vertices(options_.indices[axis], column);
+  geometry_msgs::Point p;
+  p.x = xyz[0]; p.y = xyz[1]; p.z = xyz[2];
+  return p;
+}
+
+visualization_msgs::Marker VertexMarkers::base(const std::string& ns, int id, int type,
+                                               const ros::Time& stamp) const {
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame_id_;
+  m.header.stamp = stamp;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 0.05 * options_.scale;
+  return m;
+}
+
+visualization_msgs::MarkerArray VertexMarkers::build(const ros::Time& stamp) {
+  visualization_msgs::MarkerArray array;
+  if (restarted_) {
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    array.markers.push_back(clear);
+    restarted_ = false;
+  }
+  if (history_.empty()) return array;
+  const Matrix& now = history_.back().second;
+  for (long i = 0; i < now.cols(); ++i) {
+    auto strip = base("vertex_trajectories", static_cast<int>(i),
+                      visualization_msgs::Marker::LINE_STRIP, stamp);
+    strip.color = color(0.2f, 0.4f + 0.6f * i / std::max<long>(1, now.cols()), 1.0f);
+    for (const auto& [t, vertices] : history_) strip.points.push_back(point(vertices, i));
+    if (strip.points.size() >= 2) array.markers.push_back(strip);
+  }
+  auto hull = base("vertex_polytope", 0, visualization_msgs::Marker::LINE_LIST, stamp);
+  hull.color = color(1.0f, 0.6f, 0.0f);
+  for (const auto& [i, j] : edges_) {
+    if (i >= now.cols() || j >= now.cols()) continue;
+    hull.points.push_back(point(now, i));
+    hull.points.push_back(point(now, j));
+  }
+  if (!hull.points.empty()) array.markers.push_back(hull);
+  if (!reset_points_.empty()) {
+    auto resets = base("resets", 0, visualization_msgs::Marker::SPHERE_LIST, stamp);
+    resets.scale.x = resets.scale.y = resets.scale.z = 0.15 * options_.scale;
+    resets.color = color(1.0f, 0.1f, 0.1f);
+    resets.points = reset_points_;
+    array.markers.push_back(resets);
+  }
+  return array;
+}
+
+}  // namespace reset_uio::ros_io

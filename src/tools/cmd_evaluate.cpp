@@ -1,0 +1,92 @@
+// ruio_design evaluate OBSERVER.yaml [--trials=N] [--seed=S] [--law=L|all] [--json]:
+// Table performance-index-percent for one or all reset laws, by Monte Carlo.
+#include <iostream>
+
+#include "cli_args.h"
+#include "command.h"
+#include "monte_carlo_output.h"
+#include "progress_bar.h"
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+
+namespace reset_uio::tools {
+namespace {
+
+const char* kUsage =
+    "usage: ruio_design evaluate OBSERVER.yaml [--trials=N] [--seed=S] [--law=L|all]\n"
+    "                            [--epsilon=E] [--half-width=W] [--rearm=immediate|fresh]\n"
+    "                            [--jobs=J] [--json] [--quiet]\n\n"
+    "Monte Carlo of the R-UIO against its C-UIO (Table performance-index-percent): N trials\n"
+    "(default 1000, seed 1) with x(0) ~ U[-20, 20]^n, x_hat(0) = 0, the unmeasured states'\n"
+    "interval = true value +- W (default 5), law L (1..4, default 1; 'all' = 1..4), epsilon E\n"
+    "(default 0.005). Prints the improvement bands 0-20 ... 80-100 % of ||e||2 and of the 2 %\n"
+    "settling time, their averages and the share of runs that got worse by more than 1 %.\n"
+    "--rearm=fresh re-arms tau_k only on a fresh entry into the law's set (law 3 chatters,\n"
+    "~7600 resets per run, with the default immediate rule, and takes minutes).\n"
+    "--json: {\"laws\": [{\"law\", \"avg_l2_improvement\", \"avg_ts_improvement\", \"l2_bands\",\n"
+    "\"ts_bands\", \"worse_share\", ...}]} (percent).\n"
+    "Exit codes: 0 ok, 2 bad arguments, 3 malformed observer file, 4 I/O error.\n";
+
+int run(const std::vector<std::string>& args) {
+  const CliArgs cli(args, {"trials", "seed", "law", "epsilon", "half-width", "jobs", "rearm"}, {"json", "quiet"});
+  const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
+  MonteCarloOptions o;
+  o.trials = static_cast<int>(cli.getInt("trials", o.trials));
+  if (o.trials < 1) throw Error(ErrorKind::kConfig, "--trials", "must be >= 1");
+  const long seed = cli.getInt("seed", 1);
+  if (seed < 0) throw Error(ErrorKind::kConfig, "--seed", "must be >= 0");
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.supervisor.epsilon = cli.getDouble("epsilon", o.supervisor.epsilon);
+  if (!(o.supervisor.epsilon > 0.0 && o.supervisor.epsilon < 1.0))
+    throw Error(ErrorKind::kConfig, "--epsilon", "must lie in (0, 1)");
+  o.half_width = cli.getDouble("half-width", o.half_width);
+  if (o.half_width < 0.0) throw Error(ErrorKind::kConfig, "--half-width", "must be >= 0");
+  o.jobs = static_cast<int>(cli.getInt("jobs", 2));
+  if (o.jobs < 1) throw Error(ErrorKind::kConfig, "--jobs", "must be >= 1");
+  const std::string rearm = cli.get("rearm", "immediate");
+  if (rearm == "fresh") o.supervisor.rearm = TauRearm::kFreshEntry;
+  else if (rearm != "immediate") throw Error(ErrorKind::kConfig, "--rearm", "must be immediate or fresh");
+  std::vector<int> laws;
+  const std::string law = cli.get("law", "1");
+  if (law == "all") {
+    laws = {1, 2, 3, 4};
+  } else {
+    const long l = cli.getInt("law", 1);
+    if (l < 1 || l > 4) throw Error(ErrorKind::kConfig, "--law", "must be 1, 2, 3, 4 or all");
+    laws = {static_cast<int>(l)};
+  }
+  std::vector<MonteCarloSummary> summaries;
+  for (int l : laws) {
+    o.supervisor.law = resetLawFromInt(l);
+    ProgressBar bar("Monte Carlo, law " + std::to_string(l), cli.has("quiet"));
+    summaries.push_back(runMonteCarlo(config, o, [&](int done, int total) {
+      bar.update(static_cast<size_t>(done), static_cast<size_t>(total));
+    }));
+    bar.finish();
+  }
+  if (cli.has("json")) {
+    nlohmann::json out;
+    out["trials"] = o.trials;
+    out["seed"] = o.seed;
+    out["laws"] = nlohmann::json::array();
+    for (const auto& s : summaries) out["laws"].push_back(toJson(s));
+    std::cout << out.dump(2) << "\n";
+    return kOk;
+  }
+  std::cout << "Monte Carlo: " << o.trials << " trials, seed " << o.seed << ", x(0) ~ U[-20, 20]^"
+            << config.plant.n() << ", x_hat(0) = 0, half width " << o.half_width << ", epsilon "
+            << o.supervisor.epsilon << " (improvement = 100 (C-UIO - R-UIO) / C-UIO, percent)\n";
+  printPerformanceHeader(std::cout);
+  for (const auto& s : summaries) printPerformanceRow(std::cout, s);
+  for (const auto& s : summaries)
+    std::cout << "law " << static_cast<int>(s.law) << ": " << describe(s.law) << "; mean ||e||2 "
+              << s.avg_l2_baseline << " -> " << s.avg_l2_reset << ", mean T_s " << s.avg_ts_baseline
+              << " -> " << s.avg_ts_reset << " s, " << s.avg_resets << " resets per run\n";
+  return kOk;
+}
+
+const RegisterCommand kRegister({"evaluate", "Monte Carlo table of an observer for reset laws 1-4",
+                                 kUsage, run});
+
+}  // namespace
+}  // namespace reset_uio::tools

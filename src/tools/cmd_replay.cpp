@@ -1,0 +1,166 @@
+// ruio_design replay OBSERVER.yaml --samples=CSV: runs the very SampledEstimator of the ROS
+// node over recorded samples (the offline side of "online = offline").
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cli_args.h"
+#include "command.h"
+#include "output_format.h"
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/estimator_options_io.h"
+#include "reset_uio/core/held_input.h"
+#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio::tools {
+namespace {
+
+const char* kUsage =
+    "usage: ruio_design replay OBSERVER.yaml --samples=CSV [--params=NODE.yaml]\n"
+    "         [--law=1..4] [--epsilon=E] [--xhat0=a,b,..] [--box-lower=..] [--box-upper=..]\n"
+    "         [--rearm=immediate|fresh] [--no-reset] [--max-gap=S] [--json] [--csv=OUT]\n\n"
+    "Runs the sampled R-UIO of reset_uio_node (same SampledEstimator) and its C-UIO baseline\n"
+    "over CSV rows  t,u_1..u_q,y_1..y_p  (seconds; u(t) holds from t on; a header line is\n"
+    "skipped). Options come from the node's param file (--params: x_hat0, initial_state_box,\n"
+    "reset_law, epsilon, ...) and the flags override them; the box is required.\n"
+    "Prints the resets (k, t since start, V_i before/after, V_i(tau_k)) and the last estimate;\n"
+    "--json prints the same as JSON (a reset's stamp = t_0 + t, located inside its interval);\n"
+    "--csv=OUT writes t,x_hat..,x_hat_baseline..,resets (in the interval),reason per row.\n"
+    "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file or samples file.\n";
+
+struct Row {
+  double t;
+  Vector u, y;
+};
+
+bool isNumber(const std::string& text) {
+  std::istringstream in(text);
+  double value;
+  return static_cast<bool>(in >> value);
+}
+
+std::vector<Row> readSamples(const std::string& path, int q, int p) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorKind::kConfig, "--samples", "cannot read '" + path + "'");
+  std::vector<Row> rows;
+  std::string line;
+  for (int line_no = 1; std::getline(in, line); ++line_no) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string f; std::getline(stream, f, ',');) fields.push_back(f);
+    if (rows.empty() && !fields.empty() && !isNumber(fields[0])) continue;  // header
+    if (static_cast<int>(fields.size()) != 1 + q + p)
+      throw Error(ErrorKind::kInput, path + ":" + std::to_string(line_no),
+                  std::to_string(fields.size()) + " columns, expected 1 + q + p = " +
+                      std::to_string(1 + q + p) + " (t, u.., y..)");
+    Vector values(fields.size());
+    for (size_t i = 0; i < fields.size(); ++i) {
+      try {
+        values(i) = std::stod(fields[i]);  // "nan"/"inf" parse and are then rejected as samples
+      } catch (const std::exception&) {
+        throw Error(ErrorKind::kInput, path + ":" + std::to_string(line_no),
+                    "column " + std::to_string(i + 1) + " '" + fields[i] + "' is not a number");
+      }
+    }
+    rows.push_back({values(0), values.segment(1, q), values.segment(1 + q, p)});
+  }
+  return rows;
+}
+
+EstimatorOptions optionsFrom(const CliArgs& cli, int n) {
+  YAML::Node params = cli.has("params") ? loadYamlFile(cli.get("params", "")) : YAML::Node();
+  auto setVector = [&](const char* flag, const char* key, const char* sub) {
+    if (const auto v = cli.getVector(flag)) {
+      std::vector<double> entries(v->data(), v->data() + v->size());
+      if (sub) params[key][sub] = entries; else params[key] = entries;
+    }
+  };
+  setVector("xhat0", "x_hat0", nullptr);
+  setVector("box-lower", "initial_state_box", "lower");
+  setVector("box-upper", "initial_state_box", "upper");
+  if (cli.has("law")) params["reset_law"] = static_cast<int>(cli.getInt("law", 1));
+  if (cli.has("epsilon")) params["epsilon"] = cli.getDouble("epsilon", 0.005);
+  if (cli.has("max-gap")) params["max_gap"] = cli.getDouble("max-gap", 1.0);
+  if (cli.has("rearm")) {
+    const std::string rearm = cli.get("rearm", "immediate");
+    if (rearm != "immediate" && rearm != "fresh") throw UsageError("--rearm must be immediate or fresh");
+    params["rearm_on_fresh_entry"] = rearm == "fresh";
+  }
+  if (cli.has("no-reset")) params["enable_reset"] = false;
+  return parseEstimatorOptions(params, n, cli.has("params") ? cli.get("params", "") : "options");
+}
+
+nlohmann::json resetJson(const ResetRecord& r, double stamp) {
+  return {{"index", r.index}, {"t", r.t}, {"stamp", stamp}, {"V_before", toJson(r.V_before)},
+          {"V_after", toJson(r.V_after)}, {"V_tau", toJson(r.V_tau)},
+          {"x_hat_before", toJson(r.x_hat_before)}, {"x_hat_after", toJson(r.x_hat_after)}};
+}
+
+void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const EstimatorStep& s) {
+  out << t;
+  for (long i = 0; i < est.estimate().size(); ++i) out << "," << est.estimate()(i);
+  for (long i = 0; i < est.baselineEstimate().size(); ++i) out << "," << est.baselineEstimate()(i);
+  out << "," << s.resets.size() << "," << toString(s.reason) << "\n";
+}
+
+int run(const std::vector<std::string>& args) {
+  const CliArgs cli(args, {"samples", "params", "law", "epsilon", "xhat0", "box-lower",
+                           "box-upper", "max-gap", "csv", "rearm"},
+                    {"json", "no-reset"});
+  const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
+  if (!cli.has("samples")) throw UsageError("--samples=CSV is required");
+  SampledEstimator estimator(config, optionsFrom(cli, config.plant.n()));
+  const std::vector<Row> rows = readSamples(cli.get("samples", ""), estimator.q(), estimator.p());
+
+  std::ofstream csv;
+  if (cli.has("csv")) {
+    csv.open(cli.get("csv", ""));
+    if (!csv) throw Error(ErrorKind::kConfig, "--csv", "cannot write '" + cli.get("csv", "") + "'");
+    csv << std::setprecision(17) << "t";
+    for (int i = 0; i < estimator.n(); ++i) csv << ",x_hat_" << i;
+    for (int i = 0; i < estimator.n(); ++i) csv << ",x_hat_baseline_" << i;
+    csv << ",reset,reason\n";
+  }
+  HeldInput input;
+  nlohmann::json resets = nlohmann::json::array();
+  std::map<std::string, int> rejected;
+  double t_prev = 0.0;
+  for (const Row& row : rows) {
+    input.push(row.t, row.u);
+    Sample sample{row.t, Vector(), row.y};
+    if (estimator.initialized()) sample.u = input.heldOver(t_prev, row.t).value_or(Vector());
+    const EstimatorStep step = estimator.process(sample);
+    if (step.status == SampleStatus::kRejected) ++rejected[toString(step.reason)];
+    else t_prev = row.t;
+    for (const auto& r : step.resets) resets.push_back(resetJson(r, estimator.startTime() + r.t));
+    if (csv.is_open()) writeCsvRow(csv, row.t, estimator, step);
+  }
+  nlohmann::json out = {{"samples", rows.size()}, {"resets", resets},
+                        {"reset_count", estimator.supervisor().resetCount()},
+                        {"rejected", rejected}, {"x_hat", toJson(estimator.estimate())},
+                        {"x_hat_baseline", toJson(estimator.baselineEstimate())},
+                        {"law", static_cast<int>(estimator.options().supervisor.law)},
+                        {"epsilon", estimator.options().supervisor.epsilon}};
+  if (cli.has("json")) {
+    std::cout << out.dump(2) << "\n";
+    return kOk;
+  }
+  std::cout << rows.size() << " samples, " << resets.size() << " resets (law "
+            << describe(estimator.options().supervisor.law) << ")\n";
+  for (const auto& r : resets)
+    std::cout << "  k=" << r["index"] << " t=" << r["t"] << " s  V_before=" << r["V_before"]
+              << " V_after=" << r["V_after"] << " V_tau=" << r["V_tau"] << "\n";
+  for (const auto& [reason, count] : rejected) std::cout << "  rejected " << reason << ": " << count << "\n";
+  std::cout << "x_hat(T) = " << out["x_hat"] << "   baseline x_hat(T) = " << out["x_hat_baseline"] << "\n";
+  return kOk;
+}
+
+const RegisterCommand kRegister({"replay", "run the node's sampled R-UIO over a CSV of samples",
+                                 kUsage, run});
+
+}  // namespace
+}  // namespace reset_uio::tools

@@ -1,0 +1,128 @@
+// libFuzzer target: bytes → estimator options + a stream of (dt, u, y) samples, NaN/Inf/
+// huge/denormal values and wrong sizes included → SampledEstimator::process (the one
+// per-sample path of the node and `ruio_design replay`: ResetObserver + VertexSupervisor).
+// Checked: process() never throws; an accepted sample (not kRejected) leaves finite
+// estimate(), baselineEstimate() and vertex errors; a rejected one leaves them untouched.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/sampled_estimator.h"
+
+using reset_uio::Matrix;
+using reset_uio::Vector;
+
+namespace {
+
+struct Bytes {
+  const uint8_t* p;
+  size_t n;
+  bool empty() const { return n == 0; }
+  uint8_t byte() {
+    if (!n) return 0;
+    --n;
+    return *p++;
+  }
+  // A number: special values are likely, raw 8-byte doubles possible.
+  double number() {
+    const uint8_t sel = byte();
+    switch (sel % 20) {
+      case 0: return std::nan("");
+      case 1: return INFINITY;
+      case 2: return -INFINITY;
+      case 3: return 1e300;
+      case 4: return -1e300;
+      case 5: return 5e-324;
+      case 6: return 0.0;
+      case 7: return 1e-12;
+      case 8: {
+        double d = 0.0;
+        uint8_t raw[8] = {0};
+        for (auto& b : raw) b = byte();
+        std::memcpy(&d, raw, sizeof d);
+        return d;
+      }
+      default: return (int(byte()) - 128) * 0.05 * (sel % 20 - 8);
+    }
+  }
+  Vector vector(long size) {
+    Vector v(size);
+    for (long i = 0; i < size; ++i) v(i) = number();
+    return v;
+  }
+};
+
+const reset_uio::ObserverConfig& paperConfig() {
+  static const reset_uio::ObserverConfig cfg =
+      reset_uio::loadObserverConfig(RUIO_SOURCE_DIR "/config/paper_example_observer.yaml");
+  return cfg;
+}
+
+[[noreturn]] void fail(const char* what, int k) {
+  std::fprintf(stderr, "BUG at sample %d: %s\n", k, what);
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const reset_uio::ObserverConfig& cfg = paperConfig();
+  const int n = cfg.plant.n(), p = cfg.plant.p(), q = cfg.plant.q();
+  Bytes in{data, size};
+
+  reset_uio::EstimatorOptions opt;
+  const uint8_t mode = in.byte();
+  opt.supervisor.law = static_cast<reset_uio::ResetLaw>(1 + mode % 4);
+  opt.supervisor.rearm = (mode & 4) ? reset_uio::TauRearm::kFreshEntry : reset_uio::TauRearm::kImmediate;
+  opt.supervisor.enable_reset = !(mode & 8);
+  opt.supervisor.epsilon = (mode & 16) ? 0.5 : 0.005;
+  opt.max_gap = (mode & 32) ? 1e6 : 1.0;
+  const double half = (mode & 64) ? 1e6 : 2.0;
+  opt.box_lower = Vector::Constant(n, -half);
+  opt.box_upper = Vector::Constant(n, half);
+  opt.x_hat0 = Vector::Zero(n);
+
+  reset_uio::SampledEstimator est(cfg, opt);  // valid options: must not throw
+  double t = 0.0;
+  for (int k = 0; !in.empty() && k < 2000; ++k) {
+    const uint8_t shape = in.byte();
+    reset_uio::Sample s;
+    if ((shape & 0x0f) == 0x0f) {
+      // Occasionally reinitialise with fuzzed values: Error(kConfig...) is its documented failure.
+      try {
+        est.reinitialize(in.vector(n));
+      } catch (const reset_uio::Error&) {
+      }
+      continue;
+    }
+    const double dt = in.number();
+    s.t = t + dt;
+    const long ys = (shape & 0x10) ? (shape >> 5) % 4 : p;
+    const long us = (shape & 0x20) ? (shape >> 6) % 3 : q;
+    s.u = in.vector(us);
+    s.y = in.vector(ys);
+    const Vector before = est.estimate();
+    reset_uio::EstimatorStep step;
+    try {
+      step = est.process(s);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "process() threw: %s\n", e.what());
+      fail("exception from process()", k);
+    }
+    if (step.status == reset_uio::SampleStatus::kRejected) {
+      if (!(est.estimate().array() == before.array()).all() &&
+          !(before.array().isNaN().any()))
+        fail("a rejected sample changed the estimate", k);
+      continue;
+    }
+    if (std::isfinite(s.t)) t = s.t;
+    if (!est.estimate().allFinite()) fail("non-finite R-UIO estimate after an accepted sample", k);
+    if (!est.baselineEstimate().allFinite()) fail("non-finite C-UIO estimate after an accepted sample", k);
+    if (!est.supervisor().vertices().allFinite()) fail("non-finite vertex errors after an accepted sample", k);
+  }
+  return 0;
+}

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Builds and runs reset_uio's libFuzzer targets (clang-14, -fsanitize=fuzzer,address,undefined).
+#   test/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET=30] [TARGET...]
+# Targets: fuzz_observer_yaml fuzz_plant_yaml fuzz_sample_input (default: all three).
+# Builds in $RUIO_FUZZ_BUILD (default /work/ws_fuzz): the needed src/core/*.cpp compiled
+# directly with clang (recompiled when the source or any header is newer than its object).
+# Each target runs for SECONDS with seeds from test/fuzz/seeds/<target>/ and a working
+# corpus in the build dir; a crashing input is copied to test/fuzz/regressions/ and the
+# script exits non-zero. A regression input can be replayed with: <binary> <file>.
+set -uo pipefail
+export PATH="/usr/bin:/bin:${PATH}"
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+REPO="$(cd "$HERE/../.." && pwd)"
+SECONDS_PER="${1:-30}"; shift || true
+TARGETS=("$@"); [ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_observer_yaml fuzz_plant_yaml fuzz_sample_input)
+OUT="${RUIO_FUZZ_BUILD:-/work/ws_fuzz}"
+JOBS="${RUIO_JOBS:-2}"
+CXX="${CXX_FUZZ:-clang++-14}"
+mkdir -p "$OUT/obj" "$HERE/regressions"
+
+FLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
+       -fno-sanitize-recover=undefined -DRUIO_SOURCE_DIR="\"$REPO\""
+       -I"$REPO/include" -isystem /usr/include/eigen3 -isystem /usr/include/csdp)
+LIBS=(-lyaml-cpp -lglog -lpthread)
+
+# The core files each target needs (the YAML parsers need no solver; the estimator no design).
+CONFIG_SRCS=(config_io errors yaml_fields linear_system observer_config reset_observer discretization)
+SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator vertex_supervisor reset_law simulator metrics)
+
+newest_header=$(find "$REPO/include" -name '*.h' -printf '%T@\n' | sort -n | tail -1)
+compile_obj() {  # $1 = core file stem
+  local src="$REPO/src/core/$1.cpp" obj="$OUT/obj/$1.o"
+  if [ -f "$obj" ] && [ "$obj" -nt "$src" ] && \
+     [ "$(stat -c %Y "$obj")" -ge "${newest_header%.*}" ]; then return 0; fi
+  "$CXX" "${FLAGS[@]}" -fsanitize=fuzzer-no-link -c "$src" -o "$obj"
+}
+
+build_target() {  # $1 = target, rest = core stems
+  local t="$1"; shift
+  local stem objs=() pids=() rc=0
+  for stem in "$@"; do
+    objs+=("$OUT/obj/$stem.o")
+    compile_obj "$stem" & pids+=($!)
+    if [ ${#pids[@]} -ge "$JOBS" ]; then wait "${pids[0]}" || rc=1; pids=("${pids[@]:1}"); fi
+  done
+  for p in "${pids[@]}"; do wait "$p" || rc=1; done
+  [ $rc -eq 0 ] || { echo "[fuzz] compiling the core for $t failed" >&2; return 1; }
+  "$CXX" "${FLAGS[@]}" -fsanitize=fuzzer "$HERE/$t.cpp" "${objs[@]}" "${LIBS[@]}" -o "$OUT/$t"
+}
+
+declare -A SRCS=([fuzz_observer_yaml]="${CONFIG_SRCS[*]}" [fuzz_plant_yaml]="${CONFIG_SRCS[*]}"
+                 [fuzz_sample_input]="${SAMPLE_SRCS[*]}")
+status=0
+summary=()
+for t in "${TARGETS[@]}"; do
+  [ -n "${SRCS[$t]:-}" ] || { echo "[fuzz] unknown target $t" >&2; exit 2; }
+  echo "[fuzz] building $t" >&2
+  # shellcheck disable=SC2086
+  build_target "$t" ${SRCS[$t]} || { status=1; summary+=("$t: BUILD FAILED"); continue; }
+  corpus="$OUT/corpus/$t"; art="$OUT/artifacts/$t"; mkdir -p "$corpus" "$art"
+  dict=(); [ -f "$HERE/seeds/$t.dict" ] && dict=(-dict="$HERE/seeds/$t.dict")
+  echo "[fuzz] running $t for ${SECONDS_PER}s" >&2
+  log="$OUT/$t.log"
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
+    "$OUT/$t" -max_total_time="$SECONDS_PER" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+      -print_final_stats=1 -artifact_prefix="$art/" "${dict[@]}" "$corpus" "$HERE/seeds/$t" \
+      >"$log" 2>&1
+  rc=$?
+  execs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' | tail -1)
+  cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1)
+  if [ $rc -ne 0 ]; then
+    status=1
+    for a in "$art"/*; do [ -f "$a" ] && cp "$a" "$HERE/regressions/$t-$(basename "$a")"; done
+    summary+=("$t: FAILED (rc $rc) after ${execs:-?} execs; log $log; inputs copied to test/fuzz/regressions/")
+    grep -m1 -A25 -E 'ERROR: (AddressSanitizer|libFuzzer|UndefinedBehaviorSanitizer)|runtime error|BUG at|==ERROR' "$log" >&2 || tail -30 "$log" >&2
+  else
+    summary+=("$t: ok, ${execs:-?} execs in ${SECONDS_PER}s, ${cov:-cov ?}, corpus $(ls "$corpus" | wc -l) inputs")
+  fi
+done
+printf '[fuzz] %s\n' "${summary[@]}"
+exit $status

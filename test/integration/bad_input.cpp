@@ -1,0 +1,114 @@
+// #3: a publisher sends every kind of bad sample; the node survives, never publishes a
+// non-finite number, and /diagnostics counts each rejection reason.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <map>
+
+#include "reset_uio/Signal.h"
+#include "reset_uio/StateEstimate.h"
+
+namespace {
+
+class BadInput : public testing::Test {
+ protected:
+  void SetUp() override {
+    u_pub_ = nh_.advertise<reset_uio::Signal>("/u", 100);
+    y_pub_ = nh_.advertise<reset_uio::Signal>("/y", 100);
+    est_sub_ = nh_.subscribe<reset_uio::StateEstimate>("/reset_uio/estimate", 1000,
+        [this](const reset_uio::StateEstimate::ConstPtr& m) {
+          ++estimates_;
+          for (double v : m->x_hat) non_finite_ |= !std::isfinite(v);
+          non_finite_ |= !std::isfinite(m->max_V);
+        });
+    base_sub_ = nh_.subscribe<reset_uio::StateEstimate>("/reset_uio/baseline_estimate", 1000,
+        [this](const reset_uio::StateEstimate::ConstPtr& m) {
+          for (double v : m->x_hat) non_finite_ |= !std::isfinite(v);
+        });
+    diag_sub_ = nh_.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10,
+        [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+          for (const auto& status : m->status)
+            if (status.name.find("reset_uio: inputs") != std::string::npos)
+              for (const auto& kv : status.values) counts_[kv.key] = kv.value;
+        });
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+    while (ros::ok() && ros::WallTime::now() < deadline &&
+           (u_pub_.getNumSubscribers() == 0 || y_pub_.getNumSubscribers() == 0 ||
+            est_sub_.getNumPublishers() == 0 || diag_sub_.getNumPublishers() == 0))
+      ros::WallDuration(0.05).sleep();
+    ASSERT_GT(y_pub_.getNumSubscribers(), 0u) << "reset_uio_node did not come up";
+  }
+
+  void send(ros::Publisher& pub, double t, std::vector<double> data) {
+    reset_uio::Signal m;
+    m.header.stamp = ros::Time(t);
+    m.data = std::move(data);
+    pub.publish(m);
+    ros::WallDuration(0.01).sleep();
+    ros::spinOnce();
+  }
+  int count(const std::string& reason) {
+    const auto it = counts_.find("rejected " + reason);
+    return it == counts_.end() ? -1 : std::stoi(it->second);
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher u_pub_, y_pub_;
+  ros::Subscriber est_sub_, base_sub_, diag_sub_;
+  std::map<std::string, std::string> counts_;
+  int estimates_ = 0;
+  bool non_finite_ = false;
+};
+
+TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
+  const double t0 = ros::Time::now().toSec() - 20.0, h = 0.01;
+  const std::vector<double> y{-5.0, 10.0}, u{0.0};
+  send(y_pub_, t0, y);                                   // initialises (no u needed)
+  send(y_pub_, t0 + h, y);                               // B ≠ 0 and no u yet: input_missing
+  for (int k = 0; k <= 20; ++k) {                        // good samples
+    send(u_pub_, t0 + k * h, u);
+    send(y_pub_, t0 + (k + 1) * h, y);
+  }
+  double t = t0 + 21 * h;
+  send(y_pub_, t + h, {1.0, 2.0, 3.0});                  // output_size
+  send(y_pub_, t + h, {NAN, 1.0});                       // output_non_finite
+  send(y_pub_, t + h, {1.0, INFINITY});                  // output_non_finite
+  send(u_pub_, t, {INFINITY});                           // input_non_finite
+  send(u_pub_, t, {1.0, 2.0});                           // input_size
+  send(y_pub_, t - 0.5, y);                              // stamp_not_increasing (old)
+  send(y_pub_, ros::Time::now().toSec() + 100.0, y);     // stamp_in_future
+  send(y_pub_, t + 5.0, y);                              // gap > max_gap: reinitialises
+  t += 5.0;
+  for (int k = 1; k <= 10; ++k) {                        // and it carries on
+    send(u_pub_, t + (k - 1) * h, u);
+    send(y_pub_, t + k * h, y);
+  }
+  const int estimates_before_wait = estimates_;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && ros::WallTime::now() < deadline && count("gap") < 1) {
+    ros::WallDuration(0.05).sleep();
+    ros::spinOnce();
+  }
+  EXPECT_FALSE(non_finite_);
+  EXPECT_GE(estimates_before_wait, 1 + 21 + 1 + 10);      // init + good + gap restart + after
+  EXPECT_EQ(count("input_missing"), 1);
+  EXPECT_EQ(count("output_size"), 1);
+  EXPECT_EQ(count("output_non_finite"), 2);
+  EXPECT_EQ(count("input_non_finite"), 1);
+  EXPECT_EQ(count("input_size"), 1);
+  EXPECT_EQ(count("stamp_not_increasing"), 1);
+  EXPECT_EQ(count("stamp_in_future"), 1);
+  EXPECT_EQ(count("gap"), 1);
+  EXPECT_TRUE(ros::service::exists("/reset_uio/reinitialize", false)) << "the node must still be up";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "bad_input_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,189 @@
+// #2 online = offline: the node's x̂ and reset instants on a synthetic stream equal those
+// of `ruio_design replay` on the same samples (same SampledEstimator: x̂ to 1e-6, reset
+// stamps identical), and its reset instants are within one sample period of the exact
+// `ruio_design simulate` (events located inside a step).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "reset_uio/ResetEvent.h"
+#include "reset_uio/Signal.h"
+#include "reset_uio/StateEstimate.h"
+#include "reset_uio/core/config_io.h"
+#include "reset_uio/core/sampled_plant.h"
+
+namespace {
+
+constexpr double kT0 = 1.0, kH = 0.01, kTEnd = 10.0;
+
+std::string findTool() {  // devel/lib/reset_uio/ruio_design on the sourced prefix path
+  std::stringstream paths(std::getenv("CMAKE_PREFIX_PATH") ? std::getenv("CMAKE_PREFIX_PATH") : "");
+  for (std::string p; std::getline(paths, p, ':');) {
+    const std::string exe = p + "/lib/reset_uio/ruio_design";
+    if (std::ifstream(exe).good()) return exe;
+  }
+  return "";
+}
+
+std::string runCommand(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  EXPECT_EQ(pclose(pipe), 0) << command;
+  return out;
+}
+
+struct Stream {
+  std::vector<double> t;
+  std::vector<reset_uio::Vector> u, y;
+};
+
+Stream paperStream(const std::string& plant_file) {
+  const reset_uio::LinearSystem sys = reset_uio::loadPlantConfig(plant_file).sys;
+  reset_uio::SampledPlant plant(sys, kH, (reset_uio::Vector(3) << -5, -5, 10).finished());
+  Stream s;
+  for (long k = 0; k * kH <= kTEnd + 1e-9; ++k) {
+    const double t = k * kH;
+    const reset_uio::Vector u = reset_uio::Vector::Constant(1, std::sin(2 * M_PI * 0.2 * t));
+    const reset_uio::Vector v = reset_uio::Vector::Constant(1, 2.0 * std::sin(2 * M_PI * 0.5 * t));
+    s.t.push_back(ros::Time(kT0 + t).toSec());  // on the nanosecond grid of a stamp
+    s.u.push_back(u);
+    s.y.push_back(plant.output());
+    plant.step(u, v);
+  }
+  return s;
+}
+
+void writeCsv(const Stream& s, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "t,u1,y1,y2\n";
+  for (size_t k = 0; k < s.t.size(); ++k)
+    out << s.t[k] << "," << s.u[k](0) << "," << s.y[k](0) << "," << s.y[k](1) << "\n";
+}
+
+std::map<uint64_t, std::vector<double>> readReplayCsv(const std::string& path, int n) {
+  std::map<uint64_t, std::vector<double>> x_hat;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string f;
+    std::getline(fields, f, ',');
+    const double t = std::stod(f);
+    std::vector<double> x;
+    for (int i = 0; i < n && std::getline(fields, f, ','); ++i) x.push_back(std::stod(f));
+    x_hat[ros::Time().fromSec(t).toNSec()] = x;
+  }
+  return x_hat;
+}
+
+reset_uio::Signal signal(double t, const reset_uio::Vector& v) {
+  reset_uio::Signal m;
+  m.header.stamp = ros::Time(t);
+  m.data.assign(v.data(), v.data() + v.size());
+  return m;
+}
+
+TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
+  ros::NodeHandle nh, pnh("~");
+  std::string observer, params, plant_file;
+  ASSERT_TRUE(pnh.getParam("observer", observer) && pnh.getParam("params", params) &&
+              pnh.getParam("plant", plant_file));
+  const std::string tool = findTool();
+  ASSERT_FALSE(tool.empty()) << "ruio_design not found on CMAKE_PREFIX_PATH";
+  const Stream stream = paperStream(plant_file);
+  const std::string csv = "/tmp/reset_uio_online_offline_" + std::to_string(getpid()) + ".csv";
+  writeCsv(stream, csv);
+
+  std::map<uint64_t, std::vector<double>> online;  // by stamp in ns
+  std::vector<reset_uio::ResetEvent> resets;
+  auto clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  auto u_pub = nh.advertise<reset_uio::Signal>("/u", 10);
+  auto y_pub = nh.advertise<reset_uio::Signal>("/y", 10);
+  auto est_sub = nh.subscribe<reset_uio::StateEstimate>("/reset_uio/estimate", 2000,
+      [&](const reset_uio::StateEstimate::ConstPtr& m) { online[m->header.stamp.toNSec()] = m->x_hat; });
+  auto reset_sub = nh.subscribe<reset_uio::ResetEvent>("/reset_uio/reset_events", 100,
+      [&](const reset_uio::ResetEvent::ConstPtr& m) { resets.push_back(*m); });
+  const ros::WallTime ready = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (ros::WallTime::now() < ready && (u_pub.getNumSubscribers() == 0 || y_pub.getNumSubscribers() == 0 ||
+                                          clock_pub.getNumSubscribers() == 0 || est_sub.getNumPublishers() == 0 ||
+                                          reset_sub.getNumPublishers() == 0))
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GT(y_pub.getNumSubscribers(), 0u);
+  ros::WallDuration(0.3).sleep();
+
+  for (size_t k = 0; k < stream.t.size(); ++k) {  // lockstep: one y, then wait for its x̂
+    rosgraph_msgs::Clock clock;
+    clock.clock = ros::Time(stream.t[k]);
+    clock_pub.publish(clock);
+    u_pub.publish(signal(stream.t[k], stream.u[k]));
+    y_pub.publish(signal(stream.t[k], stream.y[k]));
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(1.0);
+    while (ros::WallTime::now() < deadline && !online.count(ros::Time(stream.t[k]).toNSec())) {
+      ros::spinOnce();
+      ros::WallDuration(0.0002).sleep();
+    }
+    ASSERT_TRUE(online.count(ros::Time(stream.t[k]).toNSec())) << "no estimate for sample " << k;
+  }
+  ros::WallDuration(0.2).sleep();
+  ros::spinOnce();
+
+  // offline, sample-exact: the same SampledEstimator over the same CSV
+  const std::string replay_csv = csv + ".replay.csv";
+  const nlohmann::json replay = nlohmann::json::parse(runCommand(
+      tool + " replay " + observer + " --samples=" + csv + " --params=" + params + " --csv=" + replay_csv + " --json"));
+  const auto offline = readReplayCsv(replay_csv, 3);
+  ASSERT_EQ(offline.size(), online.size());
+  double worst = 0.0;
+  for (const auto& [t, x] : online) {
+    const auto it = offline.find(t);
+    ASSERT_NE(it, offline.end()) << "replay has no sample at t = " << t;
+    for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(x[i] - it->second[i]));
+  }
+  EXPECT_LT(worst, 1e-6);
+  ASSERT_EQ(replay["resets"].size(), resets.size());
+  ASSERT_GE(resets.size(), 1u);
+  for (size_t k = 0; k < resets.size(); ++k) {
+    EXPECT_NEAR(replay["resets"][k]["stamp"].get<double>(), resets[k].header.stamp.toSec(), 1e-9);
+    EXPECT_NEAR(replay["resets"][k]["t"].get<double>(), resets[k].t, 1e-9);
+  }
+
+  // offline, exact: reset instants located inside a step
+  const nlohmann::json sim = nlohmann::json::parse(runCommand(
+      tool + " simulate " + observer + " --x0=-5,-5,10 --box-lower=-5,-5,10 --box-upper=-5,5,10"
+             " --t-end=10 --dt=0.01 --json"));
+  const auto& times = sim["reset"]["reset_times"];
+  ASSERT_GE(times.size(), 1u);
+  ASSERT_EQ(times.size(), resets.size());
+  double worst_instant = 0.0;
+  for (size_t k = 0; k < resets.size(); ++k) {  // the issue asks for one sample period
+    EXPECT_NEAR(resets[k].t, times[k].get<double>(), kH) << "reset " << k + 1;
+    worst_instant = std::max(worst_instant, std::abs(resets[k].t - times[k].get<double>()));
+  }
+  ROS_INFO("online_offline: %zu samples, max |x_hat online - replay| = %.3g, %zu resets, "
+           "max |t_k online - simulate| = %.3g s, first at %.6f s", online.size(), worst,
+           resets.size(), worst_instant, resets[0].t);
+  std::remove(csv.c_str());
+  std::remove(replay_csv.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "online_offline_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}

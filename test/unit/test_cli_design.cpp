@@ -1,0 +1,207 @@
+// ruio_design design | check | evaluate, run as a user would (exit codes, stdout, files).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/ruio_cli_XXXXXX";
+    path_ = mkdtemp(tmpl);
+  }
+  ~TempDir() { std::system(("rm -rf '" + path_ + "'").c_str()); }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  bool empty() const {
+    return std::system(("test -z \"$(ls -A '" + path_ + "')\"").c_str()) == 0;
+  }
+
+ private:
+  std::string path_;
+};
+
+Run ruio(const std::string& args, const TempDir& dir) {
+  const std::string err_file = dir.file(".stderr");
+  const std::string cmd = std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
+  Run r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t got;
+  while ((got = fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, got);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream ss;
+  ss << err.rdbuf();
+  r.err = ss.str();
+  std::remove(err_file.c_str());
+  return r;
+}
+
+const std::string kPaperObserver = std::string(RUIO_SOURCE_DIR) + "/config/paper_example_observer.yaml";
+const std::string kPaperPlant = std::string(RUIO_SOURCE_DIR) + "/config/paper_example_plant.yaml";
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string perturbedObserver(const TempDir& dir, const std::string& name,
+                              const std::function<void(YAML::Node&)>& change) {
+  YAML::Node root = YAML::LoadFile(kPaperObserver);
+  change(root);
+  YAML::Emitter e;
+  e << root;
+  write(dir.file(name), e.c_str());
+  return dir.file(name);
+}
+
+// The paper plant with a small grid around the paper's choice.
+std::string smallGridPlant(const TempDir& dir, const std::string& grid, const std::string& name = "plant.yaml") {
+  std::ifstream in(kPaperPlant);
+  std::stringstream ss;
+  ss << in.rdbuf() << "\nlmi:\n  grid: " << grid << "\n";
+  write(dir.file(name), ss.str());
+  return dir.file(name);
+}
+
+}  // namespace
+
+TEST(CliCheck, PaperObserverPasses) {
+  TempDir dir;
+  const Run r = ruio("check '" + kPaperObserver + "'", dir);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("all checks hold"), std::string::npos);
+  const Run j = ruio("check '" + kPaperObserver + "' --json", dir);
+  ASSERT_EQ(j.code, 0);
+  const auto json = nlohmann::json::parse(j.out);
+  EXPECT_TRUE(json["ok"].get<bool>());
+  for (const auto& c : json["checks"])
+    if (c["name"] == "LMI-stab1") EXPECT_NEAR(c["value"].get<double>(), 0.3594, 1e-3);
+}
+
+TEST(CliCheck, PerturbedObserversFailWithTheReason) {
+  TempDir dir;
+  const std::string negF = perturbedObserver(dir, "negF.yaml", [](YAML::Node& r) {
+    for (auto row : r["reset"]["F"])
+      for (size_t j = 0; j < row.size(); ++j) row[j] = -row[j].as<double>();
+  });
+  Run r = ruio("check '" + negF + "'", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("LMI-stab1 fails"), std::string::npos) << r.err;
+
+  const std::string badAR = perturbedObserver(dir, "badAR.yaml", [](YAML::Node& r) {
+    r["reset"]["A_R"][1][1] = 1.5;  // paper: 0.3264
+  });
+  r = ruio("check '" + badAR + "'", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("LMI-stab2 fails"), std::string::npos) << r.err;
+
+  const std::string badTau = perturbedObserver(dir, "tau.yaml", [](YAML::Node& r) { r["reset"]["tau_j"] = 2; });
+  r = ruio("check '" + badTau + "' --json", dir);
+  EXPECT_EQ(r.code, 1);
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(json["ok"].get<bool>());
+
+  const std::string nanP = perturbedObserver(dir, "nan.yaml", [](YAML::Node& r) { r["reset"]["P"][0][0] = ".nan"; });
+  r = ruio("check '" + nanP + "'", dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("reset/P"), std::string::npos) << r.err;
+}
+
+TEST(CliEvaluate, JsonShapeAndNumbers) {
+  TempDir dir;
+  const Run r = ruio("evaluate '" + kPaperObserver + "' --trials=200 --seed=3 --law=1 --json --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json["laws"].size(), 1u);
+  for (int k = 0; k < 1; ++k) {
+    const auto& law = json["laws"][k];
+    EXPECT_EQ(law["law"].get<int>(), k + 1);
+    double l2 = 0, ts = 0;
+    ASSERT_EQ(law["l2_bands"].size(), 5u);
+    for (int b = 0; b < 5; ++b) {
+      l2 += law["l2_bands"][b].get<double>();
+      ts += law["ts_bands"][b].get<double>();
+    }
+    EXPECT_NEAR(l2, 100.0, 1e-9);
+    EXPECT_NEAR(ts, 100.0, 1e-9);
+    EXPECT_GT(law["avg_l2_improvement"].get<double>(), 10.0);  // every law improves on average
+    EXPECT_GE(law["worse_share"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(ruio("evaluate '" + kPaperObserver + "' --law=5", dir).code, 2);
+  EXPECT_EQ(ruio("evaluate '" + kPaperObserver + "' --trials=abc", dir).code, 2);
+}
+
+TEST(CliDesign, SmallGridEndToEndPassesCheck) {
+  TempDir dir;
+  const std::string plant = smallGridPlant(dir, "{lambda_f: [1.1], lambda_j: [0.6, 0.8], tau_j: [1, 2]}");
+  const std::string obs = dir.file("observer.yaml"), report = dir.file("report.md");
+  const Run r = ruio("design '" + plant + "' -o '" + obs + "' --report='" + report +
+                         "' --trials=100 --json --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json["feasible"].size(), 4u);  // all four points satisfy Theorem 1
+  for (const char* key : {"lambda_f", "lambda_j", "tau_j", "margin", "f_indefinite", "stab3",
+                          "l2_improved_share", "ts_improved_share"})
+    EXPECT_TRUE(json["feasible"][0].contains(key)) << key;
+  EXPECT_TRUE(json["chosen"]["f_indefinite"].get<bool>());
+  EXPECT_GT(json["chosen"]["margin"].get<double>(), 0.1);
+  const Run c = ruio("check '" + obs + "'", dir);
+  EXPECT_EQ(c.code, 0) << c.out << c.err;
+  std::ifstream md(report);
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find("| # | lambda_f"), std::string::npos);
+  const YAML::Node written = YAML::LoadFile(obs);
+  EXPECT_DOUBLE_EQ(written["reset"]["lambda_f"].as<double>(), 1.1);
+  EXPECT_TRUE(written["notes"]["monte_carlo"].IsDefined());
+}
+
+TEST(CliDesign, BadInputLeavesNoFile) {
+  TempDir dir;
+  const std::string obs = dir.file("observer.yaml");
+  auto noOutput = [&] {
+    EXPECT_FALSE(std::ifstream(obs).good());
+    EXPECT_FALSE(std::ifstream(obs + ".tmp").good());
+  };
+  // No feasible point: λ_f = 9.1 only.
+  std::string plant = smallGridPlant(dir, "{lambda_f: [9.1], lambda_j: [0.5], tau_j: [1]}", "p1.yaml");
+  Run r = ruio("design '" + plant + "' -o '" + obs + "' --quiet", dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("no grid point satisfies Theorem 1"), std::string::npos) << r.err;
+  noOutput();
+  // A grid of zero points.
+  plant = smallGridPlant(dir, "{lambda_j: []}", "p2.yaml");
+  r = ruio("design '" + plant + "' -o '" + obs + "' --quiet", dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("lmi/grid/lambda_j"), std::string::npos) << r.err;
+  noOutput();
+  // NaN in the model.
+  write(dir.file("p3.yaml"), "A: [[-1, 1, 0], [-1, .nan, 0], [0, -1, -1]]\nB: [[0], [0], [1]]\n"
+                             "C: [[1, 0, 0], [0, 0, 1]]\nD: [[-1], [0], [0]]\nuio: {Y: [[1, 1], [1, 1], [1, 1]]}\n");
+  r = ruio("design '" + dir.file("p3.yaml") + "' -o '" + obs + "' --quiet", dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("A"), std::string::npos) << r.err;
+  noOutput();
+  // Rank condition: C D = 0 while D ≠ 0.
+  write(dir.file("p4.yaml"), "A: [[-1, 1, 0], [-1, 0, 0], [0, -1, -1]]\nB: [[0], [0], [1]]\n"
+                             "C: [[1, 0, 0], [0, 0, 1]]\nD: [[0], [1], [0]]\nuio: {Y: [[1, 1], [1, 1], [1, 1]]}\n");
+  r = ruio("design '" + dir.file("p4.yaml") + "' -o '" + obs + "' --quiet", dir);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("rank"), std::string::npos) << r.err;
+  noOutput();
+  // Missing -o, bad --jobs.
+  EXPECT_EQ(ruio("design '" + kPaperPlant + "'", dir).code, 2);
+  EXPECT_EQ(ruio("design '" + kPaperPlant + "' -o '" + obs + "' --jobs=0", dir).code, 2);
+  noOutput();
+}
