@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.13)
 project(reset_uio)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -15,8 +15,8 @@ if(RUIO_SANITIZE)
 endif()
 
 set(RUIO_CATKIN_DEPS
-  roscpp std_msgs geometry_msgs visualization_msgs diagnostic_msgs diagnostic_updater
-  dynamic_reconfigure tf2_ros message_generation)
+  diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation
+  rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
 
 find_package(Eigen3 REQUIRED)
@@ -34,8 +34,8 @@ generate_dynamic_reconfigure_options(cfg/ResetUIO.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES reset_uio_core reset_uio_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs diagnostic_msgs
-                 diagnostic_updater dynamic_reconfigure tf2_ros message_runtime
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs
+                 message_runtime rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -79,11 +79,10 @@ install(TARGETS reset_uio_core reset_uio_ros ruio_design
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/reset_uio/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-file(GLOB RUIO_PY_SCRIPTS CONFIGURE_DEPENDS scripts/*.py)
-if(RUIO_PY_SCRIPTS)
-  catkin_install_python(PROGRAMS ${RUIO_PY_SCRIPTS}
-    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+catkin_install_python(PROGRAMS scripts/plot_run.py scripts/count_test_results.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS bench/run_benchmarks.sh scripts/demo.sh scripts/ruio
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests and benchmarks ------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

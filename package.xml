@@ -19,10 +19,12 @@
   <build_depend>libceres-dev</build_depend>
   <build_depend>libsdp-dev</build_depend>
   <build_depend>libslicot-dev</build_depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
   <build_export_depend>eigen</build_export_depend>
 
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>diagnostic_msgs</depend>
