@@ -6,6 +6,7 @@
 
 #include "paper_fixture.h"
 #include "reset_uio/core/discretization.h"
+#include "reset_uio/core/metrics.h"
 #include "reset_uio/core/reset_observer.h"
 
 using namespace reset_uio;
@@ -70,4 +71,22 @@ TEST(ResetObserver, SampledFlowTracksPlantWithUnknownInput) {
     obs.flow(h, w0.head(1), y0, cfg.plant.C * x);
   }
   EXPECT_LT((obs.estimate(cfg.plant.C * x) - x).norm(), 1e-5);
+}
+
+TEST(Metrics, GramianOfLongSegmentsMatchesLyapunovLimit) {
+  // W(h) → W∞ with NᵀW∞ + W∞N = -I as h → ∞; W(h) = W∞ - Φᵀ W∞ Φ for every h.
+  const Matrix N = test::paperObserver().cuio.N;
+  Eigen::Matrix<double, 9, 9> kron = Eigen::Matrix<double, 9, 9>::Zero();
+  const Matrix I = Matrix::Identity(3, 3);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) kron.block<3, 3>(3 * i, 3 * j) = N(j, i) * I + (i == j ? Matrix(N.transpose()) : Matrix::Zero(3, 3));
+  Eigen::Matrix<double, 9, 1> rhs = -Eigen::Map<const Eigen::Matrix<double, 9, 1>>(I.data());
+  const Eigen::Matrix<double, 9, 1> w = kron.fullPivLu().solve(rhs);
+  const Matrix W_inf = Eigen::Map<const Matrix>(w.data(), 3, 3);
+  ASSERT_LT((N.transpose() * W_inf + W_inf * N + I).norm(), 1e-10);
+  for (double h : {0.01, 1.0, 7.0, 60.0}) {
+    const Matrix Phi = (N * h).exp();
+    EXPECT_LT((errorGramian(N, h) - (W_inf - Phi.transpose() * W_inf * Phi)).norm(), 1e-9 * (1 + W_inf.norm()))
+        << "h = " << h;
+  }
 }
