@@ -32,7 +32,7 @@ echo "machine: $machine"
   echo "Written by \`bench/run_benchmarks.sh\` (\`./scripts/ruio bench\`); measured, not edited by hand."
   echo
   echo "- machine: $machine"
-  echo "- build: \`$WS\` (catkin, CMAKE_BUILD_TYPE=Release)"
+  echo "- build: \`$WS\` (catkin, CMAKE_BUILD_TYPE=Release, unless noted)"
   echo "- each benchmark: min time ${MIN_TIME}s, $REPS repetitions, median shown"
   echo
 } >"$RESULTS.tmp"

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <random>
 
 #include "reset_uio/core/errors.h"
@@ -317,6 +318,8 @@ SdpProblem buildProblem(const Theorem1Data& d, const LmiGridPoint& pt) {
 struct RawSolution {
   SdpStatus status = SdpStatus::kFailed;
   Vector y;
+  bool implied = false;   // not solved: a smaller λ_f with the same (λ_j, τ_j) already failed
+  double t_bound = 0.0;   // then t ≤ this (the failed point's margin)
 };
 
 RawSolution solveRaw(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptions& o) {
@@ -329,6 +332,11 @@ LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptio
   LmiSolution s;
   s.point = pt;
   s.status = raw.status;
+  if (raw.implied) {
+    s.implied = true;
+    s.t = raw.t_bound;
+    return s;
+  }
   const bool usable = raw.status == SdpStatus::kSolved || raw.status == SdpStatus::kReducedAccuracy;
   if (!usable || raw.y.size() == 0) return s;
   Layout L{d.N.rows(), d.C.rows()};
@@ -387,21 +395,70 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
   if (points.empty())
     throw Error(ErrorKind::kConfig, "lmi/grid", "has zero points (every axis needs at least one value)");
   const size_t total = points.size();
-  const long m = Layout{data.N.rows(), data.C.rows()}.size();
+  const Layout layout{data.N.rows(), data.C.rows()};
+  const long m = layout.size();
+
+  // Chains: for each (λ_j, τ_j), the points in ascending λ_f. The best margin t can only
+  // fall as λ_f grows (λ_f P with P > 0 only tightens LMI-stab1), so once a chain fails
+  // (usable solution with t ≤ margin) the rest of it is infeasible without solving.
+  const size_t nf = grid.lambda_f.size(), nj = grid.lambda_j.size(), nt = grid.tau_j.size();
+  std::vector<size_t> f_order(nf);
+  for (size_t i = 0; i < nf; ++i) f_order[i] = i;
+  std::stable_sort(f_order.begin(), f_order.end(),
+                   [&](size_t a, size_t b) { return grid.lambda_f[a] < grid.lambda_f[b]; });
+  std::vector<std::vector<size_t>> chains;
+  for (size_t j = 0; j < nj; ++j)
+    for (size_t k = 0; k < nt; ++k) {
+      std::vector<size_t> chain;
+      for (size_t i : f_order) chain.push_back((i * nj + j) * nt + k);  // index in points()
+      chains.push_back(chain);
+    }
+  auto solveChain = [&](const std::vector<size_t>& chain, const std::function<void(size_t, const RawSolution&)>& emit) {
+    bool failed = false;
+    double bound = 0.0;
+    for (size_t i : chain) {
+      RawSolution r;
+      if (failed && options.skip_implied) {
+        r.implied = true;
+        r.t_bound = bound;
+      } else {
+        try {
+          r = solveRaw(data, points[i], options);
+        } catch (...) {
+          r.status = SdpStatus::kFailed;
+        }
+        const bool usable = r.status == SdpStatus::kSolved || r.status == SdpStatus::kReducedAccuracy;
+        if (usable && r.y.size() == m && r.y(layout.t()) <= options.margin) {
+          failed = true;
+          bound = r.y(layout.t());
+        }
+      }
+      emit(i, r);
+    }
+  };
+
   std::vector<RawSolution> raw(total);
   std::vector<bool> have(total, false);
   size_t done = 0;
   auto report = [&] {
     if (progress) progress(done, total);
   };
+  auto store = [&](size_t i, const RawSolution& r) {
+    if (i >= total || have[i]) return;
+    raw[i] = r;
+    have[i] = true;
+    ++done;
+  };
 
-  // Workers w = 1..jobs-1 take the points i ≡ w (mod jobs); the parent takes i ≡ 0.
-  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(options.jobs), total));
+  // Workers w = 1..jobs-1 take the chains c ≡ w (mod jobs); the parent takes c ≡ 0.
+  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(options.jobs), chains.size()));
   struct Worker {
     pid_t pid = -1;
     int fd = -1;
     std::vector<char> buffer;
   };
+  const size_t rec_len = static_cast<size_t>(m) + 4;  // index, status, implied, t_bound, y
+  const size_t record_bytes = rec_len * sizeof(double);
   std::vector<Worker> workers;
   for (int w = 1; w < jobs; ++w) {
     int fds[2];
@@ -412,33 +469,28 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
       ::close(fds[1]);
       break;
     }
-    if (pid == 0) {  // child: solve its share, stream it, leave without running destructors
+    if (pid == 0) {  // child: solve its chains, stream them, leave without running destructors
       ::close(fds[0]);
       for (const Worker& other : workers) ::close(other.fd);
-      std::vector<double> record(static_cast<size_t>(m) + 2);
+      std::vector<double> record(rec_len);
       bool ok = true;
-      for (size_t i = static_cast<size_t>(w); i < total && ok; i += static_cast<size_t>(jobs)) {
-        RawSolution r;
-        try {
-          r = solveRaw(data, points[i], options);
-        } catch (...) {
-          r.status = SdpStatus::kFailed;
-        }
-        record.assign(record.size(), 0.0);
-        record[0] = static_cast<double>(i);
-        record[1] = statusToInt(r.status);
-        for (long k = 0; k < r.y.size() && k < m; ++k) record[2 + k] = r.y(k);
-        ok = writeAll(fds[1], record.data(), record.size() * sizeof(double));
-      }
+      for (size_t c = static_cast<size_t>(w); c < chains.size() && ok; c += static_cast<size_t>(jobs))
+        solveChain(chains[c], [&](size_t i, const RawSolution& r) {
+          record.assign(rec_len, 0.0);
+          record[0] = static_cast<double>(i);
+          record[1] = statusToInt(r.status);
+          record[2] = r.implied ? 1.0 : 0.0;
+          record[3] = r.t_bound;
+          for (long k = 0; k < r.y.size() && k < m; ++k) record[4 + k] = r.y(k);
+          ok = ok && writeAll(fds[1], record.data(), record_bytes);
+        });
       ::close(fds[1]);
       ::_exit(ok ? 0 : 1);
     }
     ::close(fds[1]);
     workers.push_back({pid, fds[0], {}});
   }
-  const int stride = static_cast<int>(workers.size()) + 1;
-  // If fewer workers started than planned, the parent picks up their shares at the end.
-  const size_t record_bytes = (static_cast<size_t>(m) + 2) * sizeof(double);
+  const size_t stride = workers.size() + 1;
   auto drain = [&](bool block) {
     std::vector<pollfd> fds;
     std::vector<Worker*> owners;
@@ -462,26 +514,26 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
       }
       wk.buffer.insert(wk.buffer.end(), chunk, chunk + got);
       size_t used = 0;
+      std::vector<double> rec(rec_len);
       while (wk.buffer.size() - used >= record_bytes) {
-        std::vector<double> rec(static_cast<size_t>(m) + 2);
         std::memcpy(rec.data(), wk.buffer.data() + used, record_bytes);
         used += record_bytes;
-        const size_t i = static_cast<size_t>(rec[0]);
-        if (i >= total || have[i]) continue;
-        raw[i].status = statusFromInt(static_cast<int>(rec[1]));
-        raw[i].y = Eigen::Map<Vector>(rec.data() + 2, m);
-        have[i] = true;
-        ++done;
+        RawSolution r;
+        r.status = statusFromInt(static_cast<int>(rec[1]));
+        r.implied = rec[2] != 0.0;
+        r.t_bound = rec[3];
+        if (!r.implied) r.y = Eigen::Map<Vector>(rec.data() + 4, m);
+        store(static_cast<size_t>(rec[0]), r);
       }
       wk.buffer.erase(wk.buffer.begin(), wk.buffer.begin() + static_cast<long>(used));
     }
   };
-  for (size_t i = 0; i < total; i += static_cast<size_t>(stride)) {
-    raw[i] = solveRaw(data, points[i], options);
-    have[i] = true;
-    ++done;
-    if (!workers.empty()) drain(false);
-    report();
+  for (size_t c = 0; c < chains.size(); c += stride) {
+    solveChain(chains[c], [&](size_t i, const RawSolution& r) {
+      store(i, r);
+      if (!workers.empty()) drain(false);
+      report();
+    });
   }
   auto anyOpen = [&] {
     for (const Worker& wk : workers)
@@ -500,9 +552,7 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
   // Anything a worker did not deliver (it died, or never started) is solved here.
   for (size_t i = 0; i < total; ++i)
     if (!have[i]) {
-      raw[i] = solveRaw(data, points[i], options);
-      have[i] = true;
-      ++done;
+      store(i, solveRaw(data, points[i], options));
       report();
     }
   std::vector<LmiSolution> out;

@@ -74,6 +74,10 @@ CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& 
     }
     case GainSpec::Method::kOptimal: {
       // Ceres minimisation of J(K) = trace(X W₀) + w trace Σ from the LQR gain (gain_optimizer.h).
+      if (!(gain.weight * gain.noise_sigma * gain.noise_sigma > 0.0))
+        throw Error(ErrorKind::kConfig, "uio/gain/noise_sigma",
+                    "method optimal needs noise_sigma > 0 and weight > 0: without the noise "
+                    "term J0 has no minimiser and K runs off to infinity");
       const Matrix K_lqr =
           lqrObserverGain(MA, sys.C, gain.Q.size() ? gain.Q : Matrix::Identity(n, n),
                           gain.R.size() ? gain.R : Matrix::Identity(p, p));

@@ -1,6 +1,8 @@
 // plant_sim_node: the plant simulator (include/reset_uio/ros/plant_sim_node.h).
 #include <ros/ros.h>
 
+#include <iostream>
+
 #include "reset_uio/core/errors.h"
 #include "reset_uio/ros/plant_sim_node.h"
 
@@ -11,6 +13,7 @@ int main(int argc, char** argv) {
     node.run();
   } catch (const reset_uio::Error& err) {
     ROS_FATAL_STREAM("plant_sim_node: bad parameters: " << err.what());
+    std::cerr << "plant_sim_node: bad parameters: " << err.what() << std::endl;  // also without rosout
     return 1;
   }
   return 0;

@@ -156,11 +156,11 @@ void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
   SupervisorOptions options = estimator_.options().supervisor;
-  options.law = resetLawFromInt(c.reset_law);
-  options.epsilon = c.epsilon;
-  options.enable_reset = c.enable_reset;
-  options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
   try {
+    options.law = resetLawFromInt(c.reset_law);
+    options.epsilon = c.epsilon;
+    options.enable_reset = c.enable_reset;
+    options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
     estimator_.setSupervisorOptions(options);
   } catch (const Error& err) {
     ROS_ERROR_STREAM("reset_uio_node: reconfigure refused: " << err.what());

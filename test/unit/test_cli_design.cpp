@@ -6,12 +6,13 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace {
 
-struct Run {
+struct ToolRun {
   int code = -1;
   std::string out, err;
 };
@@ -32,10 +33,10 @@ class TempDir {
   std::string path_;
 };
 
-Run ruio(const std::string& args, const TempDir& dir) {
+ToolRun ruio(const std::string& args, const TempDir& dir) {
   const std::string err_file = dir.file(".stderr");
   const std::string cmd = std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
-  Run r;
+  ToolRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   char buf[4096];
   size_t got;
@@ -78,10 +79,10 @@ std::string smallGridPlant(const TempDir& dir, const std::string& grid, const st
 
 TEST(CliCheck, PaperObserverPasses) {
   TempDir dir;
-  const Run r = ruio("check '" + kPaperObserver + "'", dir);
+  const ToolRun r = ruio("check '" + kPaperObserver + "'", dir);
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("all checks hold"), std::string::npos);
-  const Run j = ruio("check '" + kPaperObserver + "' --json", dir);
+  const ToolRun j = ruio("check '" + kPaperObserver + "' --json", dir);
   ASSERT_EQ(j.code, 0);
   const auto json = nlohmann::json::parse(j.out);
   EXPECT_TRUE(json["ok"].get<bool>());
@@ -95,9 +96,10 @@ TEST(CliCheck, PerturbedObserversFailWithTheReason) {
     for (auto row : r["reset"]["F"])
       for (size_t j = 0; j < row.size(); ++j) row[j] = -row[j].as<double>();
   });
-  Run r = ruio("check '" + negF + "'", dir);
+  ToolRun r = ruio("check '" + negF + "'", dir);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("LMI-stab1 fails"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("LMI-stab2 fails"), std::string::npos) << r.err;  // -F: LMI-stab1 still holds
+  EXPECT_NE(r.err.find("LMI-stab3 fails"), std::string::npos) << r.err;
 
   const std::string badAR = perturbedObserver(dir, "badAR.yaml", [](YAML::Node& r) {
     r["reset"]["A_R"][1][1] = 1.5;  // paper: 0.3264
@@ -120,7 +122,7 @@ TEST(CliCheck, PerturbedObserversFailWithTheReason) {
 
 TEST(CliEvaluate, JsonShapeAndNumbers) {
   TempDir dir;
-  const Run r = ruio("evaluate '" + kPaperObserver + "' --trials=200 --seed=3 --law=1 --json --quiet", dir);
+  const ToolRun r = ruio("evaluate '" + kPaperObserver + "' --trials=200 --seed=3 --law=1 --json --quiet", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   ASSERT_EQ(json["laws"].size(), 1u);
@@ -146,7 +148,7 @@ TEST(CliDesign, SmallGridEndToEndPassesCheck) {
   TempDir dir;
   const std::string plant = smallGridPlant(dir, "{lambda_f: [1.1], lambda_j: [0.6, 0.8], tau_j: [1, 2]}");
   const std::string obs = dir.file("observer.yaml"), report = dir.file("report.md");
-  const Run r = ruio("design '" + plant + "' -o '" + obs + "' --report='" + report +
+  const ToolRun r = ruio("design '" + plant + "' -o '" + obs + "' --report='" + report +
                          "' --trials=100 --json --quiet", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
@@ -156,7 +158,7 @@ TEST(CliDesign, SmallGridEndToEndPassesCheck) {
     EXPECT_TRUE(json["feasible"][0].contains(key)) << key;
   EXPECT_TRUE(json["chosen"]["f_indefinite"].get<bool>());
   EXPECT_GT(json["chosen"]["margin"].get<double>(), 0.1);
-  const Run c = ruio("check '" + obs + "'", dir);
+  const ToolRun c = ruio("check '" + obs + "'", dir);
   EXPECT_EQ(c.code, 0) << c.out << c.err;
   std::ifstream md(report);
   std::stringstream ss;
@@ -176,7 +178,7 @@ TEST(CliDesign, BadInputLeavesNoFile) {
   };
   // No feasible point: λ_f = 9.1 only.
   std::string plant = smallGridPlant(dir, "{lambda_f: [9.1], lambda_j: [0.5], tau_j: [1]}", "p1.yaml");
-  Run r = ruio("design '" + plant + "' -o '" + obs + "' --quiet", dir);
+  ToolRun r = ruio("design '" + plant + "' -o '" + obs + "' --quiet", dir);
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("no grid point satisfies Theorem 1"), std::string::npos) << r.err;
   noOutput();

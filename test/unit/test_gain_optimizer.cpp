@@ -194,6 +194,14 @@ TEST(GainOptimizer, PaperExampleLowersJ0WithinTheNoiseBound) {
   spec.initial_upper = kUpper;
   const CuioDesign d = designCuio(s.plant.sys, s.plant.Y, spec);
   EXPECT_LT((d.K - r.K).norm(), 1e-9 * r.K.norm());
+  spec.noise_sigma = 0.0;  // no minimiser: designCuio refuses instead of returning a huge K
+  try {
+    designCuio(s.plant.sys, s.plant.Y, spec);
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.kind(), ErrorKind::kConfig);
+    EXPECT_EQ(err.field(), "uio/gain/noise_sigma");
+  }
 }
 
 TEST(GainOptimizer, NoiseFreeDirectionsLeaveLUnchanged) {

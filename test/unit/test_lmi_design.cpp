@@ -242,3 +242,32 @@ TEST(LmiDesign, BadDataIsRejected) {
   }
   EXPECT_THROW(solveGrid(paperData(), LmiGrid{}), Error);  // zero points
 }
+
+// Skipping the SDPs implied infeasible (a smaller λ_f failed) changes no verdict.
+TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
+  LmiGrid g;
+  g.lambda_f = {3.1, 0.1, 2.1, 5.1};  // unsorted on purpose
+  g.lambda_j = {0.1, 0.5, 1.0};
+  g.tau_j = {1, 5, 10};
+  LmiOptions full;
+  full.skip_implied = false;
+  const auto a = solveGrid(paperData(), g, LmiOptions{});
+  const auto b = solveGrid(paperData(), g, full);
+  int implied = 0, feasible = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].feasible, b[i].feasible) << i;
+    EXPECT_FALSE(b[i].implied);
+    if (a[i].implied) {
+      ++implied;
+      EXPECT_LT(b[i].t, 1e-6);             // really infeasible when solved
+      EXPECT_LE(b[i].t, a[i].t + 1e-8);    // and below the bound carried over
+    } else {
+      EXPECT_EQ(a[i].t, b[i].t);
+    }
+    feasible += a[i].feasible;
+  }
+  // λ_f = 0.1 feasible in all 9 chains, 2.1 in 3; 3.1 is solved where 2.1 held (and fails)
+  // and implied in the other 6; 5.1 is implied in all 9.
+  EXPECT_EQ(feasible, 9 + 3);
+  EXPECT_EQ(implied, 6 + 9);
+}

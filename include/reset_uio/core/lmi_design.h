@@ -41,6 +41,10 @@ struct LmiOptions {
   int sector_samples = 20000;  // unit-sphere samples for the sector size
   std::uint64_t sector_seed = 12345;
   int jobs = 1;                // > 1: the grid is split over that many processes (fork)
+  // Skip the SDP where infeasibility is implied: the best t is non-increasing in λ_f
+  // (λ_f P, P > 0, only tightens LMI-stab1), so once (λ_f, λ_j, τ_j) fails, every larger
+  // λ_f with the same (λ_j, τ_j) fails too. Exact, not a heuristic; off = solve every point.
+  bool skip_implied = true;
   SdpOptions sdp;
   void validate() const;       // Error(kConfig, "lmi/...") naming the option
 };
@@ -92,6 +96,7 @@ struct LmiSolution {
   double t = 0.0;               // the SDP margin
   Theorem1Margins margins;      // the double-precision re-check
   bool feasible = false;        // t > margin and margins.min() > 0
+  bool implied = false;         // not solved: infeasible because a smaller λ_f failed; t = its t
   Matrix P, F, R, Q, A_R, H;    // empty unless the SDP returned a usable solution
   bool f_indefinite = false;
   Stab3Result stab3;
