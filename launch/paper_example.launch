@@ -14,7 +14,11 @@
     <arg name="law" value="$(arg law)"/>
     <arg name="epsilon" value="$(arg epsilon)"/>
   </include>
-  <include file="$(find reset_uio)/launch/plant_sim.launch"/>
+  <!-- the plant starts when the observer (and the recorder) listen, so x(0) is seen by both -->
+  <include file="$(find reset_uio)/launch/plant_sim.launch">
+    <arg name="wait_for_subscribers" value="$(eval 2 if arg('record') else 1)"/>
+    <arg name="start_delay" value="1.0"/>
+  </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find reset_uio)/rviz/reset_uio.rviz"/>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"

@@ -29,6 +29,8 @@ if [ "$RVIZ" = true ] && [ -z "${DISPLAY:-}" ]; then
   echo "demo: --rviz needs a display (DISPLAY is empty); running headless" >&2; RVIZ=false
 fi
 
+DESIGN_TOOL="$(catkin_find --first-only --libexec reset_uio ruio_design)"
+[ -x "$DESIGN_TOOL" ] || { echo "demo: ruio_design not built" >&2; exit 1; }
 mkdir -p "$OUT"
 rm -f "$OUT/run.bag" "$OUT"/run.bag.active
 export ROS_HOME="$OUT/ros_home" ROS_LOG_DIR="$OUT/ros_home/log"
@@ -36,7 +38,7 @@ PORT="${RUIO_DEMO_PORT:-$((11400 + RANDOM % 400))}"
 export ROS_MASTER_URI="http://127.0.0.1:$PORT"
 
 echo "== live run: paper_example.launch (law $LAW, epsilon $EPSILON, ${DURATION} s of ROS time)"
-roslaunch -p "$PORT" --wait reset_uio paper_example.launch record:=true bag:="$OUT/run.bag" \
+roslaunch -p "$PORT" "$REPO/launch/paper_example.launch" record:=true bag:="$OUT/run.bag" \
   law:="$LAW" epsilon:="$EPSILON" observer:="$OBSERVER" rviz:="$RVIZ" \
   >"$OUT/roslaunch.log" 2>&1 &
 LAUNCH_PID=$!
@@ -64,16 +66,16 @@ echo "== offline, exact: Table tble-ISE (x(0) = (-5,-5,10), x2 in [-5,5], t_end 
 printf '  law  first reset (s)   ||e||_2   settling (s)   paper: first reset / ||e||_2 / settling\n'
 PAPER=("0.236 / 5.1992 / 3.356" "0.182 / 4.8050 / 3.106" "0.193 / 5.1783 / 4.229" "0.148 / 4.3270 / 3.071")
 for law in 1 2 3 4; do
-  rosrun reset_uio ruio_design simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
+  "$DESIGN_TOOL" simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
     --box-upper=-5,5,10 --law=$law --epsilon="$EPSILON" --json |
     /usr/bin/python3 -c "import json,sys; r=json.load(sys.stdin); b=r['baseline']; r=r['reset']; \
 print('  %d    %9.3f       %8.4f   %8.3f       %s' % ($law, r['first_reset_time'] or float('nan'), \
 r['l2_norm'], r['settling_time'], '${PAPER[$((law - 1))]}')); \
 open('$OUT/offline_cuio.txt','w').write('%.4f %.3f' % (b['l2_norm'], b['settling_time']))"
 done
-read -r cl2 cts < "$OUT/offline_cuio.txt"
+read -r cl2 cts < "$OUT/offline_cuio.txt" || true  # (no trailing newline)
 printf '  C-UIO        -         %8.4f   %8.3f       paper: - / 8.1944 / 6.715\n' "$cl2" "$cts"
-rosrun reset_uio ruio_design simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
+"$DESIGN_TOOL" simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
   --box-upper=-5,5,10 --law="$LAW" --epsilon="$EPSILON" --csv="$OUT/offline_law$LAW.csv" >/dev/null
 /usr/bin/python3 "$REPO/scripts/plot_run.py" "$OUT/offline_law$LAW.csv" -o "$OUT/offline" \
   --observer "$OBSERVER" >/dev/null
