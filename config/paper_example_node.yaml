@@ -25,3 +25,8 @@ markers:
   history: 10.0             # s of vertex trajectories
   period: 0.1               # s between ~markers messages
   scale: 0.2                # rviz metres per error unit
+  cone:                     # jump set boundary eᵀFe = 0 of (R-Obs) in the drawn coordinates
+    enabled: true
+    radius_factor: 1.5      # radius = radius_factor × largest drawn ‖e_vi‖ ...
+    min_radius: 6.0         # ... but at least this (error units; ~ half of ‖e(0)‖)
+    segments: 64            # rim points per nappe

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <algorithm>
 #include <random>
@@ -195,7 +196,25 @@ Theorem1Margins theorem1Margins(const Matrix& N, const Matrix& P, const Matrix& 
   L2 << pt.lambda_j * P + pt.tau_j * F, (P * H).transpose(), P * H, P;
   m.lmi2 = minEig(L2);
   m.p = minEig(P);
+  const double p_max = maxEig(P);
+  m.p_ratio = p_max > 0.0 ? m.p / p_max : 0.0;
   return m;
+}
+
+std::string certificationIssue(const Theorem1Margins& m, double t, double margin) {
+  auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.3g", v);
+    return std::string(buf);
+  };
+  if (!(t > margin)) return "SDP margin t = " + num(t) + " <= lmi/margin " + num(margin);
+  if (!(m.lmi1 > 0.0)) return "LMI-stab1 re-check fails (margin " + num(m.lmi1) + ")";
+  if (!(m.lmi2 > 0.0)) return "LMI-stab2 re-check fails (margin " + num(m.lmi2) + ")";
+  if (!(m.p > 0.0)) return "P is not positive definite (min eig " + num(m.p) + ")";
+  if (!(m.p_ratio >= kMinPConditionRatio))
+    return "P is nearly singular: lambda_min(P)/lambda_max(P) = " + num(m.p_ratio) + " < " +
+           num(kMinPConditionRatio) + ", the eigenvalue re-check is at rounding level";
+  return "";
 }
 
 void Theorem1Data::validate() const {
@@ -335,10 +354,14 @@ LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptio
   if (raw.implied) {
     s.implied = true;
     s.t = raw.t_bound;
+    s.reason = "implied infeasible: a smaller lambda_f with the same (lambda_j, tau_j) failed";
     return s;
   }
   const bool usable = raw.status == SdpStatus::kSolved || raw.status == SdpStatus::kReducedAccuracy;
-  if (!usable || raw.y.size() == 0) return s;
+  if (!usable || raw.y.size() == 0) {
+    s.reason = std::string("SDP returned no usable solution (status ") + toString(raw.status) + ")";
+    return s;
+  }
   Layout L{d.N.rows(), d.C.rows()};
   const long n = L.n;
   const auto P_basis = pBasis(n), S_basis = symBasis(n);
@@ -354,7 +377,8 @@ LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptio
   s.A_R = s.P.llt().solve(s.Q);                                        // A_R = P⁻¹Q
   s.H = s.A_R - s.A_R * d.M + d.M;                                     // (error-dynamic)
   s.margins = theorem1Margins(d.N, s.P, s.F, s.H, pt);
-  s.feasible = s.t > o.margin && s.margins.min() > 0.0;
+  s.reason = certificationIssue(s.margins, s.t, o.margin);
+  s.feasible = s.reason.empty();
   s.f_indefinite = isIndefinite(s.F);
   s.stab3 = bestStab3(s.H, s.F);
   s.sector_share = sectorShare(s.F, sphere);

@@ -1,10 +1,58 @@
 #include "reset_uio/core/uio_design.h"
 
+#include <Eigen/SVD>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/gain_optimizer.h"
 #include "reset_uio/core/riccati.h"
 
 namespace reset_uio {
+
+namespace {
+
+std::string sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3g", v);
+  return buf;
+}
+
+double conditionOf(const Eigen::JacobiSVD<Matrix>& svd) {
+  const auto& sv = svd.singularValues();
+  if (sv.size() == 0) return std::numeric_limits<double>::infinity();
+  const double smin = sv(sv.size() - 1);
+  return smin > 0.0 ? sv(0) / smin : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+double conditionCD(const LinearSystem& sys) {
+  return conditionOf(Eigen::JacobiSVD<Matrix>(sys.C * sys.D));
+}
+
+CuioResiduals cuioResiduals(const LinearSystem& sys, const CuioDesign& d) {
+  auto ratio = [](double num, double den) { return den > 0.0 ? num / den : num; };
+  CuioResiduals r;
+  r.md = ratio((d.M * sys.D).norm(), d.M.norm() * sys.D.norm());
+  const double scale =
+      d.L.norm() * sys.C.norm() + d.M.norm() * sys.A.norm() + d.N.norm() * d.M.norm();
+  r.lc = ratio((d.L * sys.C - d.M * sys.A + d.N * d.M).norm(), scale);
+  return r;
+}
+
+void verifyCuioIdentities(const LinearSystem& sys, const CuioDesign& d) {
+  const CuioResiduals r = cuioResiduals(sys, d);
+  if (!(r.md <= kCuioIdentityTolerance))  // also catches NaN
+    throw Error(ErrorKind::kRank, "M*D",
+                "MD = 0 fails after the design: |MD|/(|M||D|) = " + sci(r.md) + " > " +
+                    sci(kCuioIdentityTolerance) + " (E = -D(CD)^+ + ... is numerically wrong)");
+  if (!(r.lc <= kCuioIdentityTolerance))
+    throw Error(ErrorKind::kSolver, "L*C - M*A + N*M",
+                "the error identity e' = Ne fails after the design: relative residual " +
+                    sci(r.lc) + " > " + sci(kCuioIdentityTolerance));
+}
 
 Matrix uioE(const LinearSystem& sys, const Matrix& Y) {
   sys.validate();
@@ -21,7 +69,16 @@ Matrix uioE(const LinearSystem& sys, const Matrix& Y) {
     throw Error(ErrorKind::kRank, "C*D",
                 "rank(CD) = " + std::to_string(numericalRank(CD)) + " but rank(D) = " +
                     std::to_string(m) + ": the unknown input is not seen by y, no UIO exists");
-  const Matrix CDpinv = (CD.transpose() * CD).ldlt().solve(CD.transpose());  // (CD)⁺
+  const double cond = conditionOf(Eigen::JacobiSVD<Matrix>(CD));
+  if (!(cond <= kCdMaxCondition))
+    throw Error(ErrorKind::kRank, "C*D",
+                "is numerically rank deficient: condition number " + sci(cond) + " > " +
+                    sci(kCdMaxCondition) + "; (CD)^+ and E = -D(CD)^+ + ... would be unreliable");
+  // (CD)⁺ by the normal equations, kept on purpose: what the observer needs is MD = 0,
+  // i.e. (CD)⁺CD = I, and (CDᵀCD)⁻¹(CDᵀCD) stays ≈ I even at cond(CD) 1e10, where an SVD or
+  // QR pseudo-inverse leaves |MD|/(|M||D|) ≈ 1e-6 (doc/readme/robustness.md). Either way
+  // designCuio re-verifies MD = 0 and refuses beyond kCuioIdentityTolerance.
+  const Matrix CDpinv = (CD.transpose() * CD).ldlt().solve(CD.transpose());
   return -sys.D * CDpinv + Y * (Matrix::Identity(p, p) - CD * CDpinv);
 }
 
@@ -55,22 +112,34 @@ CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& 
   const Matrix E = uioE(sys, Y);
   const int n = sys.n(), p = sys.p();
   const Matrix M = Matrix::Identity(n, n) + E * sys.C;
-  const double md = (M * sys.D).norm();
-  if (md > 1e-9 * std::max(1.0, sys.D.norm()))  // (UIO-Cond): MD = 0
-    throw Error(ErrorKind::kRank, "M*D", "is not zero (" + std::to_string(md) + ")");
+  const double md = (M * sys.D).norm() / std::max(1e-300, M.norm() * sys.D.norm());
+  if (!(md <= kCuioIdentityTolerance))  // (UIO-Cond): MD = 0, relative to |M||D|
+    throw Error(ErrorKind::kRank, "M*D",
+                "is not zero: |MD|/(|M||D|) = " + sci(md) + " > " + sci(kCuioIdentityTolerance));
+  std::vector<std::string> warnings;
+  const double cond = conditionCD(sys);
+  if (cond > kCdWarnCondition)
+    warnings.push_back("C*D is ill-conditioned: condition number " + sci(cond) + " > " +
+                       sci(kCdWarnCondition) + " (E and M lose about " +
+                       std::to_string(static_cast<int>(std::log10(cond))) + " digits)");
+  auto finish = [&](CuioDesign d) {
+    verifyCuioIdentities(sys, d);
+    d.warnings = warnings;
+    return d;
+  };
   const Matrix MA = M * sys.A;
   if (!isDetectable(MA, sys.C))
     throw Error(ErrorKind::kDetectability, "(C, MA)",
                 "is not detectable (PBH test): an unstable mode of MA is invisible in y");
   switch (gain.method) {
     case GainSpec::Method::kGiven:
-      return cuioFromGain(sys, Y, E, gain.K);
+      return finish(cuioFromGain(sys, Y, E, gain.K));
     case GainSpec::Method::kLqr: {
       const Matrix Q = gain.Q.size() ? gain.Q : Matrix::Identity(n, n);
       const Matrix R = gain.R.size() ? gain.R : Matrix::Identity(p, p);
       requireShape(Q, n, n, "uio/gain/Q");
       requireShape(R, p, p, "uio/gain/R");
-      return cuioFromGain(sys, Y, E, lqrObserverGain(MA, sys.C, Q, R));
+      return finish(cuioFromGain(sys, Y, E, lqrObserverGain(MA, sys.C, Q, R)));
     }
     case GainSpec::Method::kOptimal: {
       // Ceres minimisation of J(K) = trace(X W₀) + w trace Σ from the LQR gain (gain_optimizer.h).
@@ -85,7 +154,7 @@ CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& 
                                            gain.initial_lower, gain.initial_upper,
                                            gain.initial_vertices);
       const GainObjective objective(sys, E, W0, gain.noise_sigma, gain.weight);
-      return cuioFromGain(sys, Y, E, optimizeObserverGain(objective, K_lqr).K);
+      return finish(cuioFromGain(sys, Y, E, optimizeObserverGain(objective, K_lqr).K));
     }
   }
   throw Error(ErrorKind::kConfig, "uio/gain/method", "unknown gain method");

@@ -77,6 +77,15 @@ MarkerOptions parseMarkers(const YAML::Node& root, int n) {
   markers.history = readPositive(node, "history", path, markers.history);
   markers.period = readPositive(node, "period", path, markers.period);
   markers.scale = readPositive(node, "scale", path, markers.scale);
+  if (const YAML::Node cone = node["cone"]) {
+    const std::string cone_path = path + "/cone";
+    markers.cone = readBool(cone, "enabled", cone_path, markers.cone);
+    markers.cone_radius_factor = readPositive(cone, "radius_factor", cone_path, markers.cone_radius_factor);
+    markers.cone_min_radius = readPositive(cone, "min_radius", cone_path, markers.cone_min_radius);
+    markers.cone_segments = readInt(cone, "segments", cone_path, markers.cone_segments);
+    if (markers.cone_segments < 3)
+      throw Error(ErrorKind::kConfig, cone_path + "/segments", "must be >= 3");
+  }
   return markers;
 }
 
@@ -98,6 +107,7 @@ NodeConfig parseNodeConfig(const YAML::Node& root) {
   config.publish_baseline = readBool(root, "publish_baseline", kRoot, config.publish_baseline);
   config.tf = parseTf(root, n);
   config.markers = parseMarkers(root, n);
+  config.markers.jump_F = config.observer.reset.F;
   return config;
 }
 

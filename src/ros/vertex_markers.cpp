@@ -1,5 +1,9 @@
 #include "reset_uio/ros/vertex_markers.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "reset_uio/core/sector_cone.h"
 #include "reset_uio/core/vertex_supervisor.h"
 
 namespace reset_uio::ros_io {
@@ -13,6 +17,18 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
   return c;
 }
 }  // namespace
+
+VertexMarkers::VertexMarkers(const MarkerOptions& options, std::string frame_id)
+    : options_(options), frame_id_(std::move(frame_id)) {
+  const size_t dims = std::min<size_t>(options_.indices.size(), 3);
+  if (!options_.cone || options_.jump_F.size() == 0 || dims < 2) return;
+  // F_I = F(I, I): eᵀFe restricted to the drawn coordinates (the others set to 0). The
+  // meshes are homogeneous (a cone is scale invariant), so one of radius 1 is scaled.
+  const std::vector<int> drawn(options_.indices.begin(), options_.indices.begin() + dims);
+  const Matrix F_I = principalRestriction(options_.jump_F, drawn);
+  unit_cone_ = dims == 3 ? jumpConeMesh(F_I, 1.0, options_.cone_segments)
+                         : jumpSectorFan(F_I, 1.0, options_.cone_segments);
+}
 
 void VertexMarkers::restart(const Vector& box_lower, const Vector& box_upper) {
   const Matrix corners = boxVertices(box_lower, box_upper);
@@ -55,7 +71,7 @@ visualization_msgs::Marker VertexMarkers::base(const std::string& ns, int id, in
   m.type = type;
   m.action = visualization_msgs::Marker::ADD;
   m.pose.orientation.w = 1.0;
-  m.scale.x = m.scale.y = m.scale.z = 0.05 * options_.scale;
+  m.scale.x = m.scale.y = m.scale.z = 0.1 * options_.scale;  // line width: 0.1 error units
   return m;
 }
 
@@ -78,20 +94,50 @@ visualization_msgs::MarkerArray VertexMarkers::build(const ros::Time& stamp) {
   }
   auto hull = base("vertex_polytope", 0, visualization_msgs::Marker::LINE_LIST, stamp);
   hull.color = color(1.0f, 0.6f, 0.0f);
+  hull.scale.x = 0.2 * options_.scale;
   for (const auto& [i, j] : edges_) {
     if (i >= now.cols() || j >= now.cols()) continue;
     hull.points.push_back(point(now, i));
     hull.points.push_back(point(now, j));
   }
   if (!hull.points.empty()) array.markers.push_back(hull);
+  visualization_msgs::Marker jump_cone;
+  if (cone(now, stamp, jump_cone)) array.markers.push_back(jump_cone);
   if (!reset_points_.empty()) {
     auto resets = base("resets", 0, visualization_msgs::Marker::SPHERE_LIST, stamp);
-    resets.scale.x = resets.scale.y = resets.scale.z = 0.15 * options_.scale;
+    resets.scale.x = resets.scale.y = resets.scale.z = 0.35 * options_.scale;
     resets.color = color(1.0f, 0.1f, 0.1f);
     resets.points = reset_points_;
     array.markers.push_back(resets);
   }
   return array;
+}
+
+bool VertexMarkers::cone(const Matrix& now, const ros::Time& stamp,
+                         visualization_msgs::Marker& out) const {
+  if (unit_cone_.cols() == 0) return false;
+  // Radius in error units: radius_factor × max_i ‖(e_vi)_I‖, at least min_radius.
+  double largest = 0.0;
+  for (long i = 0; i < now.cols(); ++i) {
+    double squared = 0.0;
+    for (size_t axis = 0; axis < options_.indices.size() && axis < 3; ++axis)
+      squared += now(options_.indices[axis], i) * now(options_.indices[axis], i);
+    largest = std::max(largest, std::sqrt(squared));
+  }
+  const double radius = std::max(options_.cone_min_radius, options_.cone_radius_factor * largest);
+  out = base("jump_cone", 0, visualization_msgs::Marker::TRIANGLE_LIST, stamp);
+  out.scale.x = out.scale.y = out.scale.z = 1.0;  // TRIANGLE_LIST: scale multiplies the points
+  out.color = color(0.35f, 1.0f, 0.5f, 0.5f);
+  out.points.reserve(unit_cone_.cols());
+  const double metres = options_.scale * radius;
+  for (long k = 0; k < unit_cone_.cols(); ++k) {
+    geometry_msgs::Point p;
+    p.x = metres * unit_cone_(0, k);
+    p.y = metres * unit_cone_(1, k);
+    p.z = metres * unit_cone_(2, k);
+    out.points.push_back(p);
+  }
+  return true;
 }
 
 }  // namespace reset_uio::ros_io

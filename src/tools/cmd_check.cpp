@@ -1,5 +1,6 @@
 // ruio_design check OBSERVER.yaml [--json]: re-verifies an observer file against the C-UIO
 // of (UIO-Cond) and Theorem 1, by eigenvalues in double precision.
+#include <cmath>
 #include <iostream>
 #include <random>
 
@@ -9,6 +10,7 @@
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/lmi_design.h"
 #include "reset_uio/core/reset_observer.h"
+#include "reset_uio/core/uio_design.h"
 
 namespace reset_uio::tools {
 namespace {
@@ -18,7 +20,9 @@ const char* kUsage =
     "Re-verifies an observer file: N = MA - KC Hurwitz, (LMI-stab1) and (LMI-stab2) at the\n"
     "file's lambda_f, lambda_j, tau_j with Q = P A_R (eigenvalue margins), P > 0, F indefinite,\n"
     "(LMI-stab3) with the best tau_w (holds, or marginal: true up to rounding), and that the\n"
-    "observer's jump (R-Obs) gives e+ = H e with H = A_R - A_R M + M.\n"
+    "observer's jump (R-Obs) gives e+ = H e with H = A_R - A_R M + M; numerics: MD = 0 and\n"
+    "LC - MA + NM = 0 to 1e-8 relative, min/max eig(P) >= 1e-8; cond(CD) > 1e8 is a warning\n"
+    "(stderr, --json \"warnings\").\n"
     "Exit codes: 0 all checks hold, 1 a check fails (the table says which and why),\n"
     "3 the file is malformed (the message names the field), 4 the file cannot be read.\n";
 
@@ -41,11 +45,19 @@ std::vector<Check> runChecks(const ObserverConfig& c) {
   const Matrix N_expected = M * c.plant.A - c.cuio.K * c.plant.C;
   const double n_err = (N - N_expected).norm() / std::max(1.0, N.norm());
   checks.push_back({"N_equals_MA_minus_KC", n_err < 1e-6, n_err, "relative |N - (MA - KC)|_F"});
+  const CuioResiduals res = cuioResiduals(c.plant, c.cuio);
+  checks.push_back({"MD_zero", res.md <= kCuioIdentityTolerance, res.md,
+                    "relative |MD|/(|M||D|) must be <= 1e-8 (UIO-Cond)"});
+  checks.push_back({"error_identity", res.lc <= kCuioIdentityTolerance, res.lc,
+                    "relative |LC - MA + NM| must be <= 1e-8 (e = Z - Mx obeys e' = Ne)"});
   const bool grid_ok = pt.lambda_f > 0.0 && pt.tau_j > 0.0 && pt.lambda_j > 0.0 && pt.lambda_j <= 1.0;
   checks.push_back({"grid_point", grid_ok, pt.lambda_f,
                     "reset/lambda_f > 0, 0 < reset/lambda_j <= 1, reset/tau_j > 0 (Theorem 1)"});
   const Theorem1Margins m = theorem1Margins(N, c.reset.P, c.reset.F, H, pt);
   checks.push_back({"P_positive_definite", m.p > 0.0, m.p, "min eig(P) must be > 0"});
+  checks.push_back({"P_conditioning", m.p_ratio >= kMinPConditionRatio, m.p_ratio,
+                    "min eig(P)/max eig(P) must be >= 1e-8 (else P is numerically singular and "
+                    "the margins certify nothing)"});
   checks.push_back({"LMI-stab1", m.lmi1 > 0.0, m.lmi1,
                     "-max eig(N'P + PN + lambda_f P + F) must be > 0"});
   checks.push_back({"LMI-stab2", m.lmi2 >= 0.0, m.lmi2,
@@ -87,11 +99,19 @@ int run(const std::vector<std::string>& args) {
   const CliArgs cli(args, {}, {"json"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   const std::vector<Check> checks = runChecks(config);
+  std::vector<std::string> warnings;
+  const double cond = conditionCD(config.plant);
+  if (cond > kCdWarnCondition)
+    warnings.push_back("C*D is ill-conditioned: condition number " + std::to_string(cond) +
+                       " > 1e8 (E and M are accurate to about " +
+                       std::to_string(static_cast<int>(16 - std::log10(cond))) + " digits)");
+  for (const std::string& w : warnings) std::cerr << "ruio_design check: warning: " << w << "\n";
   bool all = true;
   for (const Check& c : checks) all = all && c.ok;
   if (cli.has("json")) {
     nlohmann::json out;
     out["ok"] = all;
+    out["warnings"] = warnings;
     out["checks"] = nlohmann::json::array();
     for (const Check& c : checks)
       out["checks"].push_back({{"name", c.name}, {"ok", c.ok}, {"value", numberOrNull(c.value)},

@@ -25,6 +25,8 @@ int run(const std::vector<std::string>& args) {
   const CuioDesign d = designCuio(plant.sys, plant.Y, plant.gain);
   const Eigen::VectorXcd eig = Eigen::EigenSolver<Matrix>(d.N, false).eigenvalues();
   const double md = (d.M * plant.sys.D).norm();
+  const CuioResiduals residuals = cuioResiduals(plant.sys, d);
+  for (const std::string& w : d.warnings) std::cerr << "ruio_design cuio: warning: " << w << "\n";
   if (cli.has("json")) {
     nlohmann::json out;
     out["E"] = toJson(d.E);
@@ -37,7 +39,10 @@ int run(const std::vector<std::string>& args) {
     for (long i = 0; i < eig.size(); ++i) out["eig_N"].push_back({eig(i).real(), eig(i).imag()});
     out["checks"] = {{"rank_CD_equals_rank_D", true}, {"MD_norm", md},
                      {"detectable_C_MA", true}, {"N_hurwitz", true},
-                     {"spectral_abscissa_N", spectralAbscissa(d.N)}};
+                     {"spectral_abscissa_N", spectralAbscissa(d.N)},
+                     {"cond_CD", numberOrNull(conditionCD(plant.sys))},
+                     {"MD_relative", residuals.md}, {"error_identity_relative", residuals.lc}};
+    out["warnings"] = d.warnings;
     std::cout << out.dump(2) << "\n";
     return kOk;
   }
@@ -48,7 +53,10 @@ int run(const std::vector<std::string>& args) {
   for (long i = 0; i < eig.size(); ++i)
     std::cout << " " << eig(i).real() << (eig(i).imag() >= 0 ? "+" : "") << eig(i).imag() << "i";
   std::cout << "\nchecks: D full column rank ok, rank(CD) = rank(D) ok, |MD| = " << md
-            << ", (C, MA) detectable ok, N Hurwitz ok (max Re = " << spectralAbscissa(d.N) << ")\n";
+            << ", (C, MA) detectable ok, N Hurwitz ok (max Re = " << spectralAbscissa(d.N) << ")\n"
+            << "numerics: cond(CD) = " << conditionCD(plant.sys) << ", |MD|/(|M||D|) = " << residuals.md
+            << ", |LC - MA + NM| relative = " << residuals.lc << ", " << d.warnings.size()
+            << " warning(s)\n";
   return kOk;
 }
 

@@ -1,6 +1,7 @@
 // ruio_design design PLANT.yaml -o OBSERVER.yaml: C-UIO (UIO-Cond), Theorem 1 on the
 // (λ_f, λ_j, τ_j) grid (lmi_design.h), Monte Carlo ranking of the feasible points with F
 // indefinite (monte_carlo.h), the best written to the observer file.
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -57,6 +58,12 @@ nlohmann::json candidateJson(const Candidate& c) {
   j["both_improved_share"] = c.ranked ? nlohmann::json(c.mc.both_improved_share) : nlohmann::json();
   j["avg_l2_improvement"] = c.ranked ? nlohmann::json(c.mc.avg_l2_improvement) : nlohmann::json();
   return j;
+}
+
+std::string fmtSci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3g", v);
+  return buf;
 }
 
 std::string fmt(double v, int decimals) {
@@ -129,6 +136,25 @@ int run(const std::vector<std::string>& args) {
   std::vector<Candidate> cands;
   for (const LmiSolution& s : grid)
     if (s.feasible) cands.push_back({s, false, {}});
+  // Numerical concerns, on stderr and in --json "warnings": the C-UIO's, and grid points
+  // whose SDP margin passed but whose P is nearly singular (not certified, see lmi_design.h).
+  std::vector<std::string> warnings = cuio.warnings;
+  {
+    size_t singular = 0;
+    double worst = 1.0;
+    for (const LmiSolution& s : grid)
+      if (!s.feasible && s.t > lmi.options.margin && s.P.size() && s.margins.min() > 0.0 &&
+          !(s.margins.p_ratio >= kMinPConditionRatio)) {
+        ++singular;
+        worst = std::min(worst, s.margins.p_ratio);
+      }
+    if (singular > 0)
+      warnings.push_back(std::to_string(singular) +
+                         " grid point(s) with margin t > lmi/margin not certified: P nearly singular "
+                         "(smallest lambda_min(P)/lambda_max(P) = " + fmtSci(worst) + " < " +
+                         fmtSci(kMinPConditionRatio) + ")");
+  }
+  for (const std::string& w : warnings) std::cerr << "ruio_design design: warning: " << w << "\n";
   size_t indefinite = 0;
   for (const Candidate& c : cands) indefinite += c.lmi.f_indefinite;
   grid_bar.finish(std::to_string(cands.size()) + " feasible, " + std::to_string(indefinite) +
@@ -180,7 +206,9 @@ int run(const std::vector<std::string>& args) {
                              " (" + std::to_string(indefinite) + " with F indefinite)";
   notes["lmi_margins"] = "t = " + fmt(best.lmi.t, 6) + ", LMI-stab1 " + fmt(best.lmi.margins.lmi1, 6) +
                          ", LMI-stab2 " + fmt(best.lmi.margins.lmi2, 6) + ", min eig P " +
-                         fmt(best.lmi.margins.p, 6) + " (trace P = 1)";
+                         fmt(best.lmi.margins.p, 6) + " (trace P = 1), lambda_min/lambda_max(P) " +
+                         fmtSci(best.lmi.margins.p_ratio);
+  for (size_t i = 0; i < warnings.size(); ++i) notes["warning_" + std::to_string(i + 1)] = warnings[i];
   notes["lmi_stab3"] = std::string(best.lmi.stab3.verdict()) + ", tau_w = " +
                        std::to_string(best.lmi.stab3.tau_w) + ", lambda_min = " +
                        std::to_string(best.lmi.stab3.lambda_min);
@@ -223,6 +251,7 @@ int run(const std::vector<std::string>& args) {
     j["chosen"]["monte_carlo"] = toJson(best.mc);
     j["chosen"]["output"] = out_path;
     j["grid_points"] = grid.size();
+    j["warnings"] = warnings;
     std::cout << j.dump(2) << "\n";
   } else {
     printTable(std::cout, cands, chosen, false);

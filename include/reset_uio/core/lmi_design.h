@@ -83,19 +83,29 @@ bool isIndefinite(const Matrix& F);
 // Eigenvalue margins of Theorem 1 at given P, F, H (so Q - QM + PM = PH):
 //   lmi1 = -λ_max(NᵀP + PN + λ_f P + F), lmi2 = λ_min(LMI-stab2), p = λ_min(P);
 // all three > 0 is Theorem 1 in double precision (LMI-stab2 strictly).
+// p_ratio = λ_min(P)/λ_max(P): below kMinPConditionRatio P is numerically singular, the
+// margins are at rounding level relative to ‖P‖ and V(e) = eᵀPe certifies nothing.
 struct Theorem1Margins {
   double lmi1 = 0.0, lmi2 = 0.0, p = 0.0;
+  double p_ratio = 0.0;
   double min() const { return std::min(lmi1, std::min(lmi2, p)); }
 };
 Theorem1Margins theorem1Margins(const Matrix& N, const Matrix& P, const Matrix& F,
                                 const Matrix& H, const LmiGridPoint& point);
+
+constexpr double kMinPConditionRatio = 1e-8;
+// Why a solution with SDP margin t and re-checked margins m is not a certificate of
+// Theorem 1 at the given lmi margin: "" when it is, else the first reason (t ≤ margin,
+// LMI-stab1/LMI-stab2/P margin ≤ 0, or P nearly singular, with the numbers).
+std::string certificationIssue(const Theorem1Margins& m, double t, double margin);
 
 struct LmiSolution {
   LmiGridPoint point;
   SdpStatus status = SdpStatus::kFailed;
   double t = 0.0;               // the SDP margin
   Theorem1Margins margins;      // the double-precision re-check
-  bool feasible = false;        // t > margin and margins.min() > 0
+  bool feasible = false;        // t > margin, margins.min() > 0, P not nearly singular
+  std::string reason;           // why not feasible (certificationIssue), "" when feasible
   bool implied = false;         // not solved: infeasible because a smaller λ_f failed; t = its t
   Matrix P, F, R, Q, A_R, H;    // empty unless the SDP returned a usable solution
   bool f_indefinite = false;

@@ -4,6 +4,9 @@
 //   E = -D (CD)⁺ + Y (I - CD (CD)⁺),  M = I + E C (so M D = 0),
 //   N = M A - K C,  G = M B,  L = K (I + C E) - M A E.
 // The error e = x̂ - x obeys e' = N e and e = Z - M x at all times.
+#include <string>
+#include <vector>
+
 #include "reset_uio/core/linear_system.h"
 
 namespace reset_uio {
@@ -24,9 +27,33 @@ struct GainSpec {
 struct CuioDesign {
   Matrix E, M, N, G, L, K;
   Matrix Y;  // the free matrix the design used
+  std::vector<std::string> warnings;  // numerical concerns of a design that was accepted
 };
 
-// E from (UIO-Cond); checks D full column rank and rank(CD) = rank(D).
+// Conditioning limits of CD, whose pseudo-inverse builds E: above kCdWarnCondition the
+// design warns (E, M lose about log10(cond) digits), above kCdMaxCondition it is refused.
+constexpr double kCdWarnCondition = 1e8;
+constexpr double kCdMaxCondition = 1e12;
+// The C-UIO identities MD = 0 and LC - MA + NM = 0 (e = Z - Mx obeys e' = Ne) must hold
+// to this relative accuracy after the design, or it is refused.
+constexpr double kCuioIdentityTolerance = 1e-8;
+
+// 2-norm condition number σ_max/σ_min of CD (its m singular values); +inf if σ_min = 0.
+double conditionCD(const LinearSystem& sys);
+
+// Relative residuals of the C-UIO identities:
+//   md = |MD|_F / (|M|_F |D|_F),  lc = |LC - MA + NM|_F / (|L|_F|C|_F + |M|_F|A|_F + |N|_F|M|_F).
+struct CuioResiduals {
+  double md = 0.0, lc = 0.0;
+};
+CuioResiduals cuioResiduals(const LinearSystem& sys, const CuioDesign& d);
+
+// Throws Error(kRank, "M*D") or Error(kSolver, "L*C - M*A + N*M") naming the residual
+// when it exceeds kCuioIdentityTolerance.
+void verifyCuioIdentities(const LinearSystem& sys, const CuioDesign& d);
+
+// E from (UIO-Cond); checks D full column rank, rank(CD) = rank(D) and
+// cond(CD) <= kCdMaxCondition (Error kRank, field "C*D", with the number).
 Matrix uioE(const LinearSystem& sys, const Matrix& Y);
 
 // LQR on the dual: X solves the CARE for ((MA)ᵀ, Cᵀ, Q, R), K = X Cᵀ R⁻¹.
@@ -36,7 +63,8 @@ Matrix lqrObserverGain(const Matrix& MA, const Matrix& C, const Matrix& Q, const
 CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& E,
                         const Matrix& K);
 
-// Full design: validate, E and M, detectability of (C, MA), K by the spec, N Hurwitz.
+// Full design: validate, E and M, detectability of (C, MA), K by the spec, N Hurwitz,
+// then verifyCuioIdentities. cond(CD) > kCdWarnCondition lands in warnings.
 // Method kOptimal starts from LQR and needs gain_optimizer (designCuio handles it there).
 CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& gain);
 

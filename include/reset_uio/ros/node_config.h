@@ -7,7 +7,8 @@
 //   input_history: 5.0             s of u samples kept to pick the held u (held_input.h)
 //   tf: {enabled: false, parent_frame: world, child_frame: reset_uio_estimate,
 //        position_indices: [0, 1, 2]}      x̂ entries used as translation x, y, z
-//   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0}
+//   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0,
+//             cone: {enabled: true, radius_factor: 1.5, min_radius: 0.5, segments: 64}}
 // Errors are reset_uio::Error naming the key ("~tf/position_indices").
 #include <string>
 #include <vector>
@@ -31,6 +32,13 @@ struct MarkerOptions {
   double history = 10.0;               // seconds of vertex trajectories kept
   double period = 0.1;                 // seconds between ~markers messages (ROS time)
   double scale = 1.0;                  // metres per error unit in rviz
+  // The jump cone eᵀFe = 0 of (R-Obs) in the drawn coordinates (vertex_markers.h): its
+  // radius is radius_factor × the largest drawn ‖e_vi‖, at least min_radius (error units).
+  bool cone = true;
+  double cone_radius_factor = 1.5;
+  double cone_min_radius = 0.5;
+  int cone_segments = 64;
+  Matrix jump_F;                       // F of (R-Obs), copied from the observer design
 };
 
 struct NodeConfig {

@@ -5,6 +5,10 @@
 //   ns "vertex_polytope"      LINE_LIST of the current vertex set (images of the box edges:
 //                             the hull of Theorem 3 that contains the true error)
 //   ns "resets"               SPHERE_LIST of every vertex at each reset instant t_k^-
+//   ns "jump_cone"            TRIANGLE_LIST of the jump set boundary eᵀFe = 0 of (R-Obs)
+//                             restricted to the drawn coordinates (sector_cone.h): the cone
+//                             for 3 coordinates, the filled sector {eᵀF₂e ≤ 0} for 2; its
+//                             radius follows the current vertex set (~markers/cone/*)
 #include <deque>
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -16,8 +20,8 @@ namespace reset_uio::ros_io {
 
 class VertexMarkers {
  public:
-  VertexMarkers(const MarkerOptions& options, std::string frame_id)
-      : options_(options), frame_id_(std::move(frame_id)) {}
+  // options.jump_F: the F of (R-Obs); an empty F (or cone: false) draws no cone.
+  VertexMarkers(const MarkerOptions& options, std::string frame_id);
 
   // box: the initial box (its corners, in boxVertices order, define the polytope edges).
   void restart(const Vector& box_lower, const Vector& box_upper);
@@ -30,9 +34,12 @@ class VertexMarkers {
   geometry_msgs::Point point(const Matrix& vertices, long column) const;
   visualization_msgs::Marker base(const std::string& ns, int id, int type,
                                   const ros::Time& stamp) const;
+  // The jump cone (or sector) sized to the vertex set `now`; false if there is none.
+  bool cone(const Matrix& now, const ros::Time& stamp, visualization_msgs::Marker& out) const;
 
   MarkerOptions options_;
   std::string frame_id_;
+  Matrix unit_cone_;  // 3×3T mesh of radius 1 in the drawn coordinates (empty: none)
   std::vector<std::pair<long, long>> edges_;  // vertex pairs differing in one box coordinate
   std::deque<std::pair<ros::Time, Matrix>> history_;
   std::vector<geometry_msgs::Point> reset_points_;

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Builds reset_uio_core, ruio_design and the unit gtests (test/unit/*.cpp) with
+# AddressSanitizer + UndefinedBehaviorSanitizer (CMake option RUIO_SANITIZE) in a workspace
+# of their own and runs every unit gtest, one JUnit XML per binary in OUT_DIR.
+#   scripts/sanitize_tests.sh OUT_DIR            (workspace: $RUIO_SAN_WS, default /tmp/ruio_ws_san)
+# Exit code: 0 all pass, 1 a test failed or a sanitizer reported, 2 bad usage / build failure.
+# Only the core and the unit tests are built (no ROS nodes, rostests or benchmarks); the
+# tests that run ruio_design (test_cli_design, test_paper_scenario, ...) run the sanitized one.
+set -eo pipefail
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="${1:-}"
+[ -n "$OUT" ] || { echo "usage: $0 OUT_DIR" >&2; exit 2; }
+mkdir -p "$OUT"
+OUT="$(cd "$OUT" && pwd)"
+WS="${RUIO_SAN_WS:-/tmp/ruio_ws_san}"
+JOBS="${RUIO_JOBS:-2}"
+log() { printf '[sanitize] %s\n' "$*" >&2; }
+
+if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.bash; fi
+mkdir -p "$WS/src"
+ln -sfn "$REPO" "$WS/src/reset_uio"
+mapfile -t TESTS < <(cd "$REPO/test/unit" && ls -1 *.cpp | sed 's/\.cpp$//')
+start=$SECONDS
+log "building reset_uio_core, ruio_design and ${#TESTS[@]} unit tests in $WS (log: $WS/build.log)"
+# catkin_make configures the workspace, then makes only the named targets.
+(cd "$WS" && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+   -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
+  tail -n 40 "$WS/build.log" >&2; log "build failed"; exit 2; }
+log "build: $((SECONDS - start)) s"
+
+BIN="$WS/devel/lib/reset_uio"
+# halt_on_error makes a UBSan report fail the test (it only prints by default).
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:${ASAN_OPTIONS:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+failed=0
+run_start=$SECONDS
+for t in "${TESTS[@]}"; do
+  t_start=$SECONDS
+  rc=0
+  (cd "$REPO" && "$BIN/$t" --gtest_output="xml:$OUT/$t.xml") >"$OUT/$t.log" 2>&1 || rc=$?
+  if grep -qE "ERROR: (Address|Leak)Sanitizer|runtime error:" "$OUT/$t.log"; then
+    [ "$rc" -ne 0 ] || rc=99  # a report in a child process (ruio_design) still fails the test
+  fi
+  if [ "$rc" -ne 0 ]; then
+    failed=$((failed + 1))
+    log "FAIL $t (exit $rc, $((SECONDS - t_start)) s), see $OUT/$t.log"
+    # A sanitizer abort before gtest wrote its XML: one failing case so CI still counts it.
+    if [ ! -s "$OUT/$t.xml" ] || [ "$rc" -eq 99 ]; then
+      msg=$(grep -m1 -E "ERROR: |runtime error:" "$OUT/$t.log" | sed 's/[<>&"]/_/g' || true)
+      printf '<?xml version="1.0"?>\n<testsuites><testsuite name="%s_sanitizer" tests="1" failures="1">'\
+'<testcase classname="sanitizer" name="%s"><failure message="exit %s: %s"/></testcase>'\
+'</testsuite></testsuites>\n' "$t" "$t" "$rc" "$msg" >"$OUT/${t}_sanitizer.xml"
+    fi
+  else
+    log "ok   $t ($((SECONDS - t_start)) s)"
+  fi
+done
+log "${#TESTS[@]} binaries, $failed failed; tests $((SECONDS - run_start)) s, total $((SECONDS - start)) s"
+[ "$failed" -eq 0 ]
