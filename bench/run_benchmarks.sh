@@ -89,6 +89,11 @@ if not core and not parts:
     print()
 PY
 done
+# Keep the sections bench/soak.sh and bench/valgrind_node.sh wrote into the previous file.
+/usr/bin/python3 "$REPO/bench/ros/results_section.py" --carry "$RESULTS" "$RESULTS.tmp" "Soak" "valgrind"
 mv "$RESULTS.tmp" "$RESULTS"
 echo "wrote $RESULTS"
 cat "$RESULTS"
+
+# Last step: the ROS node end to end benchmark (its own "Node end to end" section).
+"$REPO/bench/node_bench.sh"

@@ -17,12 +17,10 @@ void HeldInput::push(double t, const Vector& u) {
 }
 
 std::optional<Vector> HeldInput::heldOver(double t_start, double t_end) const {
-  std::optional<Vector> held;
-  for (const auto& s : samples_) {
-    if (s.t > t_start + kStampTolerance) break;
-    held = s.u;
-  }
-  if (held) return held;
+  // The last u stamped at or before t_start (binary search: the history may hold thousands).
+  const auto after = std::upper_bound(samples_.begin(), samples_.end(), t_start + kStampTolerance,
+                                      [](double s, const Stamped& x) { return s < x.t; });
+  if (after != samples_.begin()) return std::prev(after)->u;
   if (!samples_.empty() && samples_.front().t <= t_end + kStampTolerance)
     return samples_.front().u;
   return std::nullopt;

@@ -1,0 +1,9 @@
+# ROS benchmark nodes (bench/ros/*.cpp, one executable each): signal_publisher, latency_probe,
+# relay_node, driven by bench/node_bench.sh, bench/soak.sh; never run by the tests.
+file(GLOB RUIO_BENCH_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/ros/*.cpp)
+foreach(bench_src ${RUIO_BENCH_ROS_SOURCES})
+  get_filename_component(bench_name ${bench_src} NAME_WE)
+  add_executable(${bench_name} ${bench_src})
+  add_dependencies(${bench_name} ${PROJECT_NAME}_generate_messages_cpp)
+  target_link_libraries(${bench_name} reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+endforeach()
