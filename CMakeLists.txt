@@ -79,9 +79,11 @@ install(TARGETS reset_uio_core reset_uio_ros ruio_design
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/reset_uio/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_run.py scripts/count_test_results.py
+catkin_install_python(PROGRAMS bench/ros/results_section.py scripts/count_test_results.py
+  scripts/plot_run.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS bench/run_benchmarks.sh scripts/demo.sh scripts/ruio
+install(PROGRAMS bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench/valgrind_node.sh
+  scripts/demo.sh scripts/ruio scripts/rviz_screenshot.sh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests and benchmarks ------------------------------------------------------------
