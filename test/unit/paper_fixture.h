@@ -1,5 +1,10 @@
 #pragma once
 // The paper's simulation example, shared by the unit tests.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "reset_uio/core/config_io.h"
@@ -22,6 +27,28 @@ inline Matrix rows(std::initializer_list<std::initializer_list<double>> r) {
     ++i;
   }
   return M;
+}
+
+// One run of the ruio_design binary: exit code, stdout, and stderr (through a file in dir).
+struct ToolRun {
+  int code = -1;
+  std::string out, err;
+};
+inline ToolRun runDesignTool(const std::string& args, const std::string& dir) {
+  const std::string err_file = dir + "/.stderr";
+  const std::string cmd = std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
+  ToolRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  size_t got;
+  while ((got = fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, got);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::stringstream ss;
+  ss << std::ifstream(err_file).rdbuf();
+  r.err = ss.str();
+  std::remove(err_file.c_str());
+  return r;
 }
 
 }  // namespace reset_uio::test

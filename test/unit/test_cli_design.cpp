@@ -10,12 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "paper_fixture.h"
+
 namespace {
 
-struct ToolRun {
-  int code = -1;
-  std::string out, err;
-};
+using reset_uio::test::ToolRun;
 
 class TempDir {
  public:
@@ -25,6 +24,7 @@ class TempDir {
   }
   ~TempDir() { std::system(("rm -rf '" + path_ + "'").c_str()); }
   std::string file(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
   bool empty() const {
     return std::system(("test -z \"$(ls -A '" + path_ + "')\"").c_str()) == 0;
   }
@@ -34,21 +34,7 @@ class TempDir {
 };
 
 ToolRun ruio(const std::string& args, const TempDir& dir) {
-  const std::string err_file = dir.file(".stderr");
-  const std::string cmd = std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
-  ToolRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  size_t got;
-  while ((got = fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, got);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream ss;
-  ss << err.rdbuf();
-  r.err = ss.str();
-  std::remove(err_file.c_str());
-  return r;
+  return reset_uio::test::runDesignTool(args, dir.path());
 }
 
 const std::string kPaperObserver = std::string(RUIO_SOURCE_DIR) + "/config/paper_example_observer.yaml";

@@ -232,31 +232,14 @@ TEST(CuioIdentities, CorruptedDesignsAreRefusedNamingTheIdentity) {
 
 namespace {
 
-struct ToolRun {
-  int code = -1;
-  std::string out, err;
-};
+using test::ToolRun;
 
 std::string tempDir() {
   char tmpl[] = "/tmp/ruio_robust_XXXXXX";
   return mkdtemp(tmpl);
 }
 
-ToolRun ruio(const std::string& args, const std::string& dir) {
-  const std::string err_file = dir + "/.stderr";
-  const std::string cmd = std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
-  ToolRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  size_t got;
-  while ((got = fread(buf, 1, sizeof(buf), pipe)) > 0) r.out.append(buf, got);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::stringstream ss;
-  ss << std::ifstream(err_file).rdbuf();
-  r.err = ss.str();
-  return r;
-}
+ToolRun ruio(const std::string& args, const std::string& dir) { return test::runDesignTool(args, dir); }
 
 std::string plantYaml(const std::string& dir, const std::string& name, const std::string& D) {
   const std::string path = dir + "/" + name;

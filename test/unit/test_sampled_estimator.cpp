@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "paper_fixture.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/held_input.h"
@@ -16,16 +17,7 @@
 namespace reset_uio {
 namespace {
 
-Matrix rows(std::initializer_list<std::initializer_list<double>> r) {
-  Matrix M(r.size(), r.begin()->size());
-  long i = 0;
-  for (const auto& row : r) {
-    long j = 0;
-    for (double v : row) M(i, j++) = v;
-    ++i;
-  }
-  return M;
-}
+using test::rows;
 
 // The paper's plant, its K (LQR, Q = R = I) and Y, and the chosen P, F, A_R
 // (λ_f = 1.1, λ_j = 0.8, τ_j = 1), to the paper's 4 decimals.
