@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "percentile.h"
 #include "reset_uio/ResetEvent.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
@@ -31,12 +32,6 @@ struct Episode {
   std::vector<double> reset_t;
 };
 
-double pct(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(i), v.end());
-  return v[i];
-}
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "paper_stream.h"
+#include "percentile.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/ros/msg_conversions.h"
 
@@ -26,12 +27,6 @@ void sleepUntil(double t) {
   ts.tv_nsec = static_cast<long>((t - std::floor(t)) * 1e9);
   while (clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &ts, nullptr) != 0) {
   }
-}
-double pct(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(i), v.end());
-  return v[i];
 }
 }  // namespace
 

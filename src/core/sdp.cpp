@@ -39,6 +39,18 @@ T* cmalloc(size_t count) {
   return static_cast<T*>(p);
 }
 
+// Frees a CSDP constraint's linked list of sparse blocks (allocated with cmalloc).
+void freeBlockChain(sparseblock* p) {
+  while (p) {
+    sparseblock* next = p->next;
+    std::free(p->entries);
+    std::free(p->iindices);
+    std::free(p->jindices);
+    std::free(p);
+    p = next;
+  }
+}
+
 bool isSymmetric(const Matrix& M) {
   const double scale = 1.0 + M.cwiseAbs().maxCoeff();
   return (M - M.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale;
@@ -90,15 +102,7 @@ struct CsdpProblem {
     }
     if (constraints) {
       for (int i = 1; i <= k; ++i) {
-        sparseblock* p = constraints[i].blocks;
-        while (p) {
-          sparseblock* next = p->next;
-          std::free(p->entries);
-          std::free(p->iindices);
-          std::free(p->jindices);
-          std::free(p);
-          p = next;
-        }
+        freeBlockChain(constraints[i].blocks);
       }
       std::free(constraints);
     }
@@ -203,14 +207,7 @@ int runCsdp(CsdpProblem& prob, const SdpOptions& o, double* pobj, double* dobj) 
   free_mat(dZ);
   free_mat(dX);
   for (double* v : vecs) std::free(v);
-  for (sparseblock* p = fill.blocks; p;) {
-    sparseblock* next = p->next;
-    std::free(p->entries);
-    std::free(p->iindices);
-    std::free(p->jindices);
-    std::free(p);
-    p = next;
-  }
+  freeBlockChain(fill.blocks);
   return ret;
 }
 
