@@ -62,7 +62,7 @@ for t in "${TARGETS[@]}"; do
   echo "[fuzz] running $t for ${SECONDS_PER}s" >&2
   log="$OUT/$t.log"
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
-    "$OUT/$t" -max_total_time="$SECONDS_PER" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+    "$OUT/$t" -max_total_time="$SECONDS_PER" -timeout="${RUIO_FUZZ_TIMEOUT:-10}" ${RUIO_FUZZ_SEED:+-seed=$RUIO_FUZZ_SEED} -rss_limit_mb=2048 -max_len=4096 \
       -print_final_stats=1 -artifact_prefix="$art/" "${dict[@]}" "$corpus" "$HERE/seeds/$t" \
       >"$log" 2>&1
   rc=$?
