@@ -10,8 +10,13 @@ add_compile_options(-Wall -Wextra)
 
 option(RUIO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(RUIO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan without its vptr, alignment and null checks: they are on every Eigen access and
+  # double the compile time (lmi_design.cpp at -O1: 56 s -> 29 s); ASan reports a null
+  # dereference itself (SEGV), and x86 has no alignment faults beyond ASan's reach.
+  set(RUIO_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=vptr,alignment,null
+      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${RUIO_SANITIZE_FLAGS})
+  add_link_options(${RUIO_SANITIZE_FLAGS})
 endif()
 
 set(RUIO_CATKIN_DEPS

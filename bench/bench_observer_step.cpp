@@ -23,9 +23,14 @@
 #include <random>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/reset_observer.h"
+#include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/vertex_supervisor.h"
+#include "ros/paper_stream.h"
 
 // ---------------------------------------------------------------- allocation counting
 extern "C" void* __libc_malloc(size_t);
@@ -286,6 +291,87 @@ void BM_CoreStepAllocBreakdown(benchmark::State& state) {
   state.counters["law_holds"] = double(holds) / it;
 }
 BENCHMARK(BM_CoreStepAllocBreakdown)->Args({3, 2})->Args({50, 1024})->ArgNames({"n", "Nv"});
+
+// ---------------------------------------------------------------- flowToEvent
+// The supervisor step the node and the simulator run (resets located inside the step):
+// flowToEvent(dt), decide(), jump() if due. Allocations of the calls without an event
+// inside the step (flowed = dt) and of those with one are counted apart.
+void BM_FlowToEvent(benchmark::State& state) {
+  const long n = state.range(0), nv = state.range(1);
+  const Problem pr = makeProblem(n, nv);
+  reset_uio::VertexSupervisor sup(pr.cuio.N, pr.P, pr.F, pr.H);
+  sup.initialize(pr.Ev0);
+  for (int i = 0; i < 4; ++i) sup.flowToEvent(kDt);  // fills the discretiser's cache
+  sup.initialize(pr.Ev0);
+  size_t a_plain = 0, a_event = 0;
+  long plain = 0, events = 0, k = 0;
+  for (auto _ : state) {
+    g_allocs = 0;
+    g_counting = true;
+    const bool event = sup.flowToEvent(kDt) < kDt;
+    const reset_uio::SupervisorDecision d = sup.decide();
+    if (d.reset) sup.jump();
+    g_counting = false;
+    (event ? a_event : a_plain) += g_allocs;
+    (event ? events : plain) += 1;
+    if (++k == kReinitEvery) {
+      state.PauseTiming();
+      sup.initialize(pr.Ev0, sup.time());
+      k = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.counters["allocs_no_event"] = plain ? double(a_plain) / double(plain) : 0.0;
+  state.counters["allocs_event"] = events ? double(a_event) / double(events) : 0.0;
+  state.counters["event_share"] = double(events) / double(state.iterations());
+}
+BENCHMARK(BM_FlowToEvent)->Args({3, 2})->Args({10, 16})->Args({50, 1024})->ArgNames({"n", "Nv"});
+
+// ---------------------------------------------------------------- the node's whole sample
+// SampledEstimator::process, the per-sample path of reset_uio_node and `ruio_design replay`
+// (validation, C-UIO baseline, R-UIO flow, located resets, estimates), on the paper
+// example's 1 kHz stream (bench/ros/paper_stream.h: the node benchmark's): 20 s of samples,
+// replayed from t = 0 with a restart (gap) at the wrap. Counters: allocations and resets
+// per sample (the Sample's own vectors are built outside the loop, as the node's message is).
+void BM_SampledEstimatorProcess(benchmark::State& state) {
+  const double h = 1e-3;
+  const auto cfg = reset_uio::loadObserverConfig(sourceDir() + "/config/paper_example_observer.yaml");
+  const YAML::Node node = YAML::LoadFile(sourceDir() + "/config/paper_example_node.yaml");
+  const reset_uio::EstimatorOptions opt = reset_uio::parseEstimatorOptions(node, 3, "~");
+  reset_uio::bench::PaperStream stream(sourceDir() + "/config/paper_example_plant.yaml", h);
+  std::vector<reset_uio::Sample> samples(20000);
+  for (auto& s : samples) {
+    s.t = stream.t();
+    s.u = stream.u();
+    s.y = stream.y();
+    stream.step(s.u);
+  }
+  reset_uio::SampledEstimator est(cfg, opt);
+  size_t k = 0, allocs = 0;
+  long resets = 0;
+  double t_offset = 0.0;
+  g_allocs = 0;
+  for (auto _ : state) {
+    reset_uio::Sample& s = samples[k];
+    const double t_data = s.t;
+    s.t = t_data + t_offset;
+    g_counting = true;
+    const reset_uio::EstimatorStep step = est.process(s);
+    g_counting = false;
+    s.t = t_data;
+    resets += long(step.resets.size());
+    benchmark::DoNotOptimize(est.estimate().data());
+    if (++k == samples.size()) {  // next lap: a gap > max_gap restarts the observer
+      k = 0;
+      t_offset += samples.back().t + 2.0 * opt.max_gap;
+    }
+  }
+  allocs = g_allocs;
+  const double it = double(state.iterations());
+  state.counters["allocs_per_sample"] = double(allocs) / it;
+  state.counters["resets_per_sample"] = double(resets) / it;
+}
+BENCHMARK(BM_SampledEstimatorProcess);
 
 void Args(benchmark::internal::Benchmark* b) {
   for (long n : {3, 10, 20, 50})

@@ -82,6 +82,21 @@ if parts:
         print(f"| {k.split('/', 1)[1]} | {b['obs_flow_allocs']:.1f} | {b['sup_flow_allocs']:.1f} | "
               f"{b['decide_allocs_law_false']:.1f} | {b['decide_allocs_law_true']:.1f} |")
     print()
+fte = {k: v for k, v in med.items() if k.startswith("BM_FlowToEvent/")}
+if fte:
+    print("flowToEvent(dt) + decide() + jump() if due (the node's and the simulator's supervisor step; "
+          "heap allocations per call without / with a located event inside the step):\n")
+    print("| case | time | allocs, no event | allocs, event | share of steps with an event |")
+    print("|---|---|---|---|---|")
+    for k, b in fte.items():
+        print(f"| {k.split('/', 1)[1]} | {fmt(ns(b))} | {b['allocs_no_event']:.1f} | {b['allocs_event']:.1f} | "
+              f"{b['event_share']:.4f} |")
+    print()
+proc = med.get("BM_SampledEstimatorProcess")
+if proc:
+    print("SampledEstimator::process, the node's whole per-sample core path (paper example, 1 kHz stream): "
+          f"{fmt(ns(proc))} CPU per sample, {proc['allocs_per_sample']:.1f} heap allocations per sample "
+          f"(the step record's vectors), {proc['resets_per_sample']:.5f} resets per sample.\n")
 if not core and not parts:
     print("| benchmark | time |\n|---|---|")
     for k, b in med.items():

@@ -11,6 +11,18 @@ foreach(test_src ${RUIO_UNIT_TESTS})
   add_dependencies(${test_name} ruio_design)
 endforeach()
 
+# One gtest binary per file in test/unit_ros: the ROS wrapper's ROS-free parts (param
+# parsing), linked with reset_uio_ros; still no master needed.
+file(GLOB RUIO_UNIT_ROS_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit_ros/*.cpp)
+foreach(test_src ${RUIO_UNIT_ROS_TESTS})
+  get_filename_component(test_name ${test_src} NAME_WE)
+  catkin_add_gtest(${test_name} ${test_src} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_dependencies(${test_name} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  target_link_libraries(${test_name} reset_uio_ros reset_uio_core ${catkin_LIBRARIES}
+                        ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(${test_name} PRIVATE RUIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+
 # rostest: each test/integration/NAME.test with a NAME.cpp is a gtest node; a .test
 # without one (python test nodes) is added as is.
 find_package(rostest REQUIRED)

@@ -13,6 +13,9 @@ publish_baseline: true      # ~baseline_estimate: the C-UIO on the same samples
 max_gap: 1.0                # s between y samples before the observer reinitialises
 max_future: 0.5             # s a stamp may lead ROS time
 input_history: 5.0          # s of u samples kept
+queue_size:                 # roscpp queues: 1 s at 1 kHz (a stalled reader loses nothing)
+  input: 1000               # u, y subscribers
+  output: 1000              # ~estimate, ~baseline_estimate, ~lyapunov, ~reset_events
 frame_id: reset_uio_error
 tf:
   enabled: false

@@ -16,7 +16,7 @@ def count(folder):
             root = ET.parse(path).getroot()
         except ET.ParseError as err:
             failed += 1
-            names.append(f"{path.name}: unreadable result file ({err})")
+            names.append(f"{path.relative_to(folder)}: unreadable result file ({err})")
             continue
         for case in root.iter("testcase"):
             if case.find("skipped") is not None:
@@ -24,7 +24,7 @@ def count(folder):
             bad = case.find("failure") is not None or case.find("error") is not None
             if bad:
                 failed += 1
-                names.append(f"{path.name}: {case.get('classname')}.{case.get('name')}")
+                names.append(f"{path.relative_to(folder)}: {case.get('classname')}.{case.get('name')}")
             else:
                 passed += 1
     return passed, failed, names

@@ -3,6 +3,9 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer (CMake option RUIO_SANITIZE) in a workspace
 # of their own and runs every unit gtest, one JUnit XML per binary in OUT_DIR.
 #   scripts/sanitize_tests.sh OUT_DIR            (workspace: $RUIO_SAN_WS, default /tmp/ruio_ws_san)
+# Built -O1 -g1 (line tables for the reports; -O2 -g took 4x as long to compile, 37 min here).
+# `./scripts/ruio test` runs it with OUT_DIR in its test_results, so every sanitized gtest
+# case is counted in the final `N passed, N failed` beside the normal runs.
 # Exit code: 0 all pass, 1 a test failed or a sanitizer reported, 2 bad usage / build failure.
 # Only the core and the unit tests are built (no ROS nodes, rostests or benchmarks); the
 # tests that run ruio_design (test_cli_design, test_paper_scenario, ...) run the sanitized one.
@@ -18,14 +21,16 @@ JOBS="${RUIO_JOBS:-2}"
 log() { printf '[sanitize] %s\n' "$*" >&2; }
 
 if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.bash; fi
-mkdir -p "$WS/src"
-ln -sfn "$REPO" "$WS/src/reset_uio"
+# Source space `.src`: a dot directory, so roslaunch/rostest's recursive search never follows
+# the link back into the repo when this workspace lies inside it (build/.san).
+mkdir -p "$WS/.src"
+ln -sfn "$REPO" "$WS/.src/reset_uio"
 mapfile -t TESTS < <(cd "$REPO/test/unit" && ls -1 *.cpp | sed 's/\.cpp$//')
 start=$SECONDS
 log "building reset_uio_core, ruio_design and ${#TESTS[@]} unit tests in $WS (log: $WS/build.log)"
 # catkin_make configures the workspace, then makes only the named targets.
-(cd "$WS" && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-   -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
+(cd "$WS" && catkin_make --source "$WS/.src" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
   tail -n 40 "$WS/build.log" >&2; log "build failed"; exit 2; }
 log "build: $((SECONDS - start)) s"
 

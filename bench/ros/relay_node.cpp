@@ -1,6 +1,7 @@
 // relay_node: the bare roscpp floor of the node benchmark. Subscribes y (reset_uio/Signal,
-// queue 100, tcpNoDelay, as reset_uio_node does) and publishes the same message on ~y
-// (queue 10, as reset_uio_node's ~estimate): one deserialise + one serialise + two hops.
+// tcpNoDelay, queue ~queue_size/input) and publishes the same message on ~y (queue
+// ~queue_size/output), both 1000 by default as reset_uio_node's: one deserialise + one
+// serialise + two hops.
 #include <ros/ros.h>
 
 #include "reset_uio/Signal.h"
@@ -8,9 +9,11 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "relay");
   ros::NodeHandle nh, pnh("~");
-  ros::Publisher pub = pnh.advertise<reset_uio::Signal>("y", 10);
+  const int in_queue = pnh.param("queue_size/input", 1000);
+  const int out_queue = pnh.param("queue_size/output", 1000);
+  ros::Publisher pub = pnh.advertise<reset_uio::Signal>("y", out_queue);
   ros::Subscriber sub = nh.subscribe<reset_uio::Signal>(
-      "y", 100, [&pub](const reset_uio::Signal::ConstPtr& m) { pub.publish(m); },
+      "y", in_queue, [&pub](const reset_uio::Signal::ConstPtr& m) { pub.publish(m); },
       ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   ros::spin();
   return 0;

@@ -47,13 +47,14 @@ Matrix toMatrix(const std::vector<Eigen::Vector3d>& points) {
 
 Matrix principalRestriction(const Matrix& F, const std::vector<int>& indices) {
   requireShape(F, F.rows(), F.rows(), "F");
-  Matrix R(indices.size(), indices.size());
-  for (size_t i = 0; i < indices.size(); ++i) {
-    if (indices[i] < 0 || indices[i] >= F.rows())
-      throw Error(ErrorKind::kSize, "indices", "entry " + std::to_string(indices[i]) +
+  // Every index is checked before any is read (ASan found F(0, 3) read for {0, 3}).
+  for (int index : indices)
+    if (index < 0 || index >= F.rows())
+      throw Error(ErrorKind::kSize, "indices", "entry " + std::to_string(index) +
                   " is not an error coordinate 0.." + std::to_string(F.rows() - 1));
+  Matrix R(indices.size(), indices.size());
+  for (size_t i = 0; i < indices.size(); ++i)
     for (size_t j = 0; j < indices.size(); ++j) R(i, j) = F(indices[i], indices[j]);
-  }
   return R;
 }
 

@@ -72,6 +72,8 @@ void VertexSupervisor::initialize(const Matrix& vertex_errors, double t0) {
   resets_ = 0;
   V_tau_.setZero(vertex_errors.cols());
   work_.setZero(vertex_errors.rows(), vertex_errors.cols());
+  end_.setZero(vertex_errors.rows(), vertex_errors.cols());
+  V_entry_.setZero(vertex_errors.cols());
   s_.setZero(vertex_errors.cols());
   V_.setZero(vertex_errors.cols());
 }
@@ -139,27 +141,27 @@ void VertexSupervisor::jump() {
 }
 
 double VertexSupervisor::flowToEvent(double h, double time_tol) {
-  const Matrix start = vertices_;
-  const Matrix end = flow_.step(h).Phi * start;
-  const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * start; };
-  double lo = 0.0;
-  Vector V_tau = tau_armed_ ? V_tau_ : Vector();
-  double tau = tau_;
-  bool armed = tau_armed_;
+  // Without an event inside the step this is flow(h) + two law checks: no heap allocation
+  // (laws 1, 2) as the end state goes to end_. Locating an event costs one e^{N s} per halving.
+  end_.noalias() = flow_.step(h).Phi * vertices_;
+  const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * vertices_; };
+  double lo = 0.0, tau_entry = tau_;
+  bool entered = false;
   // An entry into the law's set inside the step arms τ_k at the located entry instant.
-  if (!armed && !need_exit_ && lawAt(end, t_ + h).holds()) {
+  if (!tau_armed_ && !need_exit_ && lawAt(end_, t_ + h).holds()) {
     double a = 0.0, b = h;
     while (b - a > time_tol) {
       const double mid = 0.5 * (a + b);
       (lawAt(at(mid), t_ + mid).holds() ? b : a) = mid;
     }
-    armed = true;
-    tau = t_ + b;
-    quadraticForms(P_, at(b), V_tau);
+    entered = true;
+    tau_entry = t_ + b;  // (TAU_K)
+    quadraticForms(P_, at(b), V_entry_);
     lo = b;
   }
+  const Vector& V_tau = entered ? V_entry_ : V_tau_;
   double flowed = h;
-  if (armed && resetAt(end, t_ + h, V_tau)) {
+  if ((tau_armed_ || entered) && resetAt(end_, t_ + h, V_tau)) {
     double a = lo, b = h;
     while (b - a > time_tol) {
       const double mid = 0.5 * (a + b);
@@ -167,12 +169,15 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
     }
     flowed = b;
   }
-  if (armed && !tau_armed_) {
+  if (entered) {
     tau_armed_ = true;
-    tau_ = tau;
-    V_tau_ = V_tau;
+    tau_ = tau_entry;
+    V_tau_.swap(V_entry_);
   }
-  vertices_ = flowed == h ? end : at(flowed);
+  if (flowed == h)
+    vertices_.swap(end_);
+  else
+    vertices_ = at(flowed);
   t_ += flowed;
   return flowed;
 }

@@ -46,6 +46,15 @@ double readPositive(const YAML::Node& node, const std::string& key, const std::s
   return value;
 }
 
+int readQueueSize(const YAML::Node& node, const std::string& key, const std::string& path,
+                  int fallback) {
+  const int value = readInt(node, key, path, fallback);
+  // 0 would be roscpp's "unbounded": a stalled subscriber would grow the node without limit.
+  if (value < 1 || value > 1000000)
+    throw Error(ErrorKind::kConfig, path + "/" + key, "must be an integer in 1..1000000");
+  return value;
+}
+
 // The observer.yaml sections only, so node-only keys never reach the core loader.
 YAML::Node observerSections(const YAML::Node& root) {
   YAML::Node sections(YAML::NodeType::Map);
@@ -105,6 +114,12 @@ NodeConfig parseNodeConfig(const YAML::Node& root) {
   config.max_future = readPositive(root, "max_future", kRoot, config.max_future);
   config.input_history = readPositive(root, "input_history", kRoot, config.input_history);
   config.publish_baseline = readBool(root, "publish_baseline", kRoot, config.publish_baseline);
+  if (const YAML::Node queues = root["queue_size"]) {
+    const std::string path = std::string(kRoot) + "/queue_size";
+    if (!queues.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a map {input: N, output: N}");
+    config.input_queue_size = readQueueSize(queues, "input", path, config.input_queue_size);
+    config.output_queue_size = readQueueSize(queues, "output", path, config.output_queue_size);
+  }
   config.tf = parseTf(root, n);
   config.markers = parseMarkers(root, n);
   config.markers.jump_F = config.observer.reset.F;

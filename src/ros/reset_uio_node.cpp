@@ -27,10 +27,11 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       tf_(config_.tf),
       markers_(config_.markers, config_.frame_id) {
   restartViews();
-  estimate_pub_ = pnh_.advertise<StateEstimate>("estimate", 10);
-  baseline_pub_ = pnh_.advertise<StateEstimate>("baseline_estimate", 10);
-  reset_pub_ = pnh_.advertise<ResetEvent>("reset_events", 100);
-  lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", 10);
+  const int out_queue = config_.output_queue_size, in_queue = config_.input_queue_size;
+  estimate_pub_ = pnh_.advertise<StateEstimate>("estimate", out_queue);
+  baseline_pub_ = pnh_.advertise<StateEstimate>("baseline_estimate", out_queue);
+  reset_pub_ = pnh_.advertise<ResetEvent>("reset_events", out_queue);
+  lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", out_queue);
   design_pub_ = pnh_.advertise<DesignSummary>("design", 1, true);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ResetUIOConfig>>(pnh_);
@@ -41,8 +42,8 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     marker_timer_ = nh_.createTimer(ros::Duration(config_.markers.period), &ResetUioNode::onMarkerTimer, this);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) { diagnostics_.update(); });
   const auto hints = ros::TransportHints().tcpNoDelay();
-  u_sub_ = nh_.subscribe<Signal>("u", 100, &ResetUioNode::onU, this, hints);
-  y_sub_ = nh_.subscribe<Signal>("y", 100, &ResetUioNode::onY, this, hints);
+  u_sub_ = nh_.subscribe<Signal>("u", in_queue, &ResetUioNode::onU, this, hints);
+  y_sub_ = nh_.subscribe<Signal>("y", in_queue, &ResetUioNode::onY, this, hints);
   ROS_INFO_STREAM("reset_uio_node: n=" << estimator_.n() << " p=" << estimator_.p() << " q="
                   << estimator_.q() << ", law " << describe(config_.estimator.supervisor.law)
                   << ", epsilon " << config_.estimator.supervisor.epsilon << ", "

@@ -3,6 +3,8 @@
 // per-sample path of the node and `ruio_design replay`: ResetObserver + VertexSupervisor).
 // Checked: process() never throws; an accepted sample (not kRejected) leaves finite
 // estimate(), baselineEstimate() and vertex errors; a rejected one leaves them untouched.
+// At exit it prints "[fuzz_sample_input] messages M (accepted A, rejected R)": the count of
+// samples (one u, y message pair each) that went through process() in the whole run.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -62,6 +64,15 @@ const reset_uio::ObserverConfig& paperConfig() {
   return cfg;
 }
 
+struct MessageCounts {
+  unsigned long long accepted = 0, rejected = 0;
+  ~MessageCounts() {  // runs at exit(), after libFuzzer's -max_total_time / -runs
+    std::fprintf(stderr, "[fuzz_sample_input] messages %llu (accepted %llu, rejected %llu)\n",
+                 accepted + rejected, accepted, rejected);
+  }
+};
+MessageCounts counts;
+
 [[noreturn]] void fail(const char* what, int k) {
   std::fprintf(stderr, "BUG at sample %d: %s\n", k, what);
   std::abort();
@@ -114,11 +125,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       fail("exception from process()", k);
     }
     if (step.status == reset_uio::SampleStatus::kRejected) {
+      ++counts.rejected;
       if (!(est.estimate().array() == before.array()).all() &&
           !(before.array().isNaN().any()))
         fail("a rejected sample changed the estimate", k);
       continue;
     }
+    ++counts.accepted;
     if (std::isfinite(s.t)) t = s.t;
     if (!est.estimate().allFinite()) fail("non-finite R-UIO estimate after an accepted sample", k);
     if (!est.baselineEstimate().allFinite()) fail("non-finite C-UIO estimate after an accepted sample", k);

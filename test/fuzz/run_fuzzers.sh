@@ -68,13 +68,16 @@ for t in "${TARGETS[@]}"; do
   rc=$?
   execs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' | tail -1)
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1)
+  # fuzz_sample_input counts the messages it fed to the estimator (one exec = a stream of them).
+  msgs=$(grep -oE '^\[fuzz_sample_input\] messages [0-9]+' "$log" | grep -oE '[0-9]+$' | tail -1)
+  inputs="${execs:-?} execs"; [ -n "$msgs" ] && inputs="$inputs ($msgs messages)"
   if [ $rc -ne 0 ]; then
     status=1
     for a in "$art"/*; do [ -f "$a" ] && cp "$a" "$HERE/regressions/$t-$(basename "$a")"; done
-    summary+=("$t: FAILED (rc $rc) after ${execs:-?} execs; log $log; inputs copied to test/fuzz/regressions/")
+    summary+=("$t: FAILED (rc $rc) after $inputs; log $log; inputs copied to test/fuzz/regressions/")
     grep -m1 -A25 -E 'ERROR: (AddressSanitizer|libFuzzer|UndefinedBehaviorSanitizer)|runtime error|BUG at|==ERROR' "$log" >&2 || tail -30 "$log" >&2
   else
-    summary+=("$t: ok, ${execs:-?} execs in ${SECONDS_PER}s, ${cov:-cov ?}, corpus $(ls "$corpus" | wc -l) inputs")
+    summary+=("$t: ok, $inputs in ${SECONDS_PER}s, ${cov:-cov ?}, corpus $(ls "$corpus" | wc -l) inputs")
   fi
 done
 printf '[fuzz] %s\n' "${summary[@]}"

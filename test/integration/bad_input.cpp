@@ -33,7 +33,7 @@ class BadInput : public testing::Test {
             if (status.name.find("reset_uio: inputs") != std::string::npos)
               for (const auto& kv : status.values) counts_[kv.key] = kv.value;
         });
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);  // valgrind: slow start
     while (ros::ok() && ros::WallTime::now() < deadline &&
            (u_pub_.getNumSubscribers() == 0 || y_pub_.getNumSubscribers() == 0 ||
             est_sub_.getNumPublishers() == 0 || diag_sub_.getNumPublishers() == 0))
@@ -85,14 +85,17 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
     send(u_pub_, t + (k - 1) * h, u);
     send(y_pub_, t + k * h, y);
   }
-  const int estimates_before_wait = estimates_;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
-  while (ros::ok() && ros::WallTime::now() < deadline && count("gap") < 1) {
+  // Wait for the node to catch up (it may run under valgrind, ~50x slower: bench/valgrind_node.sh):
+  // every estimate in and the last reason counted in its diagnostics.
+  const int expected_estimates = 1 + 21 + 1 + 10;        // init + good + gap restart + after
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (ros::ok() && ros::WallTime::now() < deadline &&
+         (count("gap") < 1 || estimates_ < expected_estimates)) {
     ros::WallDuration(0.05).sleep();
     ros::spinOnce();
   }
   EXPECT_FALSE(non_finite_);
-  EXPECT_GE(estimates_before_wait, 1 + 21 + 1 + 10);      // init + good + gap restart + after
+  EXPECT_GE(estimates_, expected_estimates);
   EXPECT_EQ(count("input_missing"), 1);
   EXPECT_EQ(count("output_size"), 1);
   EXPECT_EQ(count("output_non_finite"), 2);

@@ -307,7 +307,8 @@ TEST(CliWarnings, CheckFlagsNearlySingularPAndListsWarnings) {
   const ToolRun r = ruio("check '" + bad + "' --json", dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("P_conditioning fails"), std::string::npos) << r.err;
-  for (const auto& c : nlohmann::json::parse(r.out)["checks"])
+  const nlohmann::json report = nlohmann::json::parse(r.out);  // must outlive the loop (ASan)
+  for (const auto& c : report["checks"])
     if (c["name"] == "P_conditioning") {
       EXPECT_FALSE(c["ok"].get<bool>());
       EXPECT_NEAR(c["value"].get<double>(), 1e-10 / 0.6, 1e-14);

@@ -49,7 +49,8 @@ class VertexSupervisor {
   SupervisorDecision decide();      // updates τ_k at the current instant; never jumps
   void jump();                      // e_vi ← H e_vi, k ← k + 1, τ per the re-arm rule
   // Flows at most h seconds, stopping at the first reset instant inside the step (located
-  // by bisection to `time_tol`); returns the time flowed. decide() is then due.
+  // by bisection to `time_tol`); returns the time flowed. decide() is then due. No heap
+  // allocation when no event falls inside the step (laws 1, 2).
   double flowToEvent(double h, double time_tol = 1e-10);
 
   void setOptions(const SupervisorOptions& options);  // takes effect at the next decide()
@@ -83,8 +84,8 @@ class VertexSupervisor {
   bool tau_armed_ = false, law_held_ = false, need_exit_ = false;
   int resets_ = 0;
   Vector V_tau_;                 // valid while tau_armed_
-  Matrix work_;                  // n×N_v scratch
-  Vector s_, V_;                 // N_v scratch
+  Matrix work_, end_;            // n×N_v scratch; end_: flowToEvent's state at the step end
+  Vector s_, V_, V_entry_;       // N_v scratch; V_entry_: V_i at an entry located in a step
 };
 
 }  // namespace reset_uio

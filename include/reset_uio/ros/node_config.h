@@ -5,6 +5,11 @@
 //   max_future: 0.5                s; a y/u stamp further ahead of ROS time is rejected
 //   publish_baseline: true         ~baseline_estimate (the C-UIO on the same samples)
 //   input_history: 5.0             s of u samples kept to pick the held u (held_input.h)
+//   queue_size: {input: 1000, output: 1000}   roscpp queues of u, y (subscribers) and of
+//                                  ~estimate, ~baseline_estimate, ~lyapunov, ~reset_events
+//                                  (publishers): 1 s at 1 kHz, so a subscriber or the node
+//                                  stalled by the scheduler loses nothing (a queue of 10
+//                                  dropped samples at 1 kHz on a loaded 2-core machine)
 //   tf: {enabled: false, parent_frame: world, child_frame: reset_uio_estimate,
 //        position_indices: [0, 1, 2]}      x̂ entries used as translation x, y, z
 //   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0,
@@ -48,6 +53,8 @@ struct NodeConfig {
   double max_future = 0.5;
   double input_history = 5.0;
   bool publish_baseline = true;
+  int input_queue_size = 1000;    // u, y subscribers
+  int output_queue_size = 1000;   // per-sample publishers
   TfOptions tf;
   MarkerOptions markers;
 };

@@ -1,0 +1,102 @@
+// parseNodeConfig (src/ros/node_config.cpp): the node's private params as one YAML tree.
+// Defaults, every ROS-only key, and errors that name the key. No ROS master needed.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/ros/node_config.h"
+
+using reset_uio::Error;
+using reset_uio::ros_io::NodeConfig;
+using reset_uio::ros_io::parseNodeConfig;
+
+namespace {
+
+// The paper example's observer + node params, as <rosparam> would load them.
+YAML::Node paperParams() {
+  YAML::Node root = YAML::LoadFile(RUIO_SOURCE_DIR "/config/paper_example_observer.yaml");
+  const YAML::Node node = YAML::LoadFile(RUIO_SOURCE_DIR "/config/paper_example_node.yaml");
+  for (const auto& kv : node) root[kv.first.as<std::string>()] = kv.second;
+  return root;
+}
+
+// The key named by the Error parseNodeConfig throws for `root`, or "" if none.
+std::string errorKey(const YAML::Node& root) {
+  try {
+    parseNodeConfig(root);
+  } catch (const Error& e) {
+    return e.field();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(NodeConfig, PaperParamsParse) {
+  const NodeConfig c = parseNodeConfig(paperParams());
+  EXPECT_EQ(c.observer.plant.n(), 3);
+  EXPECT_EQ(c.frame_id, "reset_uio_error");
+  EXPECT_EQ(c.input_queue_size, 1000);
+  EXPECT_EQ(c.output_queue_size, 1000);
+  EXPECT_DOUBLE_EQ(c.max_future, 0.5);
+  EXPECT_TRUE(c.markers.enabled);
+  EXPECT_DOUBLE_EQ(c.markers.scale, 0.2);
+  EXPECT_EQ(c.markers.jump_F.rows(), 3);
+}
+
+TEST(NodeConfig, DefaultsWithoutNodeKeys) {
+  const YAML::Node root = YAML::LoadFile(RUIO_SOURCE_DIR "/config/paper_example_observer.yaml");
+  YAML::Node params = YAML::Clone(root);
+  params["initial_state_box"]["lower"] = std::vector<double>{-5, -5, 10};
+  params["initial_state_box"]["upper"] = std::vector<double>{-5, 5, 10};
+  const NodeConfig c = parseNodeConfig(params);
+  EXPECT_EQ(c.input_queue_size, 1000);
+  EXPECT_EQ(c.output_queue_size, 1000);
+  EXPECT_EQ(c.frame_id, "reset_uio");
+  EXPECT_TRUE(c.publish_baseline);
+  EXPECT_FALSE(c.tf.enabled);
+}
+
+TEST(NodeConfig, QueueSizesAreRead) {
+  YAML::Node p = paperParams();
+  p["queue_size"]["input"] = 50;
+  p["queue_size"]["output"] = 20000;
+  const NodeConfig c = parseNodeConfig(p);
+  EXPECT_EQ(c.input_queue_size, 50);
+  EXPECT_EQ(c.output_queue_size, 20000);
+}
+
+TEST(NodeConfig, BadQueueSizesNameTheKey) {
+  for (const char* bad : {"0", "-3", "2.5", "many", "2000000"}) {
+    YAML::Node p = paperParams();
+    p["queue_size"]["input"] = YAML::Load(bad);
+    EXPECT_EQ(errorKey(p), "~/queue_size/input") << bad;
+  }
+  YAML::Node p = paperParams();
+  p["queue_size"]["output"] = 0;
+  EXPECT_EQ(errorKey(p), "~/queue_size/output");
+  p = paperParams();
+  p["queue_size"] = 100;
+  EXPECT_EQ(errorKey(p), "~/queue_size");
+}
+
+TEST(NodeConfig, OtherBadKeysNameTheKey) {
+  YAML::Node p = paperParams();
+  p["tf"]["position_indices"] = std::vector<int>{0, 7};
+  EXPECT_EQ(errorKey(p), "~/tf/position_indices");
+  p = paperParams();
+  p["markers"]["period"] = -1.0;
+  EXPECT_EQ(errorKey(p), "~/markers/period");
+  p = paperParams();
+  p["max_future"] = ".nan";
+  EXPECT_EQ(errorKey(p), "~/max_future");
+  p = paperParams();
+  p["publish_baseline"] = "sometimes";
+  EXPECT_EQ(errorKey(p), "~/publish_baseline");
+  p = paperParams();
+  p.remove("uio");
+  EXPECT_EQ(errorKey(p), "~/uio");
+}
