@@ -98,9 +98,14 @@ if proc:
           f"{fmt(ns(proc))} CPU per sample, {proc['allocs_per_sample']:.1f} heap allocations per sample "
           f"(the step record's vectors), {proc['resets_per_sample']:.5f} resets per sample.\n")
 if not core and not parts:
-    print("| benchmark | time |\n|---|---|")
+    # Wall time first: the grid's workers are forked processes, whose CPU the parent's clock misses.
+    skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads", "iterations",
+            "real_time", "cpu_time", "time_unit", "family_index", "per_family_instance_index",
+            "aggregate_name", "aggregate_unit"}
+    print("| benchmark | wall | CPU (this process) | counters |\n|---|---|---|---|")
     for k, b in med.items():
-        print(f"| {k} | {fmt(ns(b))} |")
+        counters = ", ".join(f"{c} {v:g}" for c, v in b.items() if c not in skip and isinstance(v, (int, float)))
+        print(f"| {k} | {fmt(ns(b, 'real_time'))} | {fmt(ns(b))} | {counters} |")
     print()
 PY
 done

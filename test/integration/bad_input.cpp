@@ -49,6 +49,18 @@ class BadInput : public testing::Test {
     ros::WallDuration(0.01).sleep();
     ros::spinOnce();
   }
+  template <class Done>
+  void waitFor(Done done, double seconds = 60.0) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && ros::WallTime::now() < deadline && !done()) {
+      ros::WallDuration(0.05).sleep();
+      ros::spinOnce();
+    }
+  }
+  int received(const std::string& topic) {
+    const auto it = counts_.find(topic + " received");
+    return it == counts_.end() ? -1 : std::stoi(it->second);
+  }
   int count(const std::string& reason) {
     const auto it = counts_.find("rejected " + reason);
     return it == counts_.end() ? -1 : std::stoi(it->second);
@@ -69,6 +81,9 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
   send(y_pub_, t0 + h, y);                               // B ≠ 0 and no u yet: input_missing
   for (int k = 0; k <= 20; ++k) {                        // good samples
     send(u_pub_, t0 + k * h, u);
+    // u and y are two connections, so the node may take y(1) before u(0) when it is slow
+    // (valgrind): one more input_missing. Waiting for the node to count u(0) fixes the order.
+    if (k == 0) waitFor([this] { return received("u") >= 1; });
     send(y_pub_, t0 + (k + 1) * h, y);
   }
   double t = t0 + 21 * h;
@@ -88,12 +103,7 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
   // Wait for the node to catch up (it may run under valgrind, ~50x slower: bench/valgrind_node.sh):
   // every estimate in and the last reason counted in its diagnostics.
   const int expected_estimates = 1 + 21 + 1 + 10;        // init + good + gap restart + after
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
-  while (ros::ok() && ros::WallTime::now() < deadline &&
-         (count("gap") < 1 || estimates_ < expected_estimates)) {
-    ros::WallDuration(0.05).sleep();
-    ros::spinOnce();
-  }
+  waitFor([&] { return count("gap") >= 1 && estimates_ >= expected_estimates; });
   EXPECT_FALSE(non_finite_);
   EXPECT_GE(estimates_, expected_estimates);
   EXPECT_EQ(count("input_missing"), 1);
