@@ -35,6 +35,10 @@ log "building reset_uio_core, ruio_design and ${#TESTS[@]} unit tests in $WS (lo
 log "build: $((SECONDS - start)) s"
 
 BIN="$WS/devel/lib/reset_uio"
+# This workspace's sanitized libreset_uio_core.so first: the test command has the Release
+# workspace's devel/setup.bash sourced, and LD_LIBRARY_PATH beats the binaries' RUNPATH, so the
+# sanitized tests would load the Release core (Eigen then frees with the other allocator).
+export LD_LIBRARY_PATH="$WS/devel/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 # halt_on_error makes a UBSan report fail the test (it only prints by default).
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
