@@ -64,6 +64,12 @@ const reset_uio::ObserverConfig& paperConfig() {
   return cfg;
 }
 
+// Samples per input. A chattering law-3 stream with 8 vertices and dt ~ 1 s makes every
+// sample locate 100 resets (~4 ms each under -O2, 30x that under ASan): at 2000 samples one
+// input took > 60 s on a loaded machine (a libFuzzer timeout, not a hang). 256 keeps inputs
+// short so the fuzzer executes more of them; long streams are the soak's job.
+constexpr int kMaxSamples = 256;
+
 struct MessageCounts {
   unsigned long long accepted = 0, rejected = 0;
   ~MessageCounts() {  // runs at exit(), after libFuzzer's -max_total_time / -runs
@@ -99,7 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   reset_uio::SampledEstimator est(cfg, opt);  // valid options: must not throw
   double t = 0.0;
-  for (int k = 0; !in.empty() && k < 2000; ++k) {
+  for (int k = 0; !in.empty() && k < kMaxSamples; ++k) {
     const uint8_t shape = in.byte();
     reset_uio::Sample s;
     if ((shape & 0x0f) == 0x0f) {
