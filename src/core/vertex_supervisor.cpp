@@ -145,15 +145,20 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
   // (laws 1, 2) as the end state goes to end_. Locating an event costs one e^{N s} per halving.
   end_.noalias() = flow_.step(h).Phi * vertices_;
   const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * vertices_; };
+  // Bisection on [a, h] where `holds` is false at a and true at h: the switch instant to time_tol.
+  const auto firstTrue = [&](double a, const auto& holds) {
+    double b = h;
+    while (b - a > time_tol) {
+      const double mid = 0.5 * (a + b);
+      (holds(mid) ? b : a) = mid;
+    }
+    return b;
+  };
   double lo = 0.0, tau_entry = tau_;
   bool entered = false;
   // An entry into the law's set inside the step arms τ_k at the located entry instant.
   if (!tau_armed_ && !need_exit_ && lawAt(end_, t_ + h).holds()) {
-    double a = 0.0, b = h;
-    while (b - a > time_tol) {
-      const double mid = 0.5 * (a + b);
-      (lawAt(at(mid), t_ + mid).holds() ? b : a) = mid;
-    }
+    const double b = firstTrue(0.0, [&](double s) { return lawAt(at(s), t_ + s).holds(); });
     entered = true;
     tau_entry = t_ + b;  // (TAU_K)
     quadraticForms(P_, at(b), V_entry_);
@@ -162,12 +167,7 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
   const Vector& V_tau = entered ? V_entry_ : V_tau_;
   double flowed = h;
   if ((tau_armed_ || entered) && resetAt(end_, t_ + h, V_tau)) {
-    double a = lo, b = h;
-    while (b - a > time_tol) {
-      const double mid = 0.5 * (a + b);
-      (resetAt(at(mid), t_ + mid, V_tau) ? b : a) = mid;
-    }
-    flowed = b;
+    flowed = firstTrue(lo, [&](double s) { return resetAt(at(s), t_ + s, V_tau); });
   }
   if (entered) {
     tau_armed_ = true;
