@@ -25,6 +25,7 @@ set(RUIO_CATKIN_DEPS
 find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
 
 find_package(Eigen3 REQUIRED)
+find_package(Boost REQUIRED)  # header-only: boost::math::tools::toms748_solve (event_location.cpp)
 find_package(Threads REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -44,9 +45,9 @@ catkin_package(
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
-# --- core: ROS-free maths (Eigen, CSDP, SLICOT, Ceres, yaml-cpp) ---------------------
+# --- core: ROS-free maths (Eigen, CSDP, SLICOT, Ceres, yaml-cpp, Boost.Math) ---------------------
 file(GLOB RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(reset_uio_core ${RUIO_CORE_SOURCES})
 target_link_libraries(reset_uio_core

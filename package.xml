@@ -16,6 +16,7 @@
   <build_depend>message_generation</build_depend>
   <build_depend>eigen</build_depend>
   <build_depend>yaml-cpp</build_depend>
+  <build_depend>boost</build_depend>
   <build_depend>libceres-dev</build_depend>
   <build_depend>libsdp-dev</build_depend>
   <build_depend>libslicot-dev</build_depend>

@@ -17,6 +17,7 @@
 // (timing and counting paused) so the vertex errors never decay into denormals.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -372,6 +373,40 @@ void BM_SampledEstimatorProcess(benchmark::State& state) {
   state.counters["resets_per_sample"] = double(resets) / it;
 }
 BENCHMARK(BM_SampledEstimatorProcess);
+
+// ---------------------------------------------------------------- located resets
+// The cost of locating reset instants (VertexSupervisor::flowToEvent's root finding), on
+// the paper example with 8 vertices (box ±2, x̂(0) = 0), samples of y = u = 0 every
+// range(1) ms: law range(0). With law 3 and 0.5 s samples the observer chatters: every
+// sample locates up to 100 resets, the fuzzer's slowest input class. A gap restarts the
+// observer every 10 s of samples so the errors never decay away. Counters: resets per sample and
+// the time per located reset (all of the sample's time charged to its resets).
+void BM_LocatedResets(benchmark::State& state) {
+  const double dt = double(state.range(1)) * 1e-3;
+  const auto cfg = reset_uio::loadObserverConfig(sourceDir() + "/config/paper_example_observer.yaml");
+  reset_uio::EstimatorOptions opt;
+  opt.supervisor.law = static_cast<reset_uio::ResetLaw>(state.range(0));
+  opt.box_lower = Vector::Constant(3, -2.0);
+  opt.box_upper = Vector::Constant(3, 2.0);
+  opt.x_hat0 = Vector::Zero(3);
+  opt.max_gap = 1.5 * dt;
+  const long episode = std::lround(10.0 / dt);
+  reset_uio::SampledEstimator est(cfg, opt);
+  reset_uio::Sample s;
+  s.u = Vector::Zero(cfg.plant.q());
+  s.y = Vector::Zero(cfg.plant.p());
+  long resets = 0, k = 0;
+  for (auto _ : state) {
+    s.t += (++k % episode == 0) ? 2.0 * dt : dt;  // a gap > max_gap: restart
+    resets += long(est.process(s).resets.size());
+  }
+  const double it = double(state.iterations());
+  state.counters["resets_per_sample"] = double(resets) / it;
+  if (resets > 0)  // CPU seconds / (resets · 1e-6) = µs per reset
+    state.counters["us_per_reset"] = benchmark::Counter(
+        double(resets) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LocatedResets)->Args({1, 500})->Args({3, 500})->Args({3, 1})->ArgNames({"law", "dt_ms"});
 
 void Args(benchmark::internal::Benchmark* b) {
   for (long n : {3, 10, 20, 50})

@@ -1,9 +1,10 @@
 #include "reset_uio/core/vertex_supervisor.h"
 
-#include <set>
+#include <algorithm>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/event_location.h"
 
 namespace reset_uio {
 
@@ -105,11 +106,17 @@ LawValue VertexSupervisor::lawAt(const Matrix& vertices, double t) {
   return evaluateLaw(options_.law, s_, vertices, t - t0_, resets_);
 }
 
-bool VertexSupervisor::resetAt(const Matrix& vertices, double t, const Vector& V_tau) {
-  if (!options_.enable_reset || V_tau.size() == 0 || !lawAt(vertices, t).holds()) return false;
+double VertexSupervisor::resetMargin(const LawValue& law, const Matrix& vertices, const Vector& V_tau) {
   quadraticForms(P_, vertices, V_);
-  // Theorem 2, eq. (lyap-trm2) for every vertex (jump_all).
-  return (V_.array() <= (1.0 - options_.epsilon) * V_tau.array()).all();
+  // Theorem 2, eq. (lyap-trm2) for every vertex (jump_all): V_i ≤ (1 - ε) V_i(τ_k).
+  const double drop = (V_.array() - (1.0 - options_.epsilon) * V_tau.array()).maxCoeff();
+  return signedMargin(law.holds() && drop <= 0.0, std::max(law.lhs - law.rhs, drop));
+}
+
+bool VertexSupervisor::resetAt(const Matrix& vertices, double t, const Vector& V_tau) {
+  if (!options_.enable_reset || V_tau.size() == 0) return false;
+  const LawValue law = lawAt(vertices, t);
+  return law.holds() && resetMargin(law, vertices, V_tau) < 0.0;
 }
 
 void VertexSupervisor::arm(const Matrix& vertices, double t) {
@@ -142,32 +149,33 @@ void VertexSupervisor::jump() {
 
 double VertexSupervisor::flowToEvent(double h, double time_tol) {
   // Without an event inside the step this is flow(h) + two law checks: no heap allocation
-  // (laws 1, 2) as the end state goes to end_. Locating an event costs one e^{N s} per halving.
+  // (laws 1, 2) as the end state goes to end_. Locating an event costs one e^{N s} per
+  // evaluation of its margin (event_location.h).
   end_.noalias() = flow_.step(h).Phi * vertices_;
   const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * vertices_; };
-  // Bisection on [a, h] where `holds` is false at a and true at h: the switch instant to time_tol.
-  const auto firstTrue = [&](double a, const auto& holds) {
-    double b = h;
-    while (b - a > time_tol) {
-      const double mid = 0.5 * (a + b);
-      (holds(mid) ? b : a) = mid;
-    }
-    return b;
+  const auto lawMargin = [&](const Matrix& E, double s) {
+    const LawValue law = lawAt(E, t_ + s);
+    return signedMargin(law.holds(), law.lhs - law.rhs);
   };
   double lo = 0.0, tau_entry = tau_;
   bool entered = false;
   // An entry into the law's set inside the step arms τ_k at the located entry instant.
   if (!tau_armed_ && !need_exit_ && lawAt(end_, t_ + h).holds()) {
-    const double b = firstTrue(0.0, [&](double s) { return lawAt(at(s), t_ + s).holds(); });
+    lo = locateSwitch([&](double s) { return lawMargin(at(s), s); }, 0.0, h,
+                      lawMargin(vertices_, 0.0), lawMargin(end_, h), time_tol);
     entered = true;
-    tau_entry = t_ + b;  // (TAU_K)
-    quadraticForms(P_, at(b), V_entry_);
-    lo = b;
+    tau_entry = t_ + lo;  // (TAU_K)
+    quadraticForms(P_, at(lo), V_entry_);
   }
   const Vector& V_tau = entered ? V_entry_ : V_tau_;
   double flowed = h;
   if ((tau_armed_ || entered) && resetAt(end_, t_ + h, V_tau)) {
-    flowed = firstTrue(lo, [&](double s) { return resetAt(at(s), t_ + s, V_tau); });
+    const auto margin = [&](const Matrix& E, double s) {
+      return resetMargin(lawAt(E, t_ + s), E, V_tau);
+    };
+    const double m_lo = lo == 0.0 ? margin(vertices_, 0.0) : margin(at(lo), lo);
+    flowed = locateSwitch([&](double s) { return margin(at(s), s); }, lo, h, m_lo,
+                          margin(end_, h), time_tol);
   }
   if (entered) {
     tau_armed_ = true;

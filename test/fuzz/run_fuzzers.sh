@@ -3,7 +3,8 @@
 #   test/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET=30] [TARGET...]
 # Targets: fuzz_observer_yaml fuzz_plant_yaml fuzz_sample_input (default: all three).
 # Builds in $RUIO_FUZZ_BUILD (default /work/ws_fuzz): the needed src/core/*.cpp compiled
-# directly with clang (recompiled when the source or any header is newer than its object).
+# directly with clang (recompiled when the source, any header, this script or the coverage
+# ignore list is newer than its object).
 # Each target runs for SECONDS with seeds from test/fuzz/seeds/<target>/ and a working
 # corpus in the build dir; a crashing input is copied to test/fuzz/regressions/ and the
 # script exits non-zero. A regression input can be replayed with: <binary> <file>.
@@ -19,15 +20,18 @@ CXX="${CXX_FUZZ:-clang++-14}"
 mkdir -p "$OUT/obj" "$HERE/regressions"
 
 FLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
-       -fno-sanitize-recover=undefined -DRUIO_SOURCE_DIR="\"$REPO\""
+       -fno-sanitize-recover=undefined -fsanitize-coverage-ignorelist="$HERE/coverage_ignorelist.txt"
+       -DRUIO_SOURCE_DIR="\"$REPO\""
        -I"$REPO/include" -isystem /usr/include/eigen3 -isystem /usr/include/csdp)
 LIBS=(-lyaml-cpp -lglog -lpthread)
 
 # The core files each target needs (the YAML parsers need no solver; the estimator no design).
 CONFIG_SRCS=(config_io errors yaml_fields linear_system observer_config reset_observer discretization)
-SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator vertex_supervisor reset_law simulator metrics)
+SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator vertex_supervisor event_location reset_law simulator metrics)
 
-newest_header=$(find "$REPO/include" -name '*.h' -printf '%T@\n' | sort -n | tail -1)
+# Objects are stale when older than their source, any header, this script or the ignore list.
+newest_header=$( { find "$REPO/include" -name '*.h' -printf '%T@\n'
+                   stat -c %Y "${BASH_SOURCE[0]}" "$HERE/coverage_ignorelist.txt"; } | sort -n | tail -1)
 compile_obj() {  # $1 = core file stem
   local src="$REPO/src/core/$1.cpp" obj="$OUT/obj/$1.o"
   if [ -f "$obj" ] && [ "$obj" -nt "$src" ] && \
@@ -61,7 +65,9 @@ for t in "${TARGETS[@]}"; do
   dict=(); [ -f "$HERE/seeds/$t.dict" ] && dict=(-dict="$HERE/seeds/$t.dict")
   echo "[fuzz] running $t for ${SECONDS_PER}s" >&2
   log="$OUT/$t.log"
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1 \
+  # malloc_context_size=0: no allocation stacks while fuzzing (a third of the sample target's
+  # time went to recording them); replaying a saved input (<binary> <file>) reports in full.
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1:malloc_context_size=0 \
     "$OUT/$t" -max_total_time="$SECONDS_PER" -timeout="${RUIO_FUZZ_TIMEOUT:-10}" ${RUIO_FUZZ_SEED:+-seed=$RUIO_FUZZ_SEED} -rss_limit_mb=2048 -max_len=4096 \
       -print_final_stats=1 -artifact_prefix="$art/" "${dict[@]}" "$corpus" "$HERE/seeds/$t" \
       >"$log" 2>&1

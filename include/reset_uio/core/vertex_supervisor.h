@@ -49,7 +49,7 @@ class VertexSupervisor {
   SupervisorDecision decide();      // updates τ_k at the current instant; never jumps
   void jump();                      // e_vi ← H e_vi, k ← k + 1, τ per the re-arm rule
   // Flows at most h seconds, stopping at the first reset instant inside the step (located
-  // by bisection to `time_tol`); returns the time flowed. decide() is then due. No heap
+  // to `time_tol` by a bracketing root finder, event_location.h); returns the time flowed. decide() is then due. No heap
   // allocation when no event falls inside the step (laws 1, 2).
   double flowToEvent(double h, double time_tol = 1e-10);
 
@@ -73,6 +73,8 @@ class VertexSupervisor {
   // and O(n² N_v) work per step (the quadratic forms are column-wise, never Eᵀ F E).
   LawValue lawAt(const Matrix& vertices, double t);
   bool resetAt(const Matrix& vertices, double t, const Vector& V_tau);
+  // (lyap-trm2) and the law as one margin, negative exactly when a reset is due (signedMargin).
+  double resetMargin(const LawValue& law, const Matrix& vertices, const Vector& V_tau);
   void quadraticForms(const Matrix& S, const Matrix& vertices, Vector& out);  // e_viᵀ S e_vi
   void arm(const Matrix& vertices, double t);
 
