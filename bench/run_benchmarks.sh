@@ -61,6 +61,13 @@ print(f"## {name}\n")
 core = {k.split("/", 1)[1]: v for k, v in med.items() if k.startswith("BM_CoreStep/")}
 floor = {k.split("/", 1)[1]: v for k, v in med.items() if k.startswith("BM_Floor/")}
 parts = {k: v for k, v in med.items() if "AllocBreakdown" in k}
+def table(intro, header, rows):
+    print(intro + "\n")
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for r in rows:
+        print("| " + " | ".join(r) + " |")
+    print()
 if core:
     print("Times are CPU time per step (median of the repetitions); wall time in brackets.\n")
     print("| n | vertices | core step | floor | ratio | core allocs/step | core bytes/step | floor allocs/step | law held |")
@@ -75,28 +82,29 @@ if core:
               f"{f.get('allocs_per_step', float('nan')) if f else float('nan'):.1f} | {c.get('law_holds', float('nan')):.2f} |")
     print()
 if parts:
-    print("Heap allocations per call (BM_CoreStepAllocBreakdown):\n")
-    print("| case | ResetObserver::flow | VertexSupervisor::flow | decide (law false) | decide (law true) |")
-    print("|---|---|---|---|---|")
-    for k, b in parts.items():
-        print(f"| {k.split('/', 1)[1]} | {b['obs_flow_allocs']:.1f} | {b['sup_flow_allocs']:.1f} | "
-              f"{b['decide_allocs_law_false']:.1f} | {b['decide_allocs_law_true']:.1f} |")
-    print()
+    table("Heap allocations per call (BM_CoreStepAllocBreakdown):",
+          ["case", "ResetObserver::flow", "VertexSupervisor::flow", "decide (law false)", "decide (law true)"],
+          [[k.split('/', 1)[1]] + [f"{b[c]:.1f}" for c in ("obs_flow_allocs", "sup_flow_allocs",
+            "decide_allocs_law_false", "decide_allocs_law_true")] for k, b in parts.items()])
 fte = {k: v for k, v in med.items() if k.startswith("BM_FlowToEvent/")}
 if fte:
-    print("flowToEvent(dt) + decide() + jump() if due (the node's and the simulator's supervisor step; "
-          "heap allocations per call without / with a located event inside the step):\n")
-    print("| case | time | allocs, no event | allocs, event | share of steps with an event |")
-    print("|---|---|---|---|---|")
-    for k, b in fte.items():
-        print(f"| {k.split('/', 1)[1]} | {fmt(ns(b))} | {b['allocs_no_event']:.1f} | {b['allocs_event']:.1f} | "
-              f"{b['event_share']:.4f} |")
-    print()
+    table("flowToEvent(dt) + decide() + jump() if due (the node's and the simulator's supervisor step; "
+          "heap allocations per call without / with a located event inside the step):",
+          ["case", "time", "allocs, no event", "allocs, event", "share of steps with an event"],
+          [[k.split('/', 1)[1], fmt(ns(b)), f"{b['allocs_no_event']:.1f}", f"{b['allocs_event']:.1f}",
+            f"{b['event_share']:.4f}"] for k, b in fte.items()])
 proc = med.get("BM_SampledEstimatorProcess")
 if proc:
     print("SampledEstimator::process, the node's whole per-sample core path (paper example, 1 kHz stream): "
           f"{fmt(ns(proc))} CPU per sample, {proc['allocs_per_sample']:.1f} heap allocations per sample "
           f"(the step record's vectors), {proc['resets_per_sample']:.5f} resets per sample.\n")
+located = {k: v for k, v in med.items() if k.startswith("BM_LocatedResets/")}
+if located:
+    table("Located resets (SampledEstimator::process on the paper example, 8 vertices, y = u = 0; "
+          "reset instants located by TOMS 748, event_location.h):",
+          ["case", "CPU per sample", "resets per sample", "CPU per located reset"],
+          [[k.split('/', 1)[1], fmt(ns(b)), f"{b['resets_per_sample']:.2f}",
+            f"{b['us_per_reset']:.1f} µs" if "us_per_reset" in b else "–"] for k, b in located.items()])
 if not core and not parts:
     # Wall time first: the grid's workers are forked processes, whose CPU the parent's clock misses.
     skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads", "iterations",

@@ -181,6 +181,21 @@ def mark_resets(ax, run):
         ax.axvline(rec["t"], color="tab:red", lw=0.6, ls=":", label="reset" if k == 0 else None)
 
 
+def finish(fig, ax, path, xlabel, ylabel, title):
+    """Labels a one-axes figure, adds its legend and writes it to path."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(loc="best", fontsize=8)
+    save(fig, path)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plot_states(run, path):
     n = run.x.shape[1]
     fig, axes = plt.subplots(n, 2, figsize=(11, 2.6 * n), sharex=True, squeeze=False)
@@ -202,9 +217,7 @@ def plot_states(run, path):
     axes[0][1].legend(loc="best", fontsize=8)
     for ax in axes[-1]:
         ax.set_xlabel("t (s)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, path)
 
 
 def load_F(observer_path):
@@ -242,13 +255,8 @@ def plot_error_plane(run, F, plane, path):
         style = "-" if label.startswith("vertex") else "k--"
         line, = ax.plot(curve[:, i], curve[:, j], style, lw=1.3, label=label)
         ax.plot(curve[0, i], curve[0, j], "*", color=line.get_color(), ms=10)
-    ax.set_xlabel(f"$e_{i + 1}$")
-    ax.set_ylabel(f"$e_{j + 1}$")
-    ax.set_title("error trajectories and the jump sector (start: star)")
-    ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    finish(fig, ax, path, f"$e_{i + 1}$", f"$e_{j + 1}$",
+           "error trajectories and the jump sector (start: star)")
 
 
 def plot_lyapunov(run, path):
@@ -258,13 +266,8 @@ def plot_lyapunov(run, path):
             ax.plot(run.t_V, run.V[:, v], lw=1.3, label=f"$V(e_{{v_{v + 1}}})$")
     mark_resets(ax, run)
     ax.set_yscale("log")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("$V = e^TPe$")
-    ax.set_title("vertex Lyapunov values (jumps at resets)")
-    ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    finish(fig, ax, path, "t (s)", "$V = e^TPe$",
+           "vertex Lyapunov values (jumps at resets)")
 
 
 def plot_rse(run, path):
@@ -274,13 +277,8 @@ def plot_rse(run, path):
     ax.axhline(0.02, color="gray", lw=0.8, ls=":", label="2 % band (0.02)")
     mark_resets(ax, run)
     ax.set_yscale("log")
-    ax.set_xlabel("t (s)")
-    ax.set_ylabel("$\\|e(t)\\|_2$")
-    ax.set_title("root square error")
-    ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    finish(fig, ax, path, "t (s)", "$\\|e(t)\\|_2$",
+           "root square error")
 
 
 def parse_args(argv):

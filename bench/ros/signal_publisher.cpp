@@ -9,26 +9,15 @@
 // ~min_u_subscribers on u before the first sample.
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "paper_stream.h"
+#include "stream_publishing.h"
 #include "percentile.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/ros/msg_conversions.h"
-
-namespace {
-void sleepUntil(double t) {
-  timespec ts;
-  ts.tv_sec = static_cast<time_t>(std::floor(t));
-  ts.tv_nsec = static_cast<long>((t - std::floor(t)) * 1e9);
-  while (clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "signal_publisher");
@@ -77,17 +66,10 @@ int main(int argc, char** argv) {
       ++episodes;
     }
     const double t = t_base + stream.t();
-    sleepUntil(t);
+    reset_uio::bench::sleepUntil(t);
     late.push_back(ros::WallTime::now().toSec() - t);
-    msg.header.stamp = ros::Time(t);
-    const reset_uio::Vector u = stream.u();
-    msg.data = reset_uio::ros_io::toStd(u);
-    u_pub.publish(msg);
-    msg.data = reset_uio::ros_io::toStd(stream.x());
-    x_pub.publish(msg);
-    msg.data = reset_uio::ros_io::toStd(stream.y());
-    y_pub.publish(msg);  // last: u_k is on its way before y_k
-    stream.step(u);
+    msg.data = reset_uio::bench::publishSample(stream, t, u_pub, y_pub, msg);
+    x_pub.publish(msg);  // the true state, same stamp (the probe matches by stamp)
     ++sent;
   }
   const double wall = (ros::WallTime::now() - wall0).toSec();

@@ -6,7 +6,6 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <time.h>
 #include <xmlrpcpp/XmlRpc.h>
 
 #include <cmath>
@@ -16,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "../../bench/ros/paper_stream.h"
+#include "../../bench/ros/stream_publishing.h"
 #include "reset_uio/ResetEvent.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
@@ -52,14 +51,6 @@ long rssKb(int pid) {
     f.ignore(1 << 12, '\n');
   }
   return value;
-}
-
-void sleepUntil(double t) {
-  timespec ts;
-  ts.tv_sec = static_cast<time_t>(std::floor(t));
-  ts.tv_nsec = static_cast<long>((t - std::floor(t)) * 1e9);
-  while (clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
 }
 
 TEST(SoakShort, OneKilohertzForHalfAMinute) {
@@ -113,15 +104,8 @@ TEST(SoakShort, OneKilohertzForHalfAMinute) {
   reset_uio::Signal msg;
   for (long k = 0; k < count && ros::ok(); ++k) {
     const double t = t0 + static_cast<double>(k) * h;
-    sleepUntil(t);
-    msg.header.stamp = ros::Time(t);
-    const reset_uio::Vector u = stream.u();
-    msg.data = reset_uio::ros_io::toStd(u);
-    u_pub.publish(msg);
-    msg.data = reset_uio::ros_io::toStd(stream.y());
-    y_pub.publish(msg);
-    x[static_cast<size_t>(k)] = reset_uio::ros_io::toStd(stream.x());
-    stream.step(u);
+    reset_uio::bench::sleepUntil(t);
+    x[static_cast<size_t>(k)] = reset_uio::bench::publishSample(stream, t, u_pub, y_pub, msg);
     if (k == 12000) rss_warm = rssKb(pid);
   }
   const ros::WallTime drain = ros::WallTime::now() + ros::WallDuration(10.0);
