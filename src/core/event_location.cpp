@@ -1,7 +1,7 @@
 #include "reset_uio/core/event_location.h"
 
 #include <boost/math/tools/toms748_solve.hpp>
-#include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace reset_uio {

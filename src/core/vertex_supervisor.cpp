@@ -159,13 +159,15 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
   };
   double lo = 0.0, tau_entry = tau_;
   bool entered = false;
+  Matrix at_entry;  // the vertices at a located entry (allocated only then)
   // An entry into the law's set inside the step arms τ_k at the located entry instant.
   if (!tau_armed_ && !need_exit_ && lawAt(end_, t_ + h).holds()) {
     lo = locateSwitch([&](double s) { return lawMargin(at(s), s); }, 0.0, h,
                       lawMargin(vertices_, 0.0), lawMargin(end_, h), time_tol);
     entered = true;
     tau_entry = t_ + lo;  // (TAU_K)
-    quadraticForms(P_, at(lo), V_entry_);
+    at_entry = at(lo);
+    quadraticForms(P_, at_entry, V_entry_);
   }
   const Vector& V_tau = entered ? V_entry_ : V_tau_;
   double flowed = h;
@@ -173,7 +175,7 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
     const auto margin = [&](const Matrix& E, double s) {
       return resetMargin(lawAt(E, t_ + s), E, V_tau);
     };
-    const double m_lo = lo == 0.0 ? margin(vertices_, 0.0) : margin(at(lo), lo);
+    const double m_lo = margin(entered ? at_entry : vertices_, lo);
     flowed = locateSwitch([&](double s) { return margin(at(s), s); }, lo, h, m_lo,
                           margin(end_, h), time_tol);
   }

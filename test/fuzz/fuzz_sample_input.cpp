@@ -65,8 +65,9 @@ const reset_uio::ObserverConfig& paperConfig() {
 }
 
 // Samples per input. A chattering law-3 stream with 8 vertices and dt ~ 1 s makes every
-// sample locate 100 resets (~4 ms each under -O2, 30x that under ASan): at 2000 samples one
-// input took > 60 s on a loaded machine (a libFuzzer timeout, not a hang). 256 keeps inputs
+// sample locate up to 100 resets (BM_LocatedResets at -O3: 3.9 ms per sample by bisection,
+// 1.7 ms by TOMS 748; many times that under ASan): at 2000 samples one input took > 60 s on
+// a loaded machine under bisection (a libFuzzer timeout, not a hang). 256 keeps inputs
 // short so the fuzzer executes more of them; long streams are the soak's job.
 constexpr int kMaxSamples = 256;
 

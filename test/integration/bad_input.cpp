@@ -33,11 +33,10 @@ class BadInput : public testing::Test {
             if (status.name.find("reset_uio: inputs") != std::string::npos)
               for (const auto& kv : status.values) counts_[kv.key] = kv.value;
         });
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);  // valgrind: slow start
-    while (ros::ok() && ros::WallTime::now() < deadline &&
-           (u_pub_.getNumSubscribers() == 0 || y_pub_.getNumSubscribers() == 0 ||
-            est_sub_.getNumPublishers() == 0 || diag_sub_.getNumPublishers() == 0))
-      ros::WallDuration(0.05).sleep();
+    waitFor([this] {  // 60 s: under valgrind the node starts slowly
+      return u_pub_.getNumSubscribers() > 0 && y_pub_.getNumSubscribers() > 0 &&
+             est_sub_.getNumPublishers() > 0 && diag_sub_.getNumPublishers() > 0;
+    });
     ASSERT_GT(y_pub_.getNumSubscribers(), 0u) << "reset_uio_node did not come up";
   }
 

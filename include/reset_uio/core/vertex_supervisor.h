@@ -8,8 +8,9 @@
 //   V_i(t) ≤ (1 - ε) V_i(τ_k) for every vertex i  (Theorem 2, eq. (lyap-trm2)).
 //   After a reset τ_{k+1} = t_k if the condition still holds (TauRearm::kImmediate), or only
 //   at the next fresh entry, outside → inside (TauRearm::kFreshEntry, against chattering).
-// Use per sample: flow(dt); d = decide(); if (d.reset) jump();  The offline simulator uses
-// flowToEvent() instead, which locates the reset instant inside the step.
+// Use per sample: flow(dt); d = decide(); if (d.reset) jump();  The node (SampledEstimator)
+// and the offline simulator use flowToEvent() instead, which locates the reset instant
+// inside the step.
 #include <vector>
 
 #include "reset_uio/core/discretization.h"
@@ -49,8 +50,8 @@ class VertexSupervisor {
   SupervisorDecision decide();      // updates τ_k at the current instant; never jumps
   void jump();                      // e_vi ← H e_vi, k ← k + 1, τ per the re-arm rule
   // Flows at most h seconds, stopping at the first reset instant inside the step (located
-  // to `time_tol` by a bracketing root finder, event_location.h); returns the time flowed. decide() is then due. No heap
-  // allocation when no event falls inside the step (laws 1, 2).
+  // to `time_tol` by a bracketing root finder, event_location.h); returns the time flowed.
+  // decide() is then due. No heap allocation when no event falls inside the step (laws 1, 2).
   double flowToEvent(double h, double time_tol = 1e-10);
 
   void setOptions(const SupervisorOptions& options);  // takes effect at the next decide()
