@@ -149,17 +149,17 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream file(tmp, std::ios::trunc);
-    if (!file) throw Error(ErrorKind::kConfig, path, "cannot write the file");
+    if (!file) throw Error(ErrorKind::kIo, path, "cannot write the file");
     file << text;
     file.flush();
     if (!file) {
       std::remove(tmp.c_str());
-      throw Error(ErrorKind::kConfig, path, "write failed");
+      throw Error(ErrorKind::kIo, path, "write failed");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
-    throw Error(ErrorKind::kConfig, path, "cannot replace the file");
+    throw Error(ErrorKind::kIo, path, "cannot replace the file");
   }
 }
 

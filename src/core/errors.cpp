@@ -14,6 +14,7 @@ const char* toString(ErrorKind kind) {
     case ErrorKind::kInfeasible: return "infeasible";
     case ErrorKind::kSolver: return "solver";
     case ErrorKind::kInput: return "input";
+    case ErrorKind::kIo: return "I/O";
   }
   return "error";
 }
@@ -21,6 +22,7 @@ const char* toString(ErrorKind kind) {
 Error::Error(ErrorKind kind, std::string field, const std::string& reason)
     : std::runtime_error(field.empty() ? reason : field + ": " + reason),
       kind_(kind),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      reason_(reason) {}
 
 }  // namespace reset_uio

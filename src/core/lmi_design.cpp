@@ -1,17 +1,13 @@
 #include "reset_uio/core/lmi_design.h"
 
-#include <poll.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/fork_pool.h"
+#include "reset_uio/core/number_text.h"
+#include "reset_uio/core/reset_observer.h"
 #include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
@@ -43,7 +39,7 @@ void LmiOptions::validate() const {
     throw Error(ErrorKind::kConfig, "lmi/margin", "must be a finite number >= 0");
   if (sector_samples < 1)
     throw Error(ErrorKind::kConfig, "lmi/sector_samples", "must be >= 1");
-  if (jobs < 1) throw Error(ErrorKind::kConfig, "--jobs", "must be >= 1");
+  if (jobs < 1) throw Error(ErrorKind::kConfig, "jobs", "must be >= 1");
 }
 
 namespace {
@@ -202,11 +198,7 @@ Theorem1Margins theorem1Margins(const Matrix& N, const Matrix& P, const Matrix& 
 }
 
 std::string certificationIssue(const Theorem1Margins& m, double t, double margin) {
-  auto num = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.3g", v);
-    return std::string(buf);
-  };
+  const auto num = formatShort;
   if (!(t > margin)) return "SDP margin t = " + num(t) + " <= lmi/margin " + num(margin);
   if (!(m.lmi1 > 0.0)) return "LMI-stab1 re-check fails (margin " + num(m.lmi1) + ")";
   if (!(m.lmi2 > 0.0)) return "LMI-stab2 re-check fails (margin " + num(m.lmi2) + ")";
@@ -375,7 +367,7 @@ LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptio
   s.t = raw.y(L.t());
   s.Q = s.R * d.E.completeOrthogonalDecomposition().pseudoInverse();  // Q = R E⁺
   s.A_R = s.P.llt().solve(s.Q);                                        // A_R = P⁻¹Q
-  s.H = s.A_R - s.A_R * d.M + d.M;                                     // (error-dynamic)
+  s.H = jumpMatrixH(s.A_R, d.M);                                       // (error-dynamic)
   s.margins = theorem1Margins(d.N, s.P, s.F, s.H, pt);
   s.reason = certificationIssue(s.margins, s.t, o.margin);
   s.feasible = s.reason.empty();
@@ -385,20 +377,79 @@ LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptio
   return s;
 }
 
-// Worker protocol: per point, (m + 2) doubles: index, status, y.
-int statusToInt(SdpStatus s) { return static_cast<int>(s); }
-SdpStatus statusFromInt(int i) { return static_cast<SdpStatus>(i); }
-
-bool writeAll(int fd, const void* data, size_t bytes) {
-  const char* p = static_cast<const char*>(data);
-  while (bytes > 0) {
-    const ssize_t w = ::write(fd, p, bytes);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    p += w;
-    bytes -= static_cast<size_t>(w);
+// Never throws: malformed data or a solver exception makes a failed point, as in a worker.
+RawSolution solvePoint(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptions& o) {
+  try {
+    return solveRaw(d, pt, o);
+  } catch (...) {
+    return {};  // status kFailed
   }
-  return true;
+}
+
+// Chains: for each (λ_j, τ_j), the indices (in LmiGrid::points() order) in ascending λ_f.
+// The best margin t can only fall as λ_f grows (λ_f P with P > 0 only tightens
+// LMI-stab1), so once a chain fails (usable solution with t ≤ margin) the rest of it is
+// infeasible without solving.
+std::vector<std::vector<size_t>> lambdaFChains(const LmiGrid& grid) {
+  const size_t nf = grid.lambda_f.size(), nj = grid.lambda_j.size(), nt = grid.tau_j.size();
+  std::vector<size_t> f_order(nf);
+  for (size_t i = 0; i < nf; ++i) f_order[i] = i;
+  std::stable_sort(f_order.begin(), f_order.end(),
+                   [&](size_t a, size_t b) { return grid.lambda_f[a] < grid.lambda_f[b]; });
+  std::vector<std::vector<size_t>> chains;
+  for (size_t j = 0; j < nj; ++j)
+    for (size_t k = 0; k < nt; ++k) {
+      std::vector<size_t> chain;
+      for (size_t i : f_order) chain.push_back((i * nj + j) * nt + k);
+      chains.push_back(chain);
+    }
+  return chains;
+}
+
+using EmitPoint = std::function<void(size_t index, const RawSolution& raw)>;
+
+void solveChain(const Theorem1Data& d, const std::vector<LmiGridPoint>& points,
+                const std::vector<size_t>& chain, const LmiOptions& o, const EmitPoint& emit) {
+  const Layout layout{d.N.rows(), d.C.rows()};
+  bool failed = false;
+  double bound = 0.0;
+  for (size_t i : chain) {
+    RawSolution r;
+    if (failed && o.skip_implied) {
+      r.implied = true;
+      r.t_bound = bound;
+    } else {
+      r = solvePoint(d, points[i], o);
+      const bool usable = r.status == SdpStatus::kSolved || r.status == SdpStatus::kReducedAccuracy;
+      if (usable && r.y.size() == layout.size() && r.y(layout.t()) <= o.margin) {
+        failed = true;
+        bound = r.y(layout.t());
+      }
+    }
+    emit(i, r);
+  }
+}
+
+// A point's result as a fork-pool record of m + 4 doubles: index, status, implied, t_bound, y.
+constexpr size_t kRecordHeader = 4;
+
+Record toRecord(size_t index, const RawSolution& r, long m) {
+  Record record(kRecordHeader + static_cast<size_t>(m), 0.0);
+  record[0] = static_cast<double>(index);
+  record[1] = static_cast<int>(r.status);
+  record[2] = r.implied ? 1.0 : 0.0;
+  record[3] = r.t_bound;
+  for (long k = 0; k < r.y.size() && k < m; ++k) record[kRecordHeader + k] = r.y(k);
+  return record;
+}
+
+RawSolution fromRecord(const Record& record, long m) {
+  RawSolution r;
+  r.status = static_cast<SdpStatus>(static_cast<int>(record[1]));
+  r.implied = record[2] != 0.0;
+  r.t_bound = record[3];
+  if (!r.implied) r.y = Eigen::Map<const Vector>(record.data() + kRecordHeader, m);
+  return r;
 }
 
 }  // namespace
@@ -419,166 +470,35 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
   if (points.empty())
     throw Error(ErrorKind::kConfig, "lmi/grid", "has zero points (every axis needs at least one value)");
   const size_t total = points.size();
-  const Layout layout{data.N.rows(), data.C.rows()};
-  const long m = layout.size();
-
-  // Chains: for each (λ_j, τ_j), the points in ascending λ_f. The best margin t can only
-  // fall as λ_f grows (λ_f P with P > 0 only tightens LMI-stab1), so once a chain fails
-  // (usable solution with t ≤ margin) the rest of it is infeasible without solving.
-  const size_t nf = grid.lambda_f.size(), nj = grid.lambda_j.size(), nt = grid.tau_j.size();
-  std::vector<size_t> f_order(nf);
-  for (size_t i = 0; i < nf; ++i) f_order[i] = i;
-  std::stable_sort(f_order.begin(), f_order.end(),
-                   [&](size_t a, size_t b) { return grid.lambda_f[a] < grid.lambda_f[b]; });
-  std::vector<std::vector<size_t>> chains;
-  for (size_t j = 0; j < nj; ++j)
-    for (size_t k = 0; k < nt; ++k) {
-      std::vector<size_t> chain;
-      for (size_t i : f_order) chain.push_back((i * nj + j) * nt + k);  // index in points()
-      chains.push_back(chain);
-    }
-  auto solveChain = [&](const std::vector<size_t>& chain, const std::function<void(size_t, const RawSolution&)>& emit) {
-    bool failed = false;
-    double bound = 0.0;
-    for (size_t i : chain) {
-      RawSolution r;
-      if (failed && options.skip_implied) {
-        r.implied = true;
-        r.t_bound = bound;
-      } else {
-        try {
-          r = solveRaw(data, points[i], options);
-        } catch (...) {
-          r.status = SdpStatus::kFailed;
-        }
-        const bool usable = r.status == SdpStatus::kSolved || r.status == SdpStatus::kReducedAccuracy;
-        if (usable && r.y.size() == m && r.y(layout.t()) <= options.margin) {
-          failed = true;
-          bound = r.y(layout.t());
-        }
-      }
-      emit(i, r);
-    }
-  };
+  const long m = Layout{data.N.rows(), data.C.rows()}.size();
+  const std::vector<std::vector<size_t>> chains = lambdaFChains(grid);
 
   std::vector<RawSolution> raw(total);
   std::vector<bool> have(total, false);
   size_t done = 0;
-  auto report = [&] {
-    if (progress) progress(done, total);
-  };
   auto store = [&](size_t i, const RawSolution& r) {
     if (i >= total || have[i]) return;
     raw[i] = r;
     have[i] = true;
     ++done;
+    if (progress) progress(done, total);
   };
-
-  // Workers w = 1..jobs-1 take the chains c ≡ w (mod jobs); the parent takes c ≡ 0.
-  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(options.jobs), chains.size()));
-  struct Worker {
-    pid_t pid = -1;
-    int fd = -1;
-    std::vector<char> buffer;
+  // The chains over options.jobs processes (fork_pool.h: CSDP cannot run twice in one process).
+  ForkPoolJob job;
+  job.tasks = chains.size();
+  job.jobs = options.jobs;
+  job.record_length = kRecordHeader + static_cast<size_t>(m);
+  job.run = [&](size_t c, const EmitRecord& emit) {
+    solveChain(data, points, chains[c], options,
+               [&](size_t i, const RawSolution& r) { emit(toRecord(i, r, m)); });
   };
-  const size_t rec_len = static_cast<size_t>(m) + 4;  // index, status, implied, t_bound, y
-  const size_t record_bytes = rec_len * sizeof(double);
-  std::vector<Worker> workers;
-  for (int w = 1; w < jobs; ++w) {
-    int fds[2];
-    if (::pipe(fds) != 0) break;
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(fds[0]);
-      ::close(fds[1]);
-      break;
-    }
-    if (pid == 0) {  // child: solve its chains, stream them, leave without running destructors
-      ::close(fds[0]);
-      for (const Worker& other : workers) ::close(other.fd);
-      std::vector<double> record(rec_len);
-      bool ok = true;
-      for (size_t c = static_cast<size_t>(w); c < chains.size() && ok; c += static_cast<size_t>(jobs))
-        solveChain(chains[c], [&](size_t i, const RawSolution& r) {
-          record.assign(rec_len, 0.0);
-          record[0] = static_cast<double>(i);
-          record[1] = statusToInt(r.status);
-          record[2] = r.implied ? 1.0 : 0.0;
-          record[3] = r.t_bound;
-          for (long k = 0; k < r.y.size() && k < m; ++k) record[4 + k] = r.y(k);
-          ok = ok && writeAll(fds[1], record.data(), record_bytes);
-        });
-      ::close(fds[1]);
-      ::_exit(ok ? 0 : 1);
-    }
-    ::close(fds[1]);
-    workers.push_back({pid, fds[0], {}});
-  }
-  const size_t stride = workers.size() + 1;
-  auto drain = [&](bool block) {
-    std::vector<pollfd> fds;
-    std::vector<Worker*> owners;
-    for (Worker& wk : workers)
-      if (wk.fd >= 0) {
-        fds.push_back({wk.fd, POLLIN, 0});
-        owners.push_back(&wk);
-      }
-    if (fds.empty()) return;
-    if (::poll(fds.data(), fds.size(), block ? -1 : 0) <= 0) return;
-    for (size_t f = 0; f < fds.size(); ++f) {
-      if (fds[f].revents == 0) continue;  // only read what poll() says is ready
-      Worker& wk = *owners[f];
-      char chunk[65536];
-      const ssize_t got = ::read(wk.fd, chunk, sizeof(chunk));
-      if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-      if (got <= 0) {
-        ::close(wk.fd);
-        wk.fd = -1;
-        continue;
-      }
-      wk.buffer.insert(wk.buffer.end(), chunk, chunk + got);
-      size_t used = 0;
-      std::vector<double> rec(rec_len);
-      while (wk.buffer.size() - used >= record_bytes) {
-        std::memcpy(rec.data(), wk.buffer.data() + used, record_bytes);
-        used += record_bytes;
-        RawSolution r;
-        r.status = statusFromInt(static_cast<int>(rec[1]));
-        r.implied = rec[2] != 0.0;
-        r.t_bound = rec[3];
-        if (!r.implied) r.y = Eigen::Map<Vector>(rec.data() + 4, m);
-        store(static_cast<size_t>(rec[0]), r);
-      }
-      wk.buffer.erase(wk.buffer.begin(), wk.buffer.begin() + static_cast<long>(used));
-    }
+  job.receive = [&](const Record& record) {
+    store(static_cast<size_t>(record[0]), fromRecord(record, m));
   };
-  for (size_t c = 0; c < chains.size(); c += stride) {
-    solveChain(chains[c], [&](size_t i, const RawSolution& r) {
-      store(i, r);
-      if (!workers.empty()) drain(false);
-      report();
-    });
-  }
-  auto anyOpen = [&] {
-    for (const Worker& wk : workers)
-      if (wk.fd >= 0) return true;
-    return false;
-  };
-  while (anyOpen()) {
-    drain(true);
-    report();
-  }
-  for (const Worker& wk : workers) {
-    int status = 0;
-    while (::waitpid(wk.pid, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
+  runForkPool(job);
   // Anything a worker did not deliver (it died, or never started) is solved here.
   for (size_t i = 0; i < total; ++i)
-    if (!have[i]) {
-      store(i, solveRaw(data, points[i], options));
-      report();
-    }
+    if (!have[i]) store(i, solvePoint(data, points[i], options));
   std::vector<LmiSolution> out;
   out.reserve(total);
   const Matrix sphere = sphereSamples(data.N.rows(), options.sector_samples, options.sector_seed);

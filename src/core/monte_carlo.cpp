@@ -33,7 +33,7 @@ void MonteCarloOptions::validate(int n) const {
   if (!(dt > 0.0) || !(dt <= t_end)) throw Error(ErrorKind::kConfig, "monte_carlo/dt", "must be in (0, t_end]");
   if (!(improvement_threshold >= 0.0) || !std::isfinite(improvement_threshold))
     throw Error(ErrorKind::kConfig, "monte_carlo/improvement_threshold", "must be >= 0");
-  if (jobs < 1) throw Error(ErrorKind::kConfig, "--jobs", "must be >= 1");
+  if (jobs < 1) throw Error(ErrorKind::kConfig, "jobs", "must be >= 1");
   supervisor.validate();
 }
 
@@ -89,7 +89,7 @@ MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C
   o.t_end = readDouble(mc, "t_end", path, o.t_end);
   o.dt = readDouble(mc, "dt", path, o.dt);
   o.supervisor.epsilon = readDouble(mc, "epsilon", path, o.supervisor.epsilon);
-  o.supervisor.law = resetLawFromInt(readInt(mc, "law", path, static_cast<int>(o.supervisor.law)));
+  o.supervisor.law = resetLawFromInt(readInt(mc, "law", path, static_cast<int>(o.supervisor.law)), path + "/law");
   o.validate(static_cast<int>(n));
   return o;
 }
@@ -213,7 +213,7 @@ RankCriterion rankCriterionFromString(const std::string& name) {
   if (name == "l2_share") return RankCriterion::kL2Share;
   if (name == "avg_l2") return RankCriterion::kAvgL2;
   if (name == "avg_ts") return RankCriterion::kAvgTs;
-  throw Error(ErrorKind::kConfig, "--criterion",
+  throw Error(ErrorKind::kConfig, "criterion",
               "unknown criterion '" + name + "' (expected both, l2_share, avg_l2 or avg_ts)");
 }
 

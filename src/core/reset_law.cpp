@@ -40,9 +40,9 @@ LawValue evaluateLaw(ResetLaw law, const Vector& s, const Matrix& vertices, doub
   return v;
 }
 
-ResetLaw resetLawFromInt(int law) {
-  if (law < 1 || law > 4)
-    throw Error(ErrorKind::kConfig, "law", "must be 1, 2, 3 or 4 (got " + std::to_string(law) + ")");
+ResetLaw resetLawFromInt(int law, const std::string& field) {
+  if (law < kFirstResetLaw || law > kLastResetLaw)
+    throw Error(ErrorKind::kConfig, field, "must be 1, 2, 3 or 4 (got " + std::to_string(law) + ")");
   return static_cast<ResetLaw>(law);
 }
 

@@ -172,7 +172,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
     step.decision = supervisor_.decide();     // τ_k and (lyap-trm2)
     if (step.decision.reset && options_.supervisor.enable_reset) {
       step.vertices_before.push_back(supervisor_.vertices());
-      step.resets.push_back(jump(y_to));
+      step.resets.push_back(jumpTogether(observer_, supervisor_, y_to));
       step.status = SampleStatus::kReset;
       step.decision = supervisor_.decide();   // τ_{k+1} = t_k if the law still holds
     }
@@ -189,20 +189,6 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   x_hat_baseline_ = x_hat_baseline;
   decision_ = step.decision;
   return step;
-}
-
-ResetRecord SampledEstimator::jump(const Vector& y) {
-  ResetRecord record;
-  record.V_before = supervisor_.lyapunov();
-  record.V_tau = supervisor_.lyapunovAtTau();
-  record.x_hat_before = observer_.estimate(y);
-  observer_.jump(y);    // Z⁺ = (M - A_R E C) Z - (I - A_R) M E y
-  supervisor_.jump();   // e_vi⁺ = H e_vi
-  record.index = supervisor_.resetCount();
-  record.t = supervisor_.time();
-  record.V_after = supervisor_.lyapunov();
-  record.x_hat_after = observer_.estimate(y);
-  return record;
 }
 
 }  // namespace reset_uio

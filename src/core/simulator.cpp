@@ -9,16 +9,16 @@
 namespace reset_uio {
 
 void SimulationOptions::validate(int n) const {
-  if (x0.size() != n) throw Error(ErrorKind::kSize, "--x0", "needs " + std::to_string(n) + " entries");
-  requireFinite(x0, "--x0");
+  if (x0.size() != n) throw Error(ErrorKind::kSize, "x0", "needs " + std::to_string(n) + " entries");
+  requireFinite(x0, "x0");
   if (x_hat0.size() != 0 && x_hat0.size() != n)
-    throw Error(ErrorKind::kSize, "--xhat0", "needs " + std::to_string(n) + " entries");
-  if (box_lower.size() != n || box_upper.size() != n)
-    throw Error(ErrorKind::kSize, "--box-lower/--box-upper", "need " + std::to_string(n) + " entries each");
-  if (!(t_end > 0.0) || !std::isfinite(t_end)) throw Error(ErrorKind::kConfig, "--t-end", "must be > 0");
+    throw Error(ErrorKind::kSize, "x_hat0", "needs " + std::to_string(n) + " entries");
+  if (box_lower.size() != n) throw Error(ErrorKind::kSize, "box_lower", "needs " + std::to_string(n) + " entries");
+  if (box_upper.size() != n) throw Error(ErrorKind::kSize, "box_upper", "needs " + std::to_string(n) + " entries");
+  if (!(t_end > 0.0) || !std::isfinite(t_end)) throw Error(ErrorKind::kConfig, "t_end", "must be > 0");
   if (!(dt > 0.0) || !std::isfinite(dt) || dt > t_end)
-    throw Error(ErrorKind::kConfig, "--dt", "must be > 0 and at most --t-end");
-  if (t_end / dt > 1e8) throw Error(ErrorKind::kConfig, "--dt", "more than 1e8 steps");
+    throw Error(ErrorKind::kConfig, "dt", "must be > 0 and at most t_end");
+  if (t_end / dt > 1e8) throw Error(ErrorKind::kConfig, "dt", "more than 1e8 steps");
   supervisor.validate();
 }
 
@@ -100,20 +100,9 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
     t += s;
     const SupervisorDecision d = supervisor.decide();
     if (d.reset) {
-      const Vector y = C * xi.head(n);
-      ResetRecord rec;
-      rec.index = supervisor.resetCount() + 1;
-      rec.t = t;
-      rec.V_before = supervisor.lyapunov();
-      rec.V_tau = supervisor.lyapunovAtTau();
-      rec.x_hat_before = observer.estimate(y);
-      record(t);
-      observer.jump(y);  // (R-Obs)
-      supervisor.jump();
+      record(t);  // the row before the jump
+      result.resets.push_back(jumpTogether(observer, supervisor, C * xi.head(n)));  // at t = supervisor.time()
       xi.segment(n, n) = observer.Z();
-      rec.V_after = supervisor.lyapunov();
-      rec.x_hat_after = observer.estimate(y);
-      result.resets.push_back(rec);
       supervisor.decide();
     }
     record(t);

@@ -2,22 +2,16 @@
 
 #include <Eigen/SVD>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/gain_optimizer.h"
+#include "reset_uio/core/number_text.h"
 #include "reset_uio/core/riccati.h"
 
 namespace reset_uio {
 
 namespace {
-
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3g", v);
-  return buf;
-}
 
 double conditionOf(const Eigen::JacobiSVD<Matrix>& svd) {
   const auto& sv = svd.singularValues();
@@ -46,12 +40,12 @@ void verifyCuioIdentities(const LinearSystem& sys, const CuioDesign& d) {
   const CuioResiduals r = cuioResiduals(sys, d);
   if (!(r.md <= kCuioIdentityTolerance))  // also catches NaN
     throw Error(ErrorKind::kRank, "M*D",
-                "MD = 0 fails after the design: |MD|/(|M||D|) = " + sci(r.md) + " > " +
-                    sci(kCuioIdentityTolerance) + " (E = -D(CD)^+ + ... is numerically wrong)");
+                "MD = 0 fails after the design: |MD|/(|M||D|) = " + formatShort(r.md) + " > " +
+                    formatShort(kCuioIdentityTolerance) + " (E = -D(CD)^+ + ... is numerically wrong)");
   if (!(r.lc <= kCuioIdentityTolerance))
     throw Error(ErrorKind::kSolver, "L*C - M*A + N*M",
                 "the error identity e' = Ne fails after the design: relative residual " +
-                    sci(r.lc) + " > " + sci(kCuioIdentityTolerance));
+                    formatShort(r.lc) + " > " + formatShort(kCuioIdentityTolerance));
 }
 
 Matrix uioE(const LinearSystem& sys, const Matrix& Y) {
@@ -72,8 +66,8 @@ Matrix uioE(const LinearSystem& sys, const Matrix& Y) {
   const double cond = conditionOf(Eigen::JacobiSVD<Matrix>(CD));
   if (!(cond <= kCdMaxCondition))
     throw Error(ErrorKind::kRank, "C*D",
-                "is numerically rank deficient: condition number " + sci(cond) + " > " +
-                    sci(kCdMaxCondition) + "; (CD)^+ and E = -D(CD)^+ + ... would be unreliable");
+                "is numerically rank deficient: condition number " + formatShort(cond) + " > " +
+                    formatShort(kCdMaxCondition) + "; (CD)^+ and E = -D(CD)^+ + ... would be unreliable");
   // (CD)⁺ by the normal equations, kept on purpose: what the observer needs is MD = 0,
   // i.e. (CD)⁺CD = I, and (CDᵀCD)⁻¹(CDᵀCD) stays ≈ I even at cond(CD) 1e10, where an SVD or
   // QR pseudo-inverse leaves |MD|/(|M||D|) ≈ 1e-6 (doc/readme/robustness.md). Either way
@@ -115,12 +109,12 @@ CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& 
   const double md = (M * sys.D).norm() / std::max(1e-300, M.norm() * sys.D.norm());
   if (!(md <= kCuioIdentityTolerance))  // (UIO-Cond): MD = 0, relative to |M||D|
     throw Error(ErrorKind::kRank, "M*D",
-                "is not zero: |MD|/(|M||D|) = " + sci(md) + " > " + sci(kCuioIdentityTolerance));
+                "is not zero: |MD|/(|M||D|) = " + formatShort(md) + " > " + formatShort(kCuioIdentityTolerance));
   std::vector<std::string> warnings;
   const double cond = conditionCD(sys);
   if (cond > kCdWarnCondition)
-    warnings.push_back("C*D is ill-conditioned: condition number " + sci(cond) + " > " +
-                       sci(kCdWarnCondition) + " (E and M lose about " +
+    warnings.push_back("C*D is ill-conditioned: condition number " + formatShort(cond) + " > " +
+                       formatShort(kCdWarnCondition) + " (E and M lose about " +
                        std::to_string(static_cast<int>(std::log10(cond))) + " digits)");
   auto finish = [&](CuioDesign d) {
     verifyCuioIdentities(sys, d);

@@ -140,7 +140,7 @@ YAML::Node loadYamlFile(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw Error(ErrorKind::kConfig, path, "cannot read the file");
+    throw Error(ErrorKind::kIo, path, "cannot read the file");
   } catch (const YAML::ParserException& err) {
     throw Error(ErrorKind::kConfig, path,
                 "YAML syntax error at line " + std::to_string(err.mark.line + 1) + ": " + err.msg);

@@ -80,6 +80,16 @@ long CliArgs::getInt(const std::string& flag, long fallback) const {
   return value;
 }
 
+long CliArgs::getInt(const std::string& flag, long fallback, long lo, long hi) const {
+  const long value = getInt(flag, fallback);
+  if (value < lo || value > hi)
+    throw UsageError("--" + flag + " must be " +
+                     (hi == std::numeric_limits<long>::max() ? ">= " + std::to_string(lo)
+                                                             : "in " + std::to_string(lo) + ".." + std::to_string(hi)) +
+                     ", got " + std::to_string(value));
+  return value;
+}
+
 std::optional<Eigen::VectorXd> CliArgs::getVector(const std::string& flag) const {
   const auto it = values_.find(flag);
   if (it == values_.end()) return std::nullopt;

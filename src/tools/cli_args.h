@@ -1,6 +1,7 @@
 #pragma once
 // Parsing of `--key=value`, `--key value`, `--flag` and positionals for ruio_design.
 // Unknown flags and malformed values throw UsageError (exit code 2) naming the flag.
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -28,6 +29,9 @@ class CliArgs {
   std::string get(const std::string& flag, const std::string& fallback) const;
   double getDouble(const std::string& flag, double fallback) const;
   long getInt(const std::string& flag, long fallback) const;
+  // The same, and UsageError unless lo <= value <= hi.
+  long getInt(const std::string& flag, long fallback, long lo,
+              long hi = std::numeric_limits<long>::max()) const;
   std::optional<Eigen::VectorXd> getVector(const std::string& flag) const;  // "1,2,3"
 
  private:

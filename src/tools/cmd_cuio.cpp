@@ -17,7 +17,8 @@ const char* kUsage =
     "E = -D(CD)^+ + Y(I - CD(CD)^+), M = I + EC, K by LQR on the dual (CARE, SLICOT SB02MD)\n"
     "or given, N = MA - KC, G = MB, L = K(I + CE) - MAE. Prints the matrices, eig(N) and the\n"
     "checks (rank(CD) = rank(D), MD = 0, (C, MA) detectable, N Hurwitz).\n"
-    "Exit codes: 0 ok, 2 bad arguments, 3 the model fails a check (the message says which).\n";
+    "Exit codes: 0 ok, 2 bad arguments, 3 the model fails a check (the message says which),\n"
+    "4 I/O error.\n";
 
 int run(const std::vector<std::string>& args) {
   const CliArgs cli(args, {}, {"json"});

@@ -31,29 +31,20 @@ int run(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"trials", "seed", "law", "epsilon", "half-width", "jobs", "rearm"}, {"json", "quiet"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   MonteCarloOptions o;
+  // trials, epsilon, half width and jobs are checked by MonteCarloOptions::validate (kFlags).
   o.trials = static_cast<int>(cli.getInt("trials", o.trials));
-  if (o.trials < 1) throw Error(ErrorKind::kConfig, "--trials", "must be >= 1");
-  const long seed = cli.getInt("seed", 1);
-  if (seed < 0) throw Error(ErrorKind::kConfig, "--seed", "must be >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
+  o.seed = static_cast<std::uint64_t>(cli.getInt("seed", static_cast<long>(o.seed), 0));
   o.supervisor.epsilon = cli.getDouble("epsilon", o.supervisor.epsilon);
-  if (!(o.supervisor.epsilon > 0.0 && o.supervisor.epsilon < 1.0))
-    throw Error(ErrorKind::kConfig, "--epsilon", "must lie in (0, 1)");
   o.half_width = cli.getDouble("half-width", o.half_width);
-  if (o.half_width < 0.0) throw Error(ErrorKind::kConfig, "--half-width", "must be >= 0");
   o.jobs = static_cast<int>(cli.getInt("jobs", 2));
-  if (o.jobs < 1) throw Error(ErrorKind::kConfig, "--jobs", "must be >= 1");
   const std::string rearm = cli.get("rearm", "immediate");
   if (rearm == "fresh") o.supervisor.rearm = TauRearm::kFreshEntry;
-  else if (rearm != "immediate") throw Error(ErrorKind::kConfig, "--rearm", "must be immediate or fresh");
+  else if (rearm != "immediate") throw UsageError("--rearm must be immediate or fresh");
   std::vector<int> laws;
-  const std::string law = cli.get("law", "1");
-  if (law == "all") {
-    laws = {1, 2, 3, 4};
+  if (cli.get("law", "") == "all") {
+    for (int l = kFirstResetLaw; l <= kLastResetLaw; ++l) laws.push_back(l);
   } else {
-    const long l = cli.getInt("law", 1);
-    if (l < 1 || l > 4) throw Error(ErrorKind::kConfig, "--law", "must be 1, 2, 3, 4 or all");
-    laws = {static_cast<int>(l)};
+    laws = {static_cast<int>(cli.getInt("law", static_cast<long>(o.supervisor.law), kFirstResetLaw, kLastResetLaw))};
   }
   std::vector<MonteCarloSummary> summaries;
   for (int l : laws) {
@@ -86,7 +77,9 @@ int run(const std::vector<std::string>& args) {
 }
 
 const RegisterCommand kRegister({"evaluate", "Monte Carlo table of an observer for reset laws 1-4",
-                                 kUsage, run});
+                                 kUsage, run,
+                                 {{"monte_carlo/trials", "--trials"}, {"monte_carlo/half_width", "--half-width"},
+                                  {"epsilon", "--epsilon"}, {"jobs", "--jobs"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

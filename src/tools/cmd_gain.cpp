@@ -36,7 +36,7 @@ const char* kUsage =
     "  --sweep=W1,..      also optimise for each weight w (shows that w > 0 keeps K bounded)\n"
     "  --free-all         optimise all n*p gain entries, also those that leave L unchanged\n"
     "                     (K -> K + a b', b'(I + CE) = 0): the noise term cannot bound them\n"
-    "Exit codes: 0 ok, 2 bad arguments, 3 bad model / start gain not stabilising.\n";
+    "Exit codes: 0 ok, 2 bad arguments, 3 bad model / start gain not stabilising, 4 I/O error.\n";
 
 struct GainReport {
   Matrix K;

@@ -29,7 +29,7 @@ const char* kUsage =
     "Prints the resets (k, t since start, V_i before/after, V_i(tau_k)) and the last estimate;\n"
     "--json prints the same as JSON (a reset's stamp = t_0 + t, located inside its interval);\n"
     "--csv=OUT writes t,x_hat..,x_hat_baseline..,resets (in the interval),reason per row.\n"
-    "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file or samples file.\n";
+    "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file or samples file, 4 I/O error.\n";
 
 struct Row {
   double t;
@@ -44,7 +44,7 @@ bool isNumber(const std::string& text) {
 
 std::vector<Row> readSamples(const std::string& path, int q, int p) {
   std::ifstream in(path);
-  if (!in) throw Error(ErrorKind::kConfig, "--samples", "cannot read '" + path + "'");
+  if (!in) throw Error(ErrorKind::kIo, path, "cannot read the file (--samples)");
   std::vector<Row> rows;
   std::string line;
   for (int line_no = 1; std::getline(in, line); ++line_no) {
@@ -83,8 +83,8 @@ EstimatorOptions optionsFrom(const CliArgs& cli, int n) {
   setVector("box-lower", "initial_state_box", "lower");
   setVector("box-upper", "initial_state_box", "upper");
   if (cli.has("law")) params["reset_law"] = static_cast<int>(cli.getInt("law", 1));
-  if (cli.has("epsilon")) params["epsilon"] = cli.getDouble("epsilon", 0.005);
-  if (cli.has("max-gap")) params["max_gap"] = cli.getDouble("max-gap", 1.0);
+  if (cli.has("epsilon")) params["epsilon"] = cli.getDouble("epsilon", kDefaultEpsilon);
+  if (cli.has("max-gap")) params["max_gap"] = cli.getDouble("max-gap", kDefaultMaxGap);
   if (cli.has("rearm")) {
     const std::string rearm = cli.get("rearm", "immediate");
     if (rearm != "immediate" && rearm != "fresh") throw UsageError("--rearm must be immediate or fresh");
@@ -119,7 +119,7 @@ int run(const std::vector<std::string>& args) {
   std::ofstream csv;
   if (cli.has("csv")) {
     csv.open(cli.get("csv", ""));
-    if (!csv) throw Error(ErrorKind::kConfig, "--csv", "cannot write '" + cli.get("csv", "") + "'");
+    if (!csv) throw Error(ErrorKind::kIo, cli.get("csv", ""), "cannot write the file (--csv)");
     csv << std::setprecision(17) << "t";
     for (int i = 0; i < estimator.n(); ++i) csv << ",x_hat_" << i;
     for (int i = 0; i < estimator.n(); ++i) csv << ",x_hat_baseline_" << i;

@@ -25,11 +25,12 @@ const char* kUsage =
     "{\"baseline\": {\"l2_norm\", \"settling_time\"}, \"reset\": {\"law\", \"epsilon\",\n"
     "\"first_reset_time\", \"l2_norm\", \"settling_time\", \"reset_count\", \"reset_times\"}}.\n"
     "--csv writes t, x, x_hat, x_hat_baseline, e, V_i, s_i and the vertex errors ev<j>_<i> per step\n"
-    "(a reset appears as two rows with the same t: before and after the jump).\n";
+    "(a reset appears as two rows with the same t: before and after the jump).\n"
+    "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file, 4 I/O error.\n";
 
 void writeCsv(const std::string& path, const SimulationResult& r) {
   std::ofstream out(path);
-  if (!out) throw Error(ErrorKind::kConfig, "--csv", "cannot write " + path);
+  if (!out) throw Error(ErrorKind::kIo, path, "cannot write the file (--csv)");
   const Trajectory& tr = r.trajectory;
   const long n = tr.x.empty() ? 0 : tr.x[0].size(), nv = tr.V.empty() ? 0 : tr.V[0].size();
   out << "t";
@@ -62,13 +63,13 @@ SimulationOptions options(const CliArgs& cli) {
   o.box_lower = need("box-lower");
   o.box_upper = need("box-upper");
   if (auto v = cli.getVector("xhat0")) o.x_hat0 = *v;
-  o.supervisor.law = resetLawFromInt(static_cast<int>(cli.getInt("law", 1)));
-  o.supervisor.epsilon = cli.getDouble("epsilon", 0.005);
+  o.supervisor.law = resetLawFromInt(static_cast<int>(cli.getInt("law", static_cast<long>(o.supervisor.law))));
+  o.supervisor.epsilon = cli.getDouble("epsilon", o.supervisor.epsilon);
   const std::string rearm = cli.get("rearm", "immediate");
   if (rearm != "immediate" && rearm != "fresh") throw UsageError("--rearm must be immediate or fresh");
   o.supervisor.rearm = rearm == "fresh" ? TauRearm::kFreshEntry : TauRearm::kImmediate;
-  o.t_end = cli.getDouble("t-end", 20.0);
-  o.dt = cli.getDouble("dt", 1e-2);
+  o.t_end = cli.getDouble("t-end", o.t_end);
+  o.dt = cli.getDouble("dt", o.dt);
   o.settling.threshold = cli.getDouble("settling-threshold", 0.02);
   o.settling.relative = cli.has("relative-settling");
   o.record = cli.has("csv");
@@ -117,7 +118,10 @@ int run(const std::vector<std::string>& args) {
   return kOk;
 }
 
-const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs R-UIO", kUsage, run});
+const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs R-UIO", kUsage, run,
+                                 {{"x0", "--x0"}, {"x_hat0", "--xhat0"}, {"box_lower", "--box-lower"},
+                                  {"box_upper", "--box-upper"}, {"t_end", "--t-end"}, {"dt", "--dt"},
+                                  {"law", "--law"}, {"epsilon", "--epsilon"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

@@ -1,8 +1,9 @@
 #pragma once
 // ruio_design subcommands register themselves here (one file per subcommand), so adding
 // a subcommand never touches main.cpp. Exit codes: 0 ok, 1 a check failed, 2 bad
-// arguments, 3 bad model / infeasible design, 4 I/O error.
+// arguments, 3 bad model / infeasible design, 4 I/O error (ErrorKind::kIo).
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct Command {
   std::string summary;  // one line for `ruio_design --help`
   std::string usage;    // full text for `ruio_design NAME --help`
   std::function<int(const std::vector<std::string>& args)> run;
+  // The core names its options ("t_end", "jobs"; errors.h); an error on one of these came
+  // from the flag given here ("--t-end"): it is reported under the flag, exit code 2.
+  std::map<std::string, std::string> flags = {};
 };
 
 std::vector<Command>& commandRegistry();

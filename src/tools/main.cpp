@@ -48,10 +48,13 @@ int main(int argc, char** argv) {
       std::cerr << "ruio_design " << name << ": " << err.what() << "\n\n" << command.usage;
       return kBadArguments;
     } catch (const reset_uio::Error& err) {
-      std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
-      if (err.field().rfind("--", 0) == 0)  // a flag's value is wrong: bad arguments
+      const auto flag = command.flags.find(err.field());
+      if (flag != command.flags.end()) {  // a flag's value is wrong: bad arguments
+        std::cerr << "ruio_design " << name << ": error: " << flag->second << ": " << err.reason() << "\n";
         return kBadArguments;
-      return kBadModel;
+      }
+      std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
+      return err.kind() == reset_uio::ErrorKind::kIo ? kIoError : kBadModel;
     } catch (const std::exception& err) {
       std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
       return kIoError;

@@ -100,11 +100,22 @@ TEST(SimulateCli, JsonShapeAndExitCodes) {
   };
   const std::string obs = test::sourcePath("config/paper_example_observer.yaml");
   EXPECT_EQ(code("simulate " + obs + " --x0=1,2 --box-lower=0,0,0 --box-upper=1,1,1"), 2);
-  EXPECT_EQ(code("simulate /nonexistent.yaml --x0=1,2,3 --box-lower=0,0,0 --box-upper=1,1,1"), 3);
+  EXPECT_EQ(code("simulate /nonexistent.yaml --x0=1,2,3 --box-lower=0,0,0 --box-upper=1,1,1"), 4);  // I/O
   EXPECT_EQ(code("simulate " + obs + " --x0=1,x,2 --box-lower=0,0,0 --box-upper=1,1,1"), 2);
   EXPECT_EQ(code("simulate " + obs + " --bogus"), 2);
   EXPECT_EQ(code("simulate"), 2);
   EXPECT_EQ(code("cuio " + test::sourcePath("config/paper_example_plant.yaml")), 0);
-  EXPECT_EQ(code("cuio /nonexistent.yaml"), 3);
+  EXPECT_EQ(code("cuio /nonexistent.yaml"), 4);
+  // A core option's error is reported under the flag that set it (exit 2), a file error is 4.
+  const std::string box = " --x0=1,2,3 --box-lower=0,0,0 --box-upper=1,1,1";
+  EXPECT_EQ(code("simulate " + obs + box + " --t-end=-1"), 2);
+  EXPECT_EQ(code("simulate " + obs + box + " --dt=0"), 2);
+  EXPECT_EQ(code("simulate " + obs + box + " --epsilon=1.5"), 2);
+  EXPECT_EQ(code("simulate " + obs + box + " --law=7"), 2);
+  EXPECT_EQ(code("simulate " + obs + box + " --csv=/nonexistent-dir/run.csv"), 4);
+  EXPECT_EQ(code("replay " + obs + " --samples=/nonexistent.csv --box-lower=0,0,0 --box-upper=1,1,1"), 4);
+  EXPECT_EQ(code("evaluate " + obs + " --trials=0"), 2);
+  EXPECT_EQ(code("evaluate " + obs + " --half-width=-1"), 2);
+  EXPECT_EQ(code("design " + test::sourcePath("config/paper_example_plant.yaml") + " -o /tmp/x.yaml --criterion=best"), 2);
   EXPECT_EQ(code("simulate --help"), 0);
 }

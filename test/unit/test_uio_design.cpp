@@ -113,7 +113,7 @@ TEST(PlantYaml, NamesMissingKeyBadShapeAndNaN) {
   EXPECT_EQ(kindOf([&] { parse("A: [[1, 0], [0]]\nB: [0, 1]\nC: [[1, 0]]\nD: [1, 0]\n"); }), ErrorKind::kSize);
   EXPECT_EQ(kindOf([&] { parse("A: [[1, 0], [0, 1]]\nB: [0, 1, 2]\nC: [[1, 0]]\nD: [1, 0]\n"); }), ErrorKind::kSize);
   EXPECT_EQ(kindOf([&] { parse("A: [[a, 0], [0, 1]]\nB: [0, 1]\nC: [[1, 0]]\nD: [1, 0]\n"); }), ErrorKind::kConfig);
-  EXPECT_EQ(kindOf([&] { loadPlantConfig("/nonexistent/plant.yaml"); }), ErrorKind::kConfig);
+  EXPECT_EQ(kindOf([&] { loadPlantConfig("/nonexistent/plant.yaml"); }), ErrorKind::kIo);
   const std::string gain = messageOf([&] {
     parse("A: [[1]]\nB: [[0]]\nC: [[1]]\nD: [[1]]\nuio: {gain: {method: magic}}\n");
   });

@@ -1,6 +1,8 @@
 #pragma once
 // Typed errors of the core. Every error names the offending field (a matrix, a YAML key,
-// a CLI flag) and says what was expected, so a user knows what to change.
+// an option of the core's structs such as "t_end", or a file) and says what was expected,
+// so a user knows what to change. The core knows no command line: ruio_design maps an
+// option to the flag that set it (src/tools/command.h).
 #include <stdexcept>
 #include <string>
 
@@ -16,7 +18,8 @@ enum class ErrorKind {
   kConfig,          // missing/malformed YAML key or bad option value
   kInfeasible,      // LMI problem infeasible / no feasible grid point
   kSolver,          // numerical solver failure (SDP, Ceres)
-  kInput            // bad run-time input (stamps, sample sizes)
+  kInput,           // bad run-time input (stamps, sample sizes)
+  kIo               // a file cannot be read or written (field = the path)
 };
 
 const char* toString(ErrorKind kind);
@@ -27,10 +30,11 @@ class Error : public std::runtime_error {
   Error(ErrorKind kind, std::string field, const std::string& reason);
   ErrorKind kind() const { return kind_; }
   const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
 
  private:
   ErrorKind kind_;
-  std::string field_;
+  std::string field_, reason_;
 };
 
 }  // namespace reset_uio

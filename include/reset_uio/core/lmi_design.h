@@ -46,7 +46,7 @@ struct LmiOptions {
   // λ_f with the same (λ_j, τ_j) fails too. Exact, not a heuristic; off = solve every point.
   bool skip_implied = true;
   SdpOptions sdp;
-  void validate() const;       // Error(kConfig, "lmi/...") naming the option
+  void validate() const;       // Error(kConfig, "lmi/..." or "jobs") naming the option
 };
 
 // `lmi:` section of plant.yaml (all optional):
@@ -124,8 +124,10 @@ LmiSolution solveTheorem1(const Theorem1Data& data, const LmiGridPoint& point,
                           const LmiOptions& options = {});
 
 // Every grid point, in grid order. progress(done, total) is called from the calling
-// thread. With options.jobs > 1 the SDPs run in forked worker processes (CSDP is not
-// thread-safe: op_o() keeps a static work pointer); results are identical to jobs = 1.
+// thread. With options.jobs > 1 the λ_f chains run in forked worker processes
+// (fork_pool.h: CSDP is not thread-safe); results are identical to jobs = 1. A point whose
+// solve throws, or that a dead worker never delivered, is solved again here; one that
+// still throws is a failed point (status kFailed), never an exception.
 using GridProgress = std::function<void(size_t done, size_t total)>;
 std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid,
                                    const LmiOptions& options = {},

@@ -34,7 +34,7 @@ struct MonteCarloOptions {
   double t_end = 20.0, dt = 0.05;  // dt only sets the step; resets are located inside it
   double improvement_threshold = 1.0;  // percent: "improved" means by more than this
   int jobs = 1;                    // threads (simulate() is re-entrant)
-  void validate(int n) const;      // Error(kConfig, "monte_carlo/...") naming the option
+  void validate(int n) const;      // Error(kConfig, "monte_carlo/..." or "jobs") naming the option
 };
 
 // States not measured directly: i whose unit vector e_iᵀ is not a row of C (paper: x2).
@@ -82,7 +82,7 @@ enum class RankCriterion {
   kAvgL2,     // average ‖e‖₂ improvement, ties: share improving both
   kAvgTs      // average T_s improvement, ties: avg ‖e‖₂
 };
-RankCriterion rankCriterionFromString(const std::string& name);  // Error(kConfig, "--criterion")
+RankCriterion rankCriterionFromString(const std::string& name);  // Error(kConfig, "criterion")
 std::string toString(RankCriterion criterion);
 // true when a ranks strictly better than b.
 bool ranksBetter(const MonteCarloSummary& a, const MonteCarloSummary& b, RankCriterion criterion);

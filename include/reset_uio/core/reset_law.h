@@ -13,6 +13,7 @@
 namespace reset_uio {
 
 enum class ResetLaw { kMax = 1, kSum = 2, kMaxNormDecay = 3, kSumNormFirst = 4 };
+constexpr int kFirstResetLaw = 1, kLastResetLaw = 4;  // the law numbers of (reset-laws)
 
 struct LawValue {
   double lhs = 0.0, rhs = 0.0;
@@ -24,7 +25,8 @@ struct LawValue {
 LawValue evaluateLaw(ResetLaw law, const Vector& s, const Matrix& vertices, double t,
                      int resets_so_far);
 
-ResetLaw resetLawFromInt(int law);           // 1..4, else Error(kConfig, "law")
+// 1..4, else Error(kConfig, field) (the YAML key or option that gave the number).
+ResetLaw resetLawFromInt(int law, const std::string& field = "law");
 std::string describe(ResetLaw law);          // "1: max_i s_i < 0 (proven)" …
 bool isProven(ResetLaw law);                 // only law 1
 

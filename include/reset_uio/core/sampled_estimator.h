@@ -17,17 +17,19 @@
 #include <vector>
 
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/reset_event.h"
 #include "reset_uio/core/reset_observer.h"
-#include "reset_uio/core/simulator.h"
 #include "reset_uio/core/vertex_supervisor.h"
 
 namespace reset_uio {
+
+constexpr double kDefaultMaxGap = 1.0;  // seconds between samples before a restart
 
 struct EstimatorOptions {
   Vector x_hat0;                  // x̂(0); empty = 0
   Vector box_lower, box_upper;    // the known box of x(0) (Assumption 1), n entries each
   SupervisorOptions supervisor;
-  double max_gap = 1.0;           // seconds; a longer gap between samples reinitialises
+  double max_gap = kDefaultMaxGap;  // seconds; a longer gap between samples reinitialises
   void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
 };
 
@@ -98,7 +100,6 @@ class SampledEstimator {
   std::optional<EstimatorStep> validate(const Sample& sample) const;
   EstimatorStep start(const Sample& sample, RejectReason why);
   EstimatorStep advance(const Sample& sample, const Vector& u);
-  ResetRecord jump(const Vector& y);
 
   ObserverConfig config_;
   EstimatorOptions options_;

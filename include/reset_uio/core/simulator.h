@@ -10,6 +10,7 @@
 
 #include "reset_uio/core/metrics.h"
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/reset_event.h"
 #include "reset_uio/core/vertex_supervisor.h"
 
 namespace reset_uio {
@@ -26,14 +27,7 @@ struct SimulationOptions {
   double dt = 1e-2;              // recording/step size; resets are located inside a step
   SignalFn u, v;
   bool record = true;            // keep the trajectory (off for Monte Carlo)
-  void validate(int n) const;    // Error(kConfig/kSize) naming the option
-};
-
-struct ResetRecord {
-  int index = 0;                 // k = 1, 2, ...
-  double t = 0.0;
-  Vector V_before, V_after, V_tau;
-  Vector x_hat_before, x_hat_after;
+  void validate(int n) const;    // Error(kConfig/kSize) naming the member ("x0", "t_end", ...)
 };
 
 struct Trajectory {

@@ -20,9 +20,11 @@ namespace reset_uio {
 
 enum class TauRearm { kImmediate, kFreshEntry };
 
+constexpr double kDefaultEpsilon = 0.005;  // ε of (lyap-trm2), the paper's value
+
 struct SupervisorOptions {
   ResetLaw law = ResetLaw::kMax;
-  double epsilon = 0.005;   // ε ∈ (0, 1) of (lyap-trm2)
+  double epsilon = kDefaultEpsilon;  // ε ∈ (0, 1) of (lyap-trm2)
   bool enable_reset = true;
   TauRearm rearm = TauRearm::kImmediate;
   void validate() const;    // Error(kConfig, "epsilon"/"law")

@@ -1,0 +1,127 @@
+#include "reset_uio/core/observer_design.h"
+
+#include <algorithm>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/number_text.h"
+
+namespace reset_uio {
+
+DesignOptions parseDesignOptions(const PlantConfig& plant) {
+  DesignOptions options;
+  options.lmi = parseLmiSection(plant.root);
+  options.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
+  return options;
+}
+
+ObserverConfig observerConfigFor(const LinearSystem& plant, const CuioDesign& cuio,
+                                 const LmiSolution& s) {
+  ObserverConfig config;
+  config.plant = plant;
+  config.cuio = cuio;
+  config.reset = {s.P, s.F, s.A_R, s.point.lambda_f, s.point.lambda_j, s.point.tau_j, s.t};
+  config.H = s.H;  // = jumpMatrixH(A_R, M), (error-dynamic)
+  return config;
+}
+
+namespace {
+
+// Grid points whose SDP margin passed but whose P is nearly singular (not certified,
+// lmi_design.h): one warning with their count and the worst conditioning.
+void warnSingularP(const std::vector<LmiSolution>& grid, double margin, std::vector<std::string>& warnings) {
+  size_t singular = 0;
+  double worst = 1.0;
+  for (const LmiSolution& s : grid)
+    if (!s.feasible && s.t > margin && s.P.size() && s.margins.min() > 0.0 &&
+        !(s.margins.p_ratio >= kMinPConditionRatio)) {
+      ++singular;
+      worst = std::min(worst, s.margins.p_ratio);
+    }
+  if (singular > 0)
+    warnings.push_back(std::to_string(singular) +
+                       " grid point(s) with margin t > lmi/margin not certified: P nearly singular "
+                       "(smallest lambda_min(P)/lambda_max(P) = " + formatShort(worst) + " < " +
+                       formatShort(kMinPConditionRatio) + ")");
+}
+
+void requireUsableGrid(const DesignResult& r) {
+  if (r.feasible.empty())
+    throw Error(ErrorKind::kInfeasible, "lmi/grid",
+                "no grid point satisfies Theorem 1 (best margin " + formatFixed(r.best_margin, 9) +
+                    "); try smaller lambda_f, larger lambda_j or other tau_j");
+  if (r.indefinite == 0)
+    throw Error(ErrorKind::kInfeasible, "lmi/grid",
+                std::to_string(r.feasible.size()) +
+                    " feasible points, but none with F indefinite (no jump sector); widen the grid");
+}
+
+// The design summary that observer.yaml carries in notes: (margins, LMI-stab3, ranking).
+void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& out) {
+  const DesignCandidate& best = r.best();
+  const LmiSolution& s = best.lmi;
+  const MonteCarloSummary& mc = best.mc;
+  auto& notes = out.notes;
+  notes["feasible_points"] = std::to_string(r.feasible.size()) + " of " + std::to_string(r.grid_points) +
+                             " (" + std::to_string(r.indefinite) + " with F indefinite)";
+  notes["lmi_margins"] = "t = " + formatFixed(s.t, 6) + ", LMI-stab1 " + formatFixed(s.margins.lmi1, 6) +
+                         ", LMI-stab2 " + formatFixed(s.margins.lmi2, 6) + ", min eig P " +
+                         formatFixed(s.margins.p, 6) + " (trace P = 1), lambda_min/lambda_max(P) " +
+                         formatShort(s.margins.p_ratio);
+  for (size_t i = 0; i < r.warnings.size(); ++i) notes["warning_" + std::to_string(i + 1)] = r.warnings[i];
+  notes["lmi_stab3"] = std::string(s.stab3.verdict()) + ", tau_w = " + std::to_string(s.stab3.tau_w) +
+                       ", lambda_min = " + std::to_string(s.stab3.lambda_min);
+  notes["sector_share"] = formatFixed(100.0 * s.sector_share, 1) + " % of the unit sphere";
+  notes["ranking"] = "criterion " + toString(o.criterion) + ", law " +
+                     std::to_string(static_cast<int>(o.monte_carlo.supervisor.law)) + ", " +
+                     std::to_string(o.monte_carlo.trials) + " trials, seed " +
+                     std::to_string(o.monte_carlo.seed);
+  notes["monte_carlo"] = "||e||2 improved > 1 %: " + formatFixed(mc.l2_improved_share, 1) +
+                         " %, T_s improved > 1 %: " + formatFixed(mc.ts_improved_share, 1) +
+                         " %, both: " + formatFixed(mc.both_improved_share, 1) + " %, avg ||e||2 " +
+                         formatFixed(mc.avg_l2_improvement, 2) + " %, avg T_s " +
+                         formatFixed(mc.avg_ts_improvement, 2) + " %, worse: " +
+                         formatFixed(mc.worse_share, 1) + " %";
+}
+
+}  // namespace
+
+DesignResult designObserver(const PlantConfig& plant, const DesignOptions& options,
+                            const DesignProgress& progress) {
+  options.lmi.options.validate();  // bad options fail before the first SDP
+  options.monte_carlo.validate(plant.sys.n());
+  DesignResult r;
+  r.cuio = designCuio(plant.sys, plant.Y, plant.gain);  // (UIO-Cond)
+  r.warnings = r.cuio.warnings;
+
+  const Theorem1Data data{r.cuio.N, r.cuio.M, r.cuio.E, plant.sys.C};
+  const std::vector<LmiSolution> grid = solveGrid(data, options.lmi.grid, options.lmi.options, progress.grid);
+  r.grid_points = grid.size();
+  r.best_margin = -1e300;
+  for (const LmiSolution& s : grid) {
+    r.best_margin = std::max(r.best_margin, s.t);
+    if (!s.feasible) continue;
+    r.feasible.push_back({s, false, {}});
+    r.indefinite += s.f_indefinite;
+  }
+  warnSingularP(grid, options.lmi.options.margin, r.warnings);
+  if (progress.grid_done) progress.grid_done(r);
+  requireUsableGrid(r);
+
+  // Theorem 1 only certifies convergence; the Monte Carlo against the C-UIO picks the point.
+  size_t ranked = 0;
+  r.chosen = r.feasible.size();
+  for (size_t i = 0; i < r.feasible.size(); ++i) {
+    DesignCandidate& c = r.feasible[i];
+    if (!c.lmi.f_indefinite) continue;
+    c.mc = runMonteCarlo(observerConfigFor(plant.sys, r.cuio, c.lmi), options.monte_carlo);
+    c.ranked = true;
+    if (r.chosen == r.feasible.size() || ranksBetter(c.mc, r.feasible[r.chosen].mc, options.criterion))
+      r.chosen = i;
+    if (progress.ranking) progress.ranking(++ranked, r.indefinite);
+  }
+  r.observer = observerConfigFor(plant.sys, r.cuio, r.best().lmi);
+  writeNotes(r, options, r.observer);
+  return r;
+}
+
+}  // namespace reset_uio
