@@ -1,4 +1,4 @@
-<!-- reset_uio_node on an observer designed by `ruio_design design` (DESIGN.md §4).
+<!-- reset_uio_node on an observer designed by `ruio_design design` (doc/design.md §1.2).
      roslaunch reset_uio observer.launch observer:=/path/observer.yaml params:=/path/node.yaml
      law / epsilon override the params file when given; topics u, y are in `ns`. -->
 <launch>

@@ -130,7 +130,7 @@ def read_bag(path):
 
 
 def settling_time(t, err_norm, threshold=0.02):
-    """The last instant with ||e(t)|| > threshold (absolute 2 % band, DESIGN.md §3)."""
+    """The last instant with ||e(t)|| > threshold (absolute 2 % band, doc/design.md §2.6)."""
     above = np.nonzero(err_norm > threshold)[0]
     if len(above) == 0:
         return 0.0

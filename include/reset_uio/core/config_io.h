@@ -1,5 +1,5 @@
 #pragma once
-// plant.yaml and observer.yaml (DESIGN.md §5). Every error names the key and the shape.
+// plant.yaml and observer.yaml (doc/design.md §5). Every error names the key and the shape.
 //   plant.yaml:    A, B, C, D (lists of rows); uio: {Y, gain: {method: lqr, Q, R} | {K}};
 //                  optional sections lmi:, monte_carlo: read by their own modules.
 //   observer.yaml: plant: {A, B, C, D}; uio: {Y, E, M, N, G, L, K};

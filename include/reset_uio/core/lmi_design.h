@@ -32,7 +32,7 @@ struct LmiGrid {
   size_t size() const { return lambda_f.size() * lambda_j.size() * tau_j.size(); }
 };
 
-// λ_f = 0.1 + i, λ_j = 0.1 + 0.1 i, τ_j = 1 + i, i = 0..9 (DESIGN.md §3; the paper's
+// λ_f = 0.1 + i, λ_j = 0.1 + 0.1 i, τ_j = 1 + i, i = 0..9 (doc/design.md §2.3; the paper's
 // Table feas-sol uses τ_j ∈ {1, 2, 8, 9, 10}).
 LmiGrid defaultLmiGrid();
 
