@@ -10,17 +10,21 @@ Writes into DIR (the paper's figures, from the real run):
                      reset instants marked                        (Figure sts-reset-law-max)
   error_plane.png    vertex error trajectories (CSV) or the true error (bag) in an error
                      plane, with the jump sector e'Fe <= 0 shaded (Figures Sec_err_traj_max,
-                     bound-traj); F comes from --observer (or the CSV's s columns are used)
+                     bound-traj); F comes from --observer (without it no sector is drawn)
   lyapunov.png       V_i(e_vi) per vertex with the jumps            (Figure lyap_max)
   rse.png            root square error ||e(t)|| of both observers   (Figure RSE_max)
 and prints a summary table: resets (t, law, max V before -> after), ||e||_2 and the 2 %
 settling time of R-UIO and C-UIO, and the improvement in percent.
+
+The CSV columns are those of README "CSV files": t, x_1.., x_hat_1.., x_hat_baseline_1..,
+e_1.., V_1.., s_1.., e_v<j>_<i> (the older names x1, xhat1, ev1_1 are read too).
 """
 import argparse
 import csv
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -56,27 +60,42 @@ def fail(message):
     sys.exit(2)
 
 
+# Names `ruio_design simulate --csv` wrote before the x_1, x_hat_1, e_v1_1 convention (README, CSV files).
+LEGACY_COLUMNS = [(re.compile(r"^xhat_baseline(\d+)$"), r"x_hat_baseline_\1"), (re.compile(r"^xhat(\d+)$"), r"x_hat_\1"),
+                  (re.compile(r"^ev(\d+)_(\d+)$"), r"e_v\1_\2"), (re.compile(r"^([xeVs])(\d+)$"), r"\1_\2")]
+
+
+def column_name(name):
+    for pattern, replacement in LEGACY_COLUMNS:
+        if pattern.match(name):
+            return pattern.sub(replacement, name)
+    return name
+
+
 def read_csv(path):
     with open(path, newline="") as handle:
         rows = list(csv.reader(handle))
     if len(rows) < 3 or rows[0][0] != "t":
         fail(f"{path} is not a `ruio_design simulate --csv` file (no 't' header or no rows)")
-    header, values = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
+    header = [column_name(h) for h in rows[0]]
     col = {name: i for i, name in enumerate(header)}
-    n = sum(1 for h in header if h.startswith("x") and h[1:].isdigit())
-    nv = sum(1 for h in header if h.startswith("V") and h[1:].isdigit())
+    if "x_1" not in col:
+        fail(f"{path} has no true state x_1.. (a `ruio_design replay --csv` file has none): "
+             "plot the CSV of `ruio_design simulate --csv` or a bag of the node")
+    values = np.array([[float(v) for v in r] for r in rows[1:]])
+    n = sum(1 for h in header if re.fullmatch(r"x_\d+", h))
+    nv = sum(1 for h in header if re.fullmatch(r"V_\d+", h))
 
-    def block(prefix):
-        return values[:, [col[f"{prefix}{i}"] for i in range(1, n + 1)]]
+    def block(prefix, count=n):
+        return values[:, [col[f"{prefix}{i}"] for i in range(1, count + 1)]]
 
     run = RunData()
     run.t = values[:, 0]
-    run.x, run.x_hat, run.x_base = block("x"), block("xhat"), block("xhat_baseline")
-    run.V = values[:, [col[f"V{j}"] for j in range(1, nv + 1)]]
+    run.x, run.x_hat, run.x_base = block("x_"), block("x_hat_"), block("x_hat_baseline_")
+    run.V = block("V_", nv)
     run.t_V = run.t
-    if f"ev1_1" in col:
-        run.vertices = np.stack([values[:, [col[f"ev{j}_{i}"] for i in range(1, n + 1)]]
-                                 for j in range(1, nv + 1)], axis=1)
+    if "e_v1_1" in col:
+        run.vertices = np.stack([block(f"e_v{j}_") for j in range(1, nv + 1)], axis=1)
     for k in range(1, len(run.t)):  # a reset is written as two rows with the same t
         if run.t[k] == run.t[k - 1]:
             run.resets.append({"t": run.t[k], "law": None,

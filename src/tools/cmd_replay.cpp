@@ -28,7 +28,8 @@ const char* kUsage =
     "reset_law, epsilon, ...) and the flags override them; the box is required.\n"
     "Prints the resets (k, t since start, V_i before/after, V_i(tau_k)) and the last estimate;\n"
     "--json prints the same as JSON (a reset's stamp = t_0 + t, located inside its interval);\n"
-    "--csv=OUT writes t,x_hat..,x_hat_baseline..,resets (in the interval),reason per row.\n"
+    "--csv=OUT writes per row t,x_hat_1..x_hat_n,x_hat_baseline_1..x_hat_baseline_n,resets,reason\n"
+    "(resets: jumps inside the interval; reason: why a sample was rejected or restarted, or none).\n"
     "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file or samples file.\n";
 
 struct Row {
@@ -121,9 +122,9 @@ int run(const std::vector<std::string>& args) {
     csv.open(cli.get("csv", ""));
     if (!csv) throw Error(ErrorKind::kConfig, "--csv", "cannot write '" + cli.get("csv", "") + "'");
     csv << std::setprecision(17) << "t";
-    for (int i = 0; i < estimator.n(); ++i) csv << ",x_hat_" << i;
-    for (int i = 0; i < estimator.n(); ++i) csv << ",x_hat_baseline_" << i;
-    csv << ",reset,reason\n";
+    for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_" << i;
+    for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_baseline_" << i;
+    csv << ",resets,reason\n";
   }
   HeldInput input;
   nlohmann::json resets = nlohmann::json::array();

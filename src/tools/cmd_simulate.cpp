@@ -24,7 +24,8 @@ const char* kUsage =
     "[LO, HI] (Assumption 1); x_hat(0) defaults to 0. --json prints\n"
     "{\"baseline\": {\"l2_norm\", \"settling_time\"}, \"reset\": {\"law\", \"epsilon\",\n"
     "\"first_reset_time\", \"l2_norm\", \"settling_time\", \"reset_count\", \"reset_times\"}}.\n"
-    "--csv writes t, x, x_hat, x_hat_baseline, e, V_i, s_i and the vertex errors ev<j>_<i> per step\n"
+    "--csv writes per step the columns t, x_1..x_n, x_hat_1.., x_hat_baseline_1.., e_1.., V_1..V_Nv,\n"
+    "s_1..s_Nv and the vertex errors e_v<j>_<i> (vertex j, component i; all 1-based)\n"
     "(a reset appears as two rows with the same t: before and after the jump).\n";
 
 void writeCsv(const std::string& path, const SimulationResult& r) {
@@ -33,12 +34,12 @@ void writeCsv(const std::string& path, const SimulationResult& r) {
   const Trajectory& tr = r.trajectory;
   const long n = tr.x.empty() ? 0 : tr.x[0].size(), nv = tr.V.empty() ? 0 : tr.V[0].size();
   out << "t";
-  for (const char* name : {"x", "xhat", "xhat_baseline", "e"})
+  for (const char* name : {"x_", "x_hat_", "x_hat_baseline_", "e_"})
     for (long i = 1; i <= n; ++i) out << "," << name << i;
-  for (const char* name : {"V", "s"})
+  for (const char* name : {"V_", "s_"})
     for (long i = 1; i <= nv; ++i) out << "," << name << i;
   for (long j = 1; j <= nv; ++j)
-    for (long i = 1; i <= n; ++i) out << ",ev" << j << "_" << i;  // vertex j, component i
+    for (long i = 1; i <= n; ++i) out << ",e_v" << j << "_" << i;  // vertex j, component i
   out << "\n" << std::setprecision(12);
   for (size_t k = 0; k < tr.t.size(); ++k) {
     out << tr.t[k];

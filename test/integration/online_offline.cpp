@@ -67,7 +67,7 @@ Stream paperStream(const std::string& plant_file) {
 void writeCsv(const Stream& s, const std::string& path) {
   std::ofstream out(path);
   out.precision(17);
-  out << "t,u1,y1,y2\n";
+  out << "t,u_1,y_1,y_2\n";
   for (size_t k = 0; k < s.t.size(); ++k)
     out << s.t[k] << "," << s.u[k](0) << "," << s.y[k](0) << "," << s.y[k](1) << "\n";
 }
@@ -76,7 +76,8 @@ std::map<uint64_t, std::vector<double>> readReplayCsv(const std::string& path, i
   std::map<uint64_t, std::vector<double>> x_hat;
   std::ifstream in(path);
   std::string line;
-  std::getline(in, line);  // header
+  std::getline(in, line);  // header: the CSV convention (README "CSV files"), 1-based
+  EXPECT_EQ(line, "t,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,x_hat_baseline_2,x_hat_baseline_3,resets,reason");
   while (std::getline(in, line)) {
     std::stringstream fields(line);
     std::string f;

@@ -49,6 +49,11 @@ TEST_F(PlotRun, WritesFiguresAndSummaryFromSimulateCsv) {
   ASSERT_EQ(run(std::string(RUIO_DESIGN_EXE) + " simulate " + observer +
                 " --x0=-5,-5,10 --box-lower=-5,-5,10 --box-upper=-5,5,10 --csv=" + csv.string())
                 .code, 0);
+  std::string header;
+  std::getline(std::ifstream(csv), header);  // the CSV convention (README "CSV files"), 1-based
+  EXPECT_EQ(header.rfind("t,x_1,x_2,x_3,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,", 0), 0u) << header;
+  EXPECT_NE(header.find(",e_3,V_1,V_2,s_1,s_2,e_v1_1,"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - 7), ",e_v2_3") << header;
   const Output out = run(kPlot + " " + csv.string() + " -o " + (dir_ / "fig").string() +
                          " --observer " + observer + " --summary-json " + json.string());
   ASSERT_EQ(out.code, 0) << out.text;
