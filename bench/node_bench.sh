@@ -88,4 +88,4 @@ if n1 and r1:
 PY
 echo; cat "$OUT/section.md"
 python3 "$REPO/bench/ros/results_section.py" "$RESULTS" "Node end to end" "$OUT/section.md"
-echo "wrote the 'Node end to end' section of $RESULTS"
+echo "wrote the 'Node end to end' section of $(rel "$RESULTS")"

@@ -15,12 +15,13 @@ BIN_DIR="$WS/devel/lib/reset_uio"
 MIN_TIME="${RUIO_BENCH_MIN_TIME:-0.2}"
 REPS="${RUIO_BENCH_REPS:-3}"
 RESULTS="$REPO/bench/RESULTS.md"
+rel() { printf '%s' "${1#"$REPO"/}"; }   # a path as printed: from the repository root
 OUT_DIR="$WS/bench_results"
 mkdir -p "$OUT_DIR"
 
 shopt -s nullglob
 bins=("$BIN_DIR"/bench_*)
-[ ${#bins[@]} -gt 0 ] || { echo "no benchmark binaries in $BIN_DIR (is libbenchmark-dev installed?)" >&2; exit 1; }
+[ ${#bins[@]} -gt 0 ] || { echo "no benchmark binaries in $(rel "$BIN_DIR") (is libbenchmark-dev installed?)" >&2; exit 1; }
 
 cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')"
 machine="nproc $(nproc), CPU: ${cpu:-unknown}, load average $(cut -d' ' -f1-3 /proc/loadavg), $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
@@ -32,7 +33,7 @@ echo "machine: $machine"
   echo "Written by \`bench/run_benchmarks.sh\` (\`./scripts/ruio bench\`); measured, not edited by hand."
   echo
   echo "- machine: $machine"
-  echo "- build: \`$WS\` (catkin, CMAKE_BUILD_TYPE=Release, unless noted)"
+  echo "- build: \`$(rel "$WS")\` (catkin, CMAKE_BUILD_TYPE=Release, unless noted)"
   echo "- each benchmark: min time ${MIN_TIME}s, $REPS repetitions, median shown"
   echo
 } >"$RESULTS.tmp"
@@ -120,7 +121,7 @@ done
 # Keep the sections bench/soak.sh and bench/valgrind_node.sh wrote into the previous file.
 /usr/bin/python3 "$REPO/bench/ros/results_section.py" --carry "$RESULTS" "$RESULTS.tmp" "Soak" "valgrind"
 mv "$RESULTS.tmp" "$RESULTS"
-echo "wrote $RESULTS"
+echo "wrote $(rel "$RESULTS")"
 cat "$RESULTS"
 
 # Last step: the ROS node end to end benchmark (its own "Node end to end" section).

@@ -94,5 +94,5 @@ rc=$?
 set -e
 cat "$OUT/section.md"
 python3 "$REPO/bench/ros/results_section.py" "$RESULTS" "Soak" "$OUT/section.md"
-echo "wrote the 'Soak' section of $RESULTS"
+echo "wrote the 'Soak' section of $(rel "$RESULTS")"
 exit $rc

@@ -54,5 +54,5 @@ echo "bad_input exit $test_rc; node under valgrind: $vg_exit; $tests"
   echo '```'
 } >"$OUT/section.md"
 python3 "$REPO/bench/ros/results_section.py" "$RESULTS" "valgrind" "$OUT/section.md"
-echo "wrote the 'valgrind' section of $RESULTS (full log $log)"
+echo "wrote the 'valgrind' section of $(rel "$RESULTS") (full log $(rel "$log"))"
 [ "$test_rc" -eq 0 ] && [ "$vg_rc" -eq 0 ]

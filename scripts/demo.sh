@@ -7,11 +7,23 @@
 set -eo pipefail
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-OUT="${RUIO_DEMO_OUTPUT:-$REPO/demo_output}"
+OUT="$(realpath -m "${RUIO_DEMO_OUTPUT:-$REPO/demo_output}")"
+rel() { printf '%s' "${1#"$REPO"/}"; }   # a path as printed: from the repository root
 LAW=1 EPSILON=0.005 DURATION=20 RVIZ=false
 OBSERVER="$REPO/config/paper_example_observer.yaml"
 
-usage() { sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() {
+  cat <<'EOF'
+usage: ./scripts/ruio demo [--law 1..4] [--epsilon E] [--observer FILE] [--duration S] [--rviz]
+  --law L          reset law of the live run and of the offline figures (default 1)
+  --epsilon E      epsilon of (lyap-trm2) (default 0.005)
+  --observer FILE  the observer (default config/paper_example_observer.yaml)
+  --duration S     seconds of ROS time of the live run (default 20)
+  --rviz           open rviz on the run (needs a display)
+Writes demo_output/ (or $RUIO_DEMO_OUTPUT): run.bag, summary.json, the figures, offline/.
+Exit code 0 only when estimates and resets were recorded.
+EOF
+}
 while [ $# -gt 0 ]; do
   case "$1" in
     --law) LAW="$2"; shift 2 ;;
@@ -48,43 +60,31 @@ for _ in $(seq 1 60); do
   if rostopic list >/dev/null 2>&1; then roscore_up=true; break; fi
   sleep 0.5
 done
-$roscore_up || { echo "demo: the ROS master did not come up (see $OUT/roslaunch.log)" >&2; exit 1; }
+$roscore_up || { echo "demo: the ROS master did not come up (see $(rel "$OUT/roslaunch.log"))" >&2; exit 1; }
 rostopic echo -n 1 /reset_uio/estimate >/dev/null 2>&1 || true   # blocks until the first estimate
 sleep "$DURATION"
 kill -INT $LAUNCH_PID 2>/dev/null || true
 wait $LAUNCH_PID 2>/dev/null || true
 trap - EXIT
-[ -f "$OUT/run.bag" ] || { echo "demo: no bag was recorded (see $OUT/roslaunch.log)" >&2; exit 1; }
+[ -f "$OUT/run.bag" ] || { echo "demo: no bag was recorded (see $(rel "$OUT/roslaunch.log"))" >&2; exit 1; }
 
 echo
 echo "== summary of the live run (measured against ~true_state)"
-/usr/bin/python3 "$REPO/scripts/plot_run.py" "$OUT/run.bag" -o "$OUT" --observer "$OBSERVER" \
-  --summary-json "$OUT/summary.json"
+# From the repository root, so that the figures are listed as demo_output/... paths.
+(cd "$REPO" && /usr/bin/python3 scripts/plot_run.py "$(rel "$OUT/run.bag")" -o "$(rel "$OUT")" \
+  --observer "$OBSERVER" --summary-json "$OUT/summary.json")
 
 echo
 echo "== offline, exact: Table tble-ISE (x(0) = (-5,-5,10), x2 in [-5,5], t_end = 20 s)"
-printf '  law  first reset (s)   ||e||_2   settling (s)   paper: first reset / ||e||_2 / settling\n'
-PAPER=("0.236 / 5.1992 / 3.356" "0.182 / 4.8050 / 3.106" "0.193 / 5.1783 / 4.229" "0.148 / 4.3270 / 3.071")
 for law in 1 2 3 4; do
   "$DESIGN_TOOL" simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
-    --box-upper=-5,5,10 --law=$law --epsilon="$EPSILON" --json |
-    /usr/bin/python3 -c "import json,sys; r=json.load(sys.stdin); b=r['baseline']; r=r['reset']; \
-print('  %d    %9.3f       %8.4f   %8.3f       %s' % ($law, r['first_reset_time'] or float('nan'), \
-r['l2_norm'], r['settling_time'], '${PAPER[$((law - 1))]}')); \
-open('$OUT/offline_cuio.txt','w').write('%.4f %.3f' % (b['l2_norm'], b['settling_time']))"
+    --box-upper=-5,5,10 --law=$law --epsilon="$EPSILON" --json >"$OUT/offline_law$law.json"
 done
-read -r cl2 cts < "$OUT/offline_cuio.txt" || true  # (no trailing newline)
-printf '  C-UIO        -         %8.4f   %8.3f       paper: - / 8.1944 / 6.715\n' "$cl2" "$cts"
+/usr/bin/python3 "$REPO/scripts/demo_report.py" table "$OUT"/offline_law{1,2,3,4}.json
 "$DESIGN_TOOL" simulate "$OBSERVER" --x0=-5,-5,10 --box-lower=-5,-5,10 \
   --box-upper=-5,5,10 --law="$LAW" --epsilon="$EPSILON" --csv="$OUT/offline_law$LAW.csv" >/dev/null
 /usr/bin/python3 "$REPO/scripts/plot_run.py" "$OUT/offline_law$LAW.csv" -o "$OUT/offline" \
   --observer "$OBSERVER" >/dev/null
-echo "  offline figures: $OUT/offline/*.png"
+echo "  offline figures: $(rel "$OUT/offline")/*.png"
 
-/usr/bin/python3 - "$OUT/summary.json" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-ok = s["samples"] > 0 and s["reset"]["reset_count"] > 0
-print("\ndemo: OK (estimates and resets recorded)" if ok else "\ndemo: FAILED: no estimates or no resets")
-sys.exit(0 if ok else 1)
-PY
+/usr/bin/python3 "$REPO/scripts/demo_report.py" check "$OUT/summary.json"

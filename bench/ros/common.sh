@@ -4,6 +4,7 @@ REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 WS="${RUIO_WS:-$REPO/build}"
 BIN="$WS/devel/lib/reset_uio"
 RESULTS="$REPO/bench/RESULTS.md"
+rel() { printf '%s' "${1#"$REPO"/}"; }   # a path as printed: from the repository root
 set +u
 # shellcheck disable=SC1091
 source "$WS/devel/setup.bash"
@@ -18,7 +19,7 @@ start_master() {  # start_master PORT LOGDIR
   MASTER_PID=$!
   PIDS+=("$MASTER_PID")
   for _ in $(seq 100); do rosparam list >/dev/null 2>&1 && return 0; sleep 0.2; done
-  echo "roscore on port $1 did not come up (log $2/roscore.log)" >&2; return 1
+  echo "roscore on port $1 did not come up (log $(rel "$2/roscore.log"))" >&2; return 1
 }
 
 cleanup() {

@@ -2,7 +2,7 @@
 # Builds and runs reset_uio's libFuzzer targets (clang-14, -fsanitize=fuzzer,address,undefined).
 #   test/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET=30] [TARGET...]
 # Targets: fuzz_observer_yaml fuzz_plant_yaml fuzz_sample_input (default: all three).
-# Builds in $RUIO_FUZZ_BUILD (default /work/ws_fuzz): the needed src/core/*.cpp compiled
+# Builds in $RUIO_FUZZ_BUILD (default <repo>/build/fuzz): the needed src/core/*.cpp compiled
 # directly with clang (recompiled when the source, any header, this script or the coverage
 # ignore list is newer than its object).
 # Each target runs for SECONDS with seeds from test/fuzz/seeds/<target>/ and a working
@@ -14,7 +14,7 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 REPO="$(cd "$HERE/../.." && pwd)"
 SECONDS_PER="${1:-30}"; shift || true
 TARGETS=("$@"); [ ${#TARGETS[@]} -gt 0 ] || TARGETS=(fuzz_observer_yaml fuzz_plant_yaml fuzz_sample_input)
-OUT="${RUIO_FUZZ_BUILD:-/work/ws_fuzz}"
+OUT="${RUIO_FUZZ_BUILD:-$REPO/build/fuzz}"
 JOBS="${RUIO_JOBS:-2}"
 CXX="${CXX_FUZZ:-clang++-14}"
 mkdir -p "$OUT/obj" "$HERE/regressions"
