@@ -433,14 +433,13 @@ void solveChain(const Theorem1Data& d, const std::vector<LmiGridPoint>& points,
 // A point's result as a fork-pool record of m + 4 doubles: index, status, implied, t_bound, y.
 constexpr size_t kRecordHeader = 4;
 
-Record toRecord(size_t index, const RawSolution& r, long m) {
-  Record record(kRecordHeader + static_cast<size_t>(m), 0.0);
+void fillRecord(Record& record, size_t index, const RawSolution& r, long m) {
+  record.assign(kRecordHeader + static_cast<size_t>(m), 0.0);
   record[0] = static_cast<double>(index);
   record[1] = static_cast<int>(r.status);
   record[2] = r.implied ? 1.0 : 0.0;
   record[3] = r.t_bound;
   for (long k = 0; k < r.y.size() && k < m; ++k) record[kRecordHeader + k] = r.y(k);
-  return record;
 }
 
 RawSolution fromRecord(const Record& record, long m) {
@@ -488,9 +487,14 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
   job.tasks = chains.size();
   job.jobs = options.jobs;
   job.record_length = kRecordHeader + static_cast<size_t>(m);
+  // One record buffer per process, allocated at its first point and reused: the SDPs then
+  // see the same heap in a worker as in the caller, and CSDP's BLAS calls round alike.
+  Record buffer;
   job.run = [&](size_t c, const EmitRecord& emit) {
-    solveChain(data, points, chains[c], options,
-               [&](size_t i, const RawSolution& r) { emit(toRecord(i, r, m)); });
+    solveChain(data, points, chains[c], options, [&](size_t i, const RawSolution& r) {
+      fillRecord(buffer, i, r, m);
+      emit(buffer);
+    });
   };
   job.receive = [&](const Record& record) {
     store(static_cast<size_t>(record[0]), fromRecord(record, m));
