@@ -5,19 +5,6 @@
 
 namespace reset_uio {
 
-namespace {
-bool readBool(const YAML::Node& root, const std::string& key, const std::string& path,
-              bool fallback) {
-  const YAML::Node field = root[key];
-  if (!field) return fallback;
-  try {
-    return field.as<bool>();
-  } catch (const YAML::Exception&) {
-    throw Error(ErrorKind::kConfig, path + "/" + key, "expected true or false");
-  }
-}
-}  // namespace
-
 EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std::string& path) {
   EstimatorOptions options;
   options.x_hat0 = root["x_hat0"] ? readVector(root, "x_hat0", path, n) : Vector::Zero(n);

@@ -107,6 +107,24 @@ int readInt(const YAML::Node& node, const std::string& key, const std::string& p
   return static_cast<int>(value);
 }
 
+bool readBool(const YAML::Node& node, const std::string& key, const std::string& path, bool fallback) {
+  const YAML::Node field = node[key];
+  if (!field) return fallback;  // absent only: a null value is refused below
+  try {
+    return field.as<bool>();
+  } catch (const YAML::Exception&) {
+    throw Error(ErrorKind::kConfig, join(path, key), "expected true or false");
+  }
+}
+
+double readPositive(const YAML::Node& node, const std::string& key, const std::string& path,
+                    double fallback) {
+  const double value = readDouble(node, key, path, fallback);
+  if (!(std::isfinite(value) && value > 0.0))
+    throw Error(ErrorKind::kConfig, join(path, key), "must be a positive number");
+  return value;
+}
+
 std::string readString(const YAML::Node& node, const std::string& key, const std::string& path,
                        const std::string& fallback) {
   if (!node.IsMap() || !node[key].IsDefined() || node[key].IsNull()) return fallback;

@@ -13,16 +13,6 @@ namespace {
 
 const char* kRoot = "~";
 
-bool readBool(const YAML::Node& node, const std::string& key, const std::string& path,
-              bool fallback) {
-  if (!node[key]) return fallback;
-  try {
-    return node[key].as<bool>();
-  } catch (const YAML::Exception&) {
-    throw Error(ErrorKind::kConfig, path + "/" + key, "expected true or false");
-  }
-}
-
 std::vector<int> readIndices(const YAML::Node& node, const std::string& key,
                              const std::string& path, int n, std::vector<int> fallback) {
   if (!node[key]) return fallback;
@@ -36,14 +26,6 @@ std::vector<int> readIndices(const YAML::Node& node, const std::string& key,
   if (indices.empty() || indices.size() > 3)
     throw Error(ErrorKind::kConfig, path + "/" + key, "expected 1 to 3 state indices");
   return indices;
-}
-
-double readPositive(const YAML::Node& node, const std::string& key, const std::string& path,
-                    double fallback) {
-  const double value = readDouble(node, key, path, fallback);
-  if (!(std::isfinite(value) && value > 0.0))
-    throw Error(ErrorKind::kConfig, path + "/" + key, "must be a positive number");
-  return value;
 }
 
 int readQueueSize(const YAML::Node& node, const std::string& key, const std::string& path,

@@ -2,11 +2,8 @@
 
 #include <rosgraph_msgs/Clock.h>
 
-#include <cmath>
-
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
 #include "reset_uio/core/yaml_fields.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
@@ -20,19 +17,12 @@ PlantConfig plantFrom(const YAML::Node& params) {
   const std::string file = readString(params, "plant_file", kRoot, "");
   return file.empty() ? parsePlantConfig(params) : loadPlantConfig(file);
 }
-
-double readPositive(const YAML::Node& node, const char* key, double fallback) {
-  const double value = readDouble(node, key, kRoot, fallback);
-  if (!(std::isfinite(value) && value > 0.0))
-    throw Error(ErrorKind::kConfig, std::string(kRoot) + "/" + key, "must be a positive number");
-  return value;
-}
 }  // namespace
 
 PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   const YAML::Node params = paramTree(pnh_);
   const LinearSystem sys = plantFrom(params).sys;
-  rate_ = readPositive(params, "rate", rate_);
+  rate_ = readPositive(params, "rate", kRoot, rate_);
   const Vector x0 = params["x0"] ? readVector(params, "x0", kRoot, sys.n()) : Vector::Zero(sys.n());
   const double sigma = readDouble(params, "noise_sigma", kRoot, 0.0);
   const int seed = readInt(params, "seed", kRoot, 1);
@@ -40,8 +30,8 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   u_ = SignalGenerator::fromYaml(params["u"], "~/u", sys.q());
   v_ = SignalGenerator::fromYaml(params["v"], "~/v", sys.m());
   duration_ = readDouble(params, "duration", kRoot, 0.0);
-  start_time_ = readPositive(params, "start_time", start_time_);
-  time_scale_ = readPositive(params, "time_scale", time_scale_);
+  start_time_ = readPositive(params, "start_time", kRoot, start_time_);
+  time_scale_ = readPositive(params, "time_scale", kRoot, time_scale_);
   start_delay_ = readDouble(params, "start_delay", kRoot, 0.0);
   wait_for_subscribers_ = readInt(params, "wait_for_subscribers", kRoot, 0);
   frame_id_ = readString(params, "frame_id", kRoot, frame_id_);

@@ -22,6 +22,11 @@ double readDouble(const YAML::Node& node, const std::string& key, const std::str
 double readDouble(const YAML::Node& node, const std::string& key, const std::string& path,
                   double fallback);  // fallback when absent
 int readInt(const YAML::Node& node, const std::string& key, const std::string& path, int fallback);
+// fallback when absent; a null value or anything but true/false is Error(kConfig).
+bool readBool(const YAML::Node& node, const std::string& key, const std::string& path, bool fallback);
+// fallback when absent; the value read (or the fallback) must be finite and > 0: Error(kConfig).
+double readPositive(const YAML::Node& node, const std::string& key, const std::string& path,
+                    double fallback);
 std::string readString(const YAML::Node& node, const std::string& key, const std::string& path,
                        const std::string& fallback);
 std::vector<double> readDoubleList(const YAML::Node& node, const std::string& key,
