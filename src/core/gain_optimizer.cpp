@@ -6,24 +6,15 @@
 #include <limits>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/lyapunov.h"
-#include "reset_uio/core/vertex_supervisor.h"
 
 namespace reset_uio {
 
 Matrix initialErrorMomentUniformBox(const Vector& x_hat0, const Vector& lower,
                                     const Vector& upper) {
-  const long n = x_hat0.size();
-  requireShape(lower, n, 1, "initial_state_box/lower");
-  requireShape(upper, n, 1, "initial_state_box/upper");
   requireFinite(x_hat0, "x_hat0");
-  requireFinite(lower, "initial_state_box/lower");
-  requireFinite(upper, "initial_state_box/upper");
-  for (long i = 0; i < n; ++i)
-    if (lower(i) > upper(i))
-      throw Error(ErrorKind::kConfig, "initial_state_box/lower",
-                  "entry " + std::to_string(i) + " is above upper (" + std::to_string(lower(i)) +
-                      " > " + std::to_string(upper(i)) + ")");
+  InitialBox{lower, upper}.validate(x_hat0.size(), "initial_state_box");
   const Vector m = x_hat0 - 0.5 * (lower + upper);             // E[e(0)], e(0) = x̂(0) - x(0)
   const Vector var = (upper - lower).array().square() / 12.0;  // Var of U[l, u]
   return m * m.transpose() + Matrix(var.asDiagonal());         // W₀ = m mᵀ + diag((u-l)²/12)
@@ -43,9 +34,9 @@ Matrix initialErrorMoment(const Vector& x_hat0, const Vector& lower, const Vecto
     throw Error(ErrorKind::kConfig, "uio/gain/initial_state_box",
                 "missing: the optimal gain needs the box of x(0) ({lower: [..], upper: [..]})");
   if (!vertices) return initialErrorMomentUniformBox(x_hat0, lower, upper);
-  requireShape(lower, x_hat0.size(), 1, "initial_state_box/lower");
-  requireShape(upper, x_hat0.size(), 1, "initial_state_box/upper");
-  return initialErrorMomentVertices(initialVertexErrors(x_hat0, lower, upper));
+  const InitialBox box{lower, upper};
+  box.validate(x_hat0.size(), "initial_state_box");
+  return initialErrorMomentVertices(box.vertexErrors(x_hat0, "initial_state_box"));
 }
 
 GainObjective::GainObjective(const LinearSystem& sys, const Matrix& E, const Matrix& W0,

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/initial_box.h"
 
 namespace reset_uio {
 
@@ -51,14 +52,7 @@ void EstimatorOptions::validate(int n) const {
     requireShape(x_hat0, n, 1, "x_hat0");
     requireFinite(x_hat0, "x_hat0");
   }
-  requireShape(box_lower, n, 1, "initial_state_box/lower");
-  requireShape(box_upper, n, 1, "initial_state_box/upper");
-  requireFinite(box_lower, "initial_state_box/lower");
-  requireFinite(box_upper, "initial_state_box/upper");
-  for (int i = 0; i < n; ++i)
-    if (box_lower(i) > box_upper(i))
-      throw Error(ErrorKind::kConfig, "initial_state_box",
-                  "lower[" + std::to_string(i) + "] > upper[" + std::to_string(i) + "]");
+  InitialBox{box_lower, box_upper}.validate(n, "initial_state_box");
   if (!(std::isfinite(max_gap) && max_gap > 0.0))
     throw Error(ErrorKind::kConfig, "max_gap", "must be a positive number of seconds");
   supervisor.validate();

@@ -15,37 +15,6 @@ void SupervisorOptions::validate() const {
   resetLawFromInt(static_cast<int>(law));
 }
 
-Matrix boxVertices(const Vector& lower, const Vector& upper) {
-  if (lower.size() != upper.size() || lower.size() == 0)
-    throw Error(ErrorKind::kSize, "initial_state_box", "lower and upper must have the same, non-zero size");
-  requireFinite(lower, "initial_state_box/lower");
-  requireFinite(upper, "initial_state_box/upper");
-  std::vector<long> free_axes;
-  for (long i = 0; i < lower.size(); ++i) {
-    if (lower(i) > upper(i))
-      throw Error(ErrorKind::kConfig, "initial_state_box",
-                  "lower > upper in component " + std::to_string(i + 1));
-    if (lower(i) < upper(i)) free_axes.push_back(i);
-  }
-  if (free_axes.size() > 20)
-    throw Error(ErrorKind::kConfig, "initial_state_box", "more than 2^20 corners; pin measured states");
-  const long count = 1L << free_axes.size();
-  Matrix corners(lower.size(), count);
-  for (long c = 0; c < count; ++c) {
-    corners.col(c) = lower;
-    for (size_t a = 0; a < free_axes.size(); ++a)
-      if (c & (1L << a)) corners(free_axes[a], c) = upper(free_axes[a]);
-  }
-  return corners;
-}
-
-Matrix initialVertexErrors(const Vector& x_hat0, const Vector& lower, const Vector& upper) {
-  const Matrix corners = boxVertices(lower, upper);
-  if (x_hat0.size() != corners.rows())
-    throw Error(ErrorKind::kSize, "x_hat0", "must have " + std::to_string(corners.rows()) + " entries");
-  return (-corners).colwise() + x_hat0;  // e_vi(0) = x̂(0) - v_i
-}
-
 VertexSupervisor::VertexSupervisor(const Matrix& N, const Matrix& P, const Matrix& F,
                                    const Matrix& H, SupervisorOptions options)
     : P_(P), F_(F), H_(H), options_(options), flow_(N, Matrix::Zero(N.rows(), 0)) {

@@ -1,5 +1,6 @@
 #include "reset_uio/ros/msg_conversions.h"
 
+#include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/reset_law.h"
 #include "reset_uio/core/vertex_supervisor.h"
 
@@ -82,7 +83,7 @@ DesignSummary toDesignSummaryMsg(const ObserverConfig& config, const EstimatorOp
   msg.epsilon = options.supervisor.epsilon;
   msg.enable_reset = options.supervisor.enable_reset;
   msg.rearm_on_fresh_entry = options.supervisor.rearm == TauRearm::kFreshEntry;
-  msg.vertex_count = static_cast<uint32_t>(boxVertices(options.box_lower, options.box_upper).cols());
+  msg.vertex_count = static_cast<uint32_t>(InitialBox{options.box_lower, options.box_upper}.vertexCount());
   msg.x_hat0 = toStd(options.x_hat0);
   msg.box_lower = toStd(options.box_lower);
   msg.box_upper = toStd(options.box_upper);

@@ -1,6 +1,7 @@
 #include "reset_uio/ros/reset_uio_node.h"
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/reset_law.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
@@ -47,7 +48,7 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   ROS_INFO_STREAM("reset_uio_node: n=" << estimator_.n() << " p=" << estimator_.p() << " q="
                   << estimator_.q() << ", law " << describe(config_.estimator.supervisor.law)
                   << ", epsilon " << config_.estimator.supervisor.epsilon << ", "
-                  << boxVertices(config_.estimator.box_lower, config_.estimator.box_upper).cols()
+                  << (InitialBox{config_.estimator.box_lower, config_.estimator.box_upper}.vertexCount())
                   << " vertices; listening on " << y_sub_.getTopic() << " and " << u_sub_.getTopic());
 }
 

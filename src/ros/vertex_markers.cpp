@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/sector_cone.h"
-#include "reset_uio/core/vertex_supervisor.h"
 
 namespace reset_uio::ros_io {
 
@@ -31,7 +31,7 @@ VertexMarkers::VertexMarkers(const MarkerOptions& options, std::string frame_id)
 }
 
 void VertexMarkers::restart(const Vector& box_lower, const Vector& box_upper) {
-  const Matrix corners = boxVertices(box_lower, box_upper);
+  const Matrix corners = InitialBox{box_lower, box_upper}.vertices();
   edges_.clear();
   for (long i = 0; i < corners.cols(); ++i)
     for (long j = i + 1; j < corners.cols(); ++j)

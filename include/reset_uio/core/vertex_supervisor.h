@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "reset_uio/core/discretization.h"
+#include "reset_uio/core/initial_box.h"  // the vertex errors e_vi(0) initialize() takes
 #include "reset_uio/core/reset_law.h"
 
 namespace reset_uio {
@@ -33,11 +34,6 @@ struct SupervisorDecision {
   bool tau_armed = false;
   bool reset = false;  // all of (lyap-trm2) holds: jump now
 };
-
-// Box corners of [lower, upper] (duplicates dropped where lower_i = upper_i), as columns.
-Matrix boxVertices(const Vector& lower, const Vector& upper);
-// e_vi(0) = x̂(0) - v_i over the box corners v_i.
-Matrix initialVertexErrors(const Vector& x_hat0, const Vector& lower, const Vector& upper);
 
 class VertexSupervisor {
  public:

@@ -23,7 +23,7 @@ class VertexMarkers {
   // options.jump_F: the F of (R-Obs); an empty F (or cone: false) draws no cone.
   VertexMarkers(const MarkerOptions& options, std::string frame_id);
 
-  // box: the initial box (its corners, in boxVertices order, define the polytope edges).
+  // box: the initial box (its corners, in InitialBox::vertices order, define the polytope edges).
   void restart(const Vector& box_lower, const Vector& box_upper);
   void add(const ros::Time& stamp, const Matrix& vertices);        // n×N_v at stamp
   void addReset(const Matrix& vertices_before);
