@@ -29,7 +29,7 @@ find_package(Boost REQUIRED)  # header-only: boost::math::tools::toms748_solve (
 find_package(Threads REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(YAMLCPP REQUIRED yaml-cpp)
+pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 include(cmake/external.cmake)
 
 add_message_files(DIRECTORY msg)
@@ -44,33 +44,49 @@ catkin_package(
                  message_runtime rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3)
 
-include_directories(include ${catkin_INCLUDE_DIRS})
-include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
+# Include dirs per target, none for the whole folder: the core sees only its own headers and
+# its libraries' (imported targets), the ROS layer catkin's as well (ruio_use_ros below).
 
 # --- core: ROS-free maths (Eigen, CSDP, SLICOT, Ceres, yaml-cpp, Boost.Math) ---------------------
 file(GLOB RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(reset_uio_core ${RUIO_CORE_SOURCES})
-target_link_libraries(reset_uio_core
-  PUBLIC ${YAMLCPP_LIBRARIES} Ceres::ceres Threads::Threads
-  PRIVATE ${RUIO_CSDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})
+# generate_messages() and generate_dynamic_reconfigure_options() put devel/include (generated
+# ROS headers, and the workspace's other packages) on every target of this folder: not here.
+set_property(TARGET reset_uio_core PROPERTY INCLUDE_DIRECTORIES "")
+target_include_directories(reset_uio_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_CSDP_INCLUDE_DIRS})
+include(cmake/ros_free_core.cmake)
+ruio_forbid_ros_headers(reset_uio_core ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS}
+                        ${Boost_INCLUDE_DIRS} ${RUIO_CSDP_INCLUDE_DIRS})
+target_link_libraries(reset_uio_core
+  PUBLIC Eigen3::Eigen Boost::boost PkgConfig::YAMLCPP Ceres::ceres Threads::Threads
+  PRIVATE ${RUIO_CSDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})
 
 # --- ROS wrapper library and nodes ---------------------------------------------------
+# A target of the ROS layer (the library, nodes, ROS tests and benches): catkin's headers and
+# libraries, the core, the extra libraries given, and this package's generated headers first.
+# A macro, not a function: catkin_lint reads into macros only.
+macro(ruio_use_ros target)
+  add_dependencies(${target} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  target_include_directories(${target} PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${target} ${ARGN} reset_uio_core ${catkin_LIBRARIES})
+endmacro()
+
 file(GLOB RUIO_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 if(RUIO_ROS_SOURCES)
   add_library(reset_uio_ros ${RUIO_ROS_SOURCES})
-  add_dependencies(reset_uio_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
-  target_link_libraries(reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+  ruio_use_ros(reset_uio_ros)
 else()
   add_library(reset_uio_ros INTERFACE)
 endif()
 
-file(GLOB RUIO_NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp)
+# One executable per src/nodes/NAME_main.cpp, named NAME (src/ros/NAME.cpp is its class).
+file(GLOB RUIO_NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*_main.cpp)
 foreach(node_src ${RUIO_NODE_SOURCES})
   get_filename_component(node_name ${node_src} NAME_WE)
+  string(REGEX REPLACE "_main$" "" node_name ${node_name})
   add_executable(${node_name} ${node_src})
-  add_dependencies(${node_name} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
-  target_link_libraries(${node_name} reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+  ruio_use_ros(${node_name} reset_uio_ros)
   install(TARGETS ${node_name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 

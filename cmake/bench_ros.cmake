@@ -4,6 +4,5 @@ file(GLOB RUIO_BENCH_ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/r
 foreach(bench_src ${RUIO_BENCH_ROS_SOURCES})
   get_filename_component(bench_name ${bench_src} NAME_WE)
   add_executable(${bench_name} ${bench_src})
-  add_dependencies(${bench_name} ${PROJECT_NAME}_generate_messages_cpp)
-  target_link_libraries(${bench_name} reset_uio_ros reset_uio_core ${catkin_LIBRARIES})
+  ruio_use_ros(${bench_name} reset_uio_ros)
 endforeach()
