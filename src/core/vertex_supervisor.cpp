@@ -38,7 +38,7 @@ void VertexSupervisor::initialize(const Matrix& vertex_errors, double t0) {
   vertices_ = vertex_errors;
   t0_ = t_ = t0;
   tau_ = t0;
-  tau_armed_ = law_held_ = need_exit_ = false;
+  tau_armed_ = need_exit_ = false;
   resets_ = 0;
   V_tau_.setZero(vertex_errors.cols());
   work_.setZero(vertex_errors.rows(), vertex_errors.cols());
@@ -99,7 +99,6 @@ SupervisorDecision VertexSupervisor::decide() {
   d.law = lawAt(vertices_, t_);
   if (!d.law.holds()) need_exit_ = false;
   if (!tau_armed_ && d.law.holds() && !need_exit_) arm(vertices_, t_);
-  law_held_ = d.law.holds();
   d.tau_armed = tau_armed_;
   d.reset = tau_armed_ && resetAt(vertices_, t_, V_tau_);
   return d;
@@ -113,7 +112,6 @@ void VertexSupervisor::jump() {
   const bool inside = lawAt(vertices_, t_).holds();
   if (inside && options_.rearm == TauRearm::kImmediate) arm(vertices_, t_);  // τ_{k+1} = t_k
   need_exit_ = inside && options_.rearm == TauRearm::kFreshEntry;
-  law_held_ = inside;
 }
 
 double VertexSupervisor::flowToEvent(double h, double time_tol) {

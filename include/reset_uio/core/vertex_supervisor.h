@@ -80,7 +80,7 @@ class VertexSupervisor {
   CachedDiscretizer flow_;   // of N (no input)
   Matrix vertices_;
   double t0_ = 0.0, t_ = 0.0, tau_ = 0.0;
-  bool tau_armed_ = false, law_held_ = false, need_exit_ = false;
+  bool tau_armed_ = false, need_exit_ = false;
   int resets_ = 0;
   Vector V_tau_;                 // valid while tau_armed_
   Matrix work_, end_;            // n×N_v scratch; end_: flowToEvent's state at the step end
