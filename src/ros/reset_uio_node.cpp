@@ -33,10 +33,12 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   baseline_pub_ = pnh_.advertise<StateEstimate>("baseline_estimate", out_queue);
   reset_pub_ = pnh_.advertise<ResetEvent>("reset_events", out_queue);
   lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", out_queue);
-  design_pub_ = pnh_.advertise<DesignSummary>("design", 1, true);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  // setCallback() calls onReconfigure right away; ~design is advertised only after it, so
+  // that call publishes nothing and the summary goes out once, below (latched).
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ResetUIOConfig>>(pnh_);
   reconfigure_->setCallback([this](ResetUIOConfig& c, uint32_t level) { onReconfigure(c, level); });
+  design_pub_ = pnh_.advertise<DesignSummary>("design", 1, true);
   reinit_srv_ = pnh_.advertiseService("reinitialize", &ResetUioNode::onReinitialize, this);
   publishDesign();
   if (config_.markers.enabled)
@@ -173,7 +175,7 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
                   << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset
                   << ", rearm_on_fresh_entry " << c.rearm_on_fresh_entry << ", publish_baseline "
                   << publish_baseline_);
-  if (design_pub_) publishDesign();
+  if (design_pub_) publishDesign();  // not yet advertised during the start-up call
 }
 
 bool ResetUioNode::onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res) {
