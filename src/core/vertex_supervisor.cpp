@@ -15,37 +15,6 @@ void SupervisorOptions::validate() const {
   resetLawFromInt(static_cast<int>(law));
 }
 
-Matrix boxVertices(const Vector& lower, const Vector& upper) {
-  if (lower.size() != upper.size() || lower.size() == 0)
-    throw Error(ErrorKind::kSize, "initial_state_box", "lower and upper must have the same, non-zero size");
-  requireFinite(lower, "initial_state_box/lower");
-  requireFinite(upper, "initial_state_box/upper");
-  std::vector<long> free_axes;
-  for (long i = 0; i < lower.size(); ++i) {
-    if (lower(i) > upper(i))
-      throw Error(ErrorKind::kConfig, "initial_state_box",
-                  "lower > upper in component " + std::to_string(i + 1));
-    if (lower(i) < upper(i)) free_axes.push_back(i);
-  }
-  if (free_axes.size() > 20)
-    throw Error(ErrorKind::kConfig, "initial_state_box", "more than 2^20 corners; pin measured states");
-  const long count = 1L << free_axes.size();
-  Matrix corners(lower.size(), count);
-  for (long c = 0; c < count; ++c) {
-    corners.col(c) = lower;
-    for (size_t a = 0; a < free_axes.size(); ++a)
-      if (c & (1L << a)) corners(free_axes[a], c) = upper(free_axes[a]);
-  }
-  return corners;
-}
-
-Matrix initialVertexErrors(const Vector& x_hat0, const Vector& lower, const Vector& upper) {
-  const Matrix corners = boxVertices(lower, upper);
-  if (x_hat0.size() != corners.rows())
-    throw Error(ErrorKind::kSize, "x_hat0", "must have " + std::to_string(corners.rows()) + " entries");
-  return (-corners).colwise() + x_hat0;  // e_vi(0) = x̂(0) - v_i
-}
-
 VertexSupervisor::VertexSupervisor(const Matrix& N, const Matrix& P, const Matrix& F,
                                    const Matrix& H, SupervisorOptions options)
     : P_(P), F_(F), H_(H), options_(options), flow_(N, Matrix::Zero(N.rows(), 0)) {
@@ -69,7 +38,7 @@ void VertexSupervisor::initialize(const Matrix& vertex_errors, double t0) {
   vertices_ = vertex_errors;
   t0_ = t_ = t0;
   tau_ = t0;
-  tau_armed_ = law_held_ = need_exit_ = false;
+  tau_armed_ = need_exit_ = false;
   resets_ = 0;
   V_tau_.setZero(vertex_errors.cols());
   work_.setZero(vertex_errors.rows(), vertex_errors.cols());
@@ -130,7 +99,6 @@ SupervisorDecision VertexSupervisor::decide() {
   d.law = lawAt(vertices_, t_);
   if (!d.law.holds()) need_exit_ = false;
   if (!tau_armed_ && d.law.holds() && !need_exit_) arm(vertices_, t_);
-  law_held_ = d.law.holds();
   d.tau_armed = tau_armed_;
   d.reset = tau_armed_ && resetAt(vertices_, t_, V_tau_);
   return d;
@@ -144,7 +112,6 @@ void VertexSupervisor::jump() {
   const bool inside = lawAt(vertices_, t_).holds();
   if (inside && options_.rearm == TauRearm::kImmediate) arm(vertices_, t_);  // τ_{k+1} = t_k
   need_exit_ = inside && options_.rearm == TauRearm::kFreshEntry;
-  law_held_ = inside;
 }
 
 double VertexSupervisor::flowToEvent(double h, double time_tol) {
