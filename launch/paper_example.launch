@@ -6,8 +6,9 @@
   <arg name="record" default="false"/>
   <arg name="bag" default="$(env HOME)/.ros/reset_uio_paper_example.bag"/>
   <arg name="observer" default="$(find reset_uio)/config/paper_example_observer.yaml"/>
-  <arg name="law" default="1"/>
-  <arg name="epsilon" default="0.005"/>
+  <!-- empty: the params file's value, else the node's own default (law 1, epsilon 0.005) -->
+  <arg name="law" default=""/>
+  <arg name="epsilon" default=""/>
 
   <include file="$(find reset_uio)/launch/observer.launch">
     <arg name="observer" value="$(arg observer)"/>

@@ -11,16 +11,15 @@ EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std:
   const YAML::Node box = requireKey(root, "initial_state_box", path);
   options.box_lower = readVector(box, "lower", path + "/initial_state_box", n);
   options.box_upper = readVector(box, "upper", path + "/initial_state_box", n);
-  const int law = readInt(root, "reset_law", path, 1);
-  if (law < 1 || law > 4)
-    throw Error(ErrorKind::kConfig, path + "/reset_law", "must be 1, 2, 3 or 4, got " + std::to_string(law));
-  options.supervisor.law = resetLawFromInt(law);
-  options.supervisor.epsilon = readDouble(root, "epsilon", path, 0.005);
-  options.supervisor.enable_reset = readBool(root, "enable_reset", path, true);
-  options.supervisor.rearm = readBool(root, "rearm_on_fresh_entry", path, false)
-                                 ? TauRearm::kFreshEntry
-                                 : TauRearm::kImmediate;
-  options.max_gap = readDouble(root, "max_gap", path, 1.0);
+  // Every default is the one of EstimatorOptions / SupervisorOptions.
+  SupervisorOptions& s = options.supervisor;
+  s.law = resetLawFromInt(readInt(root, "reset_law", path, static_cast<int>(s.law)), path + "/reset_law");
+  s.epsilon = readDouble(root, "epsilon", path, s.epsilon);
+  s.enable_reset = readBool(root, "enable_reset", path, s.enable_reset);
+  s.rearm = readBool(root, "rearm_on_fresh_entry", path, s.rearm == TauRearm::kFreshEntry)
+                ? TauRearm::kFreshEntry
+                : TauRearm::kImmediate;
+  options.max_gap = readDouble(root, "max_gap", path, options.max_gap);
   options.validate(n);
   return options;
 }

@@ -8,21 +8,15 @@
 #include <thread>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
 
 void MonteCarloOptions::validate(int n) const {
   if (trials < 1) throw Error(ErrorKind::kConfig, "monte_carlo/trials", "must be >= 1");
-  if (box_lower.size() != box_upper.size() || (box_lower.size() != 0 && box_lower.size() != n))
-    throw Error(ErrorKind::kSize, "monte_carlo/initial_state_box",
-                "lower and upper need " + std::to_string(n) + " entries each");
-  requireFinite(box_lower, "monte_carlo/initial_state_box/lower");
-  requireFinite(box_upper, "monte_carlo/initial_state_box/upper");
-  for (long i = 0; i < box_lower.size(); ++i)
-    if (box_lower(i) > box_upper(i))
-      throw Error(ErrorKind::kConfig, "monte_carlo/initial_state_box",
-                  "lower > upper for state " + std::to_string(i + 1));
+  if (box_lower.size() != 0 || box_upper.size() != 0)  // empty: the default [-20, 20]ⁿ
+    InitialBox{box_lower, box_upper}.validate(n, "monte_carlo/initial_state_box");
   if (!(half_width >= 0.0) || !std::isfinite(half_width))
     throw Error(ErrorKind::kConfig, "monte_carlo/half_width", "must be a finite number >= 0");
   for (int i : uncertain)

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/reset_observer.h"
 
 namespace reset_uio {
@@ -13,8 +14,7 @@ void SimulationOptions::validate(int n) const {
   requireFinite(x0, "x0");
   if (x_hat0.size() != 0 && x_hat0.size() != n)
     throw Error(ErrorKind::kSize, "x_hat0", "needs " + std::to_string(n) + " entries");
-  if (box_lower.size() != n) throw Error(ErrorKind::kSize, "box_lower", "needs " + std::to_string(n) + " entries");
-  if (box_upper.size() != n) throw Error(ErrorKind::kSize, "box_upper", "needs " + std::to_string(n) + " entries");
+  InitialBox{box_lower, box_upper}.validate(n, "initial_state_box");
   if (!(t_end > 0.0) || !std::isfinite(t_end)) throw Error(ErrorKind::kConfig, "t_end", "must be > 0");
   if (!(dt > 0.0) || !std::isfinite(dt) || dt > t_end)
     throw Error(ErrorKind::kConfig, "dt", "must be > 0 and at most t_end");

@@ -120,8 +120,8 @@ int run(const std::vector<std::string>& args) {
 }
 
 const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs R-UIO", kUsage, run,
-                                 {{"x0", "--x0"}, {"x_hat0", "--xhat0"}, {"box_lower", "--box-lower"},
-                                  {"box_upper", "--box-upper"}, {"t_end", "--t-end"}, {"dt", "--dt"},
+                                 {{"x0", "--x0"}, {"x_hat0", "--xhat0"}, {"initial_state_box/lower", "--box-lower"},
+                                  {"initial_state_box/upper", "--box-upper"}, {"t_end", "--t-end"}, {"dt", "--dt"},
                                   {"law", "--law"}, {"epsilon", "--epsilon"}}});
 
 }  // namespace

@@ -6,7 +6,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "reset_uio/ResetUIOConfig.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/vertex_supervisor.h"
 #include "reset_uio/ros/node_config.h"
 
 using reset_uio::Error;
@@ -99,4 +101,17 @@ TEST(NodeConfig, OtherBadKeysNameTheKey) {
   p = paperParams();
   p.remove("uio");
   EXPECT_EQ(errorKey(p), "~/uio");
+}
+
+// cfg/ResetUIO.cfg is Python and cannot include the core's defaults: it repeats them, and
+// this keeps the two in step.
+TEST(NodeConfig, ReconfigureDefaultsAreTheCoresDefaults) {
+  const reset_uio::ResetUIOConfig d = reset_uio::ResetUIOConfig::__getDefault__();
+  const reset_uio::SupervisorOptions core;
+  EXPECT_EQ(d.reset_law, static_cast<int>(core.law));
+  EXPECT_EQ(d.epsilon, core.epsilon);
+  EXPECT_EQ(d.enable_reset, core.enable_reset);
+  EXPECT_EQ(d.rearm_on_fresh_entry, core.rearm == reset_uio::TauRearm::kFreshEntry);
+  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMin__().reset_law, reset_uio::kFirstResetLaw);
+  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMax__().reset_law, reset_uio::kLastResetLaw);
 }
