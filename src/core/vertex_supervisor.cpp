@@ -1,6 +1,7 @@
 #include "reset_uio/core/vertex_supervisor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "reset_uio/core/errors.h"
@@ -13,6 +14,13 @@ void SupervisorOptions::validate() const {
     throw Error(ErrorKind::kConfig, "epsilon", "must lie in (0, 1) (lyap-trm2), got " +
                                                    std::to_string(epsilon));
   resetLawFromInt(static_cast<int>(law));
+  if (!(std::isfinite(v_floor) && v_floor >= 0.0))
+    throw Error(ErrorKind::kConfig, "reset_floor", "must be a finite V >= 0 (0 = off), got " +
+                                                       std::to_string(v_floor));
+  if (!(std::isfinite(min_reset_interval) && min_reset_interval >= 0.0))
+    throw Error(ErrorKind::kConfig, "min_reset_interval",
+                "must be a finite number of seconds >= 0 (0 = off), got " +
+                    std::to_string(min_reset_interval));
 }
 
 Matrix boxVertices(const Vector& lower, const Vector& upper) {
@@ -70,7 +78,9 @@ void VertexSupervisor::initialize(const Matrix& vertex_errors, double t0) {
   t0_ = t_ = t0;
   tau_ = t0;
   tau_armed_ = law_held_ = need_exit_ = false;
-  resets_ = 0;
+  resets_ = suppressed_by_floor_ = 0;
+  t_last_reset_ = t0;
+  floor_blocked_ = was_floor_blocked_ = false;
   V_tau_.setZero(vertex_errors.cols());
   work_.setZero(vertex_errors.rows(), vertex_errors.cols());
   end_.setZero(vertex_errors.rows(), vertex_errors.cols());
@@ -106,17 +116,33 @@ LawValue VertexSupervisor::lawAt(const Matrix& vertices, double t) {
   return evaluateLaw(options_.law, s_, vertices, t - t0_, resets_);
 }
 
-double VertexSupervisor::resetMargin(const LawValue& law, const Matrix& vertices, const Vector& V_tau) {
+double VertexSupervisor::resetMargin(const LawValue& law, const Matrix& vertices, const Vector& V_tau,
+                                     double t) {
   quadraticForms(P_, vertices, V_);
   // Theorem 2, eq. (lyap-trm2) for every vertex (jump_all): V_i ≤ (1 - ε) V_i(τ_k).
   const double drop = (V_.array() - (1.0 - options_.epsilon) * V_tau.array()).maxCoeff();
-  return signedMargin(law.holds() && drop <= 0.0, std::max(law.lhs - law.rhs, drop));
+  bool holds = law.holds() && drop <= 0.0;
+  double margin = std::max(law.lhs - law.rhs, drop);
+  // The terms below are skipped when off, so the paper's margin stays bit-identical.
+  if (options_.min_reset_interval > 0.0 && resets_ > 0) {
+    const double wait = t_last_reset_ + options_.min_reset_interval - t;  // t ≥ t_k + T_min
+    holds = holds && wait <= 0.0;
+    margin = std::max(margin, wait);
+  }
+  if (options_.v_floor > 0.0) {
+    const double floor = options_.v_floor - V_.maxCoeff();  // max_i V_i > V_floor
+    floor_blocked_ = holds && !(floor < 0.0);
+    holds = holds && floor < 0.0;
+    margin = std::max(margin, floor);
+  }
+  return signedMargin(holds, margin);
 }
 
 bool VertexSupervisor::resetAt(const Matrix& vertices, double t, const Vector& V_tau) {
+  floor_blocked_ = false;
   if (!options_.enable_reset || V_tau.size() == 0) return false;
   const LawValue law = lawAt(vertices, t);
-  return law.holds() && resetMargin(law, vertices, V_tau) < 0.0;
+  return law.holds() && resetMargin(law, vertices, V_tau, t) < 0.0;
 }
 
 void VertexSupervisor::arm(const Matrix& vertices, double t) {
@@ -132,7 +158,11 @@ SupervisorDecision VertexSupervisor::decide() {
   if (!tau_armed_ && d.law.holds() && !need_exit_) arm(vertices_, t_);
   law_held_ = d.law.holds();
   d.tau_armed = tau_armed_;
+  floor_blocked_ = false;
   d.reset = tau_armed_ && resetAt(vertices_, t_, V_tau_);
+  d.suppressed_by_floor = !d.reset && floor_blocked_;
+  if (d.suppressed_by_floor && !was_floor_blocked_) ++suppressed_by_floor_;  // once per onset
+  was_floor_blocked_ = d.suppressed_by_floor;
   return d;
 }
 
@@ -140,6 +170,7 @@ void VertexSupervisor::jump() {
   work_.noalias() = H_ * vertices_;  // e_vi⁺ = H e_vi, all vertices together (Theorem 3)
   vertices_.swap(work_);
   ++resets_;
+  t_last_reset_ = t_;
   tau_armed_ = false;
   const bool inside = lawAt(vertices_, t_).holds();
   if (inside && options_.rearm == TauRearm::kImmediate) arm(vertices_, t_);  // τ_{k+1} = t_k
@@ -173,7 +204,7 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
   double flowed = h;
   if ((tau_armed_ || entered) && resetAt(end_, t_ + h, V_tau)) {
     const auto margin = [&](const Matrix& E, double s) {
-      return resetMargin(lawAt(E, t_ + s), E, V_tau);
+      return resetMargin(lawAt(E, t_ + s), E, V_tau, t_ + s);
     };
     const double m_lo = margin(entered ? at_entry : vertices_, lo);
     flowed = locateSwitch([&](double s) { return margin(at(s), s); }, lo, h, m_lo,

@@ -8,6 +8,10 @@
 //   V_i(t) ≤ (1 - ε) V_i(τ_k) for every vertex i  (Theorem 2, eq. (lyap-trm2)).
 //   After a reset τ_{k+1} = t_k if the condition still holds (TauRearm::kImmediate), or only
 //   at the next fresh entry, outside → inside (TauRearm::kFreshEntry, against chattering).
+// Two optional extra terms of the reset condition (both off by default, the paper's rule):
+//   the floor max_i V_i > v_floor (no resets once the vertices are below the noise floor) and
+//   t ≥ t_last_reset + min_reset_interval (time regularisation; each reset still satisfies
+//   (lyap-trm2), so Theorem 3's argument holds). flowToEvent locates the first allowed instant.
 // Use per sample: flow(dt); d = decide(); if (d.reset) jump();  The node (SampledEstimator)
 // and the offline simulator use flowToEvent() instead, which locates the reset instant
 // inside the step.
@@ -27,13 +31,17 @@ struct SupervisorOptions {
   double epsilon = kDefaultEpsilon;  // ε ∈ (0, 1) of (lyap-trm2)
   bool enable_reset = true;
   TauRearm rearm = TauRearm::kImmediate;
-  void validate() const;    // Error(kConfig, "epsilon"/"law")
+  // Noise-aware supervision (0 = the paper's behaviour, both off):
+  double v_floor = 0.0;             // reset only while max_i V_i > v_floor (the reset floor)
+  double min_reset_interval = 0.0;  // seconds; no reset sooner after the last one (time regularisation)
+  void validate() const;    // Error(kConfig, "epsilon"/"law"/"reset_floor"/"min_reset_interval")
 };
 
 struct SupervisorDecision {
   LawValue law;        // the law's condition at the current instant
   bool tau_armed = false;
   bool reset = false;  // all of (lyap-trm2) holds: jump now
+  bool suppressed_by_floor = false;  // the reset is due but for max_i V_i <= v_floor
 };
 
 // Box corners of [lower, upper] (duplicates dropped where lower_i = upper_i), as columns.
@@ -62,6 +70,10 @@ class VertexSupervisor {
   const Matrix& vertices() const { return vertices_; }
   double time() const { return t_; }
   int resetCount() const { return resets_; }
+  // Resets that became due (law, lyap-trm2, interval) while max_i V_i <= v_floor: counted
+  // once per onset at decide(), since the last initialize().
+  int suppressedByFloor() const { return suppressed_by_floor_; }
+  double lastResetTime() const { return t_last_reset_; }  // t of the last jump; t0 before it
   bool tauArmed() const { return tau_armed_; }
   double tau() const { return tau_; }
   Vector lyapunov() const;          // V_i = e_viᵀ P e_vi
@@ -76,8 +88,9 @@ class VertexSupervisor {
   // and O(n² N_v) work per step (the quadratic forms are column-wise, never Eᵀ F E).
   LawValue lawAt(const Matrix& vertices, double t);
   bool resetAt(const Matrix& vertices, double t, const Vector& V_tau);
-  // (lyap-trm2) and the law as one margin, negative exactly when a reset is due (signedMargin).
-  double resetMargin(const LawValue& law, const Matrix& vertices, const Vector& V_tau);
+  // (lyap-trm2), the law, the floor and the interval as one margin, negative exactly when a
+  // reset is due (signedMargin); sets floor_blocked_ when only the floor stops it.
+  double resetMargin(const LawValue& law, const Matrix& vertices, const Vector& V_tau, double t);
   void quadraticForms(const Matrix& S, const Matrix& vertices, Vector& out);  // e_viᵀ S e_vi
   void arm(const Matrix& vertices, double t);
 
@@ -87,7 +100,9 @@ class VertexSupervisor {
   Matrix vertices_;
   double t0_ = 0.0, t_ = 0.0, tau_ = 0.0;
   bool tau_armed_ = false, law_held_ = false, need_exit_ = false;
-  int resets_ = 0;
+  int resets_ = 0, suppressed_by_floor_ = 0;
+  double t_last_reset_ = 0.0;
+  bool floor_blocked_ = false, was_floor_blocked_ = false;
   Vector V_tau_;                 // valid while tau_armed_
   Matrix work_, end_;            // n×N_v scratch; end_: flowToEvent's state at the step end
   Vector s_, V_, V_entry_;       // N_v scratch; V_entry_: V_i at an entry located in a step
