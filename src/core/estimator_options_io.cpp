@@ -1,5 +1,7 @@
 #include "reset_uio/core/estimator_options_io.h"
 
+#include <optional>
+
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/yaml_fields.h"
 
@@ -15,6 +17,17 @@ bool readBool(const YAML::Node& root, const std::string& key, const std::string&
   } catch (const YAML::Exception&) {
     throw Error(ErrorKind::kConfig, path + "/" + key, "expected true or false");
   }
+}
+// reset_floor: auto (the default) or a number V >= 0 (checked by EstimatorOptions::validate).
+// reset_floor_auto (optional, the node's dynamic_reconfigure switch, written back to the
+// param server): true = auto whatever reset_floor says, false = the number reset_floor.
+std::optional<double> readResetFloor(const YAML::Node& root, const std::string& path) {
+  const YAML::Node field = root["reset_floor"];
+  const bool given = field && !field.IsNull() && !(field.IsScalar() && field.Scalar() == "auto");
+  if (readBool(root, "reset_floor_auto", path, !given)) return std::nullopt;  // auto
+  if (!given)
+    throw Error(ErrorKind::kConfig, path + "/reset_floor", "a number is needed when reset_floor_auto is false");
+  return readDouble(root, "reset_floor", path);
 }
 }  // namespace
 
@@ -34,6 +47,10 @@ EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std:
                                  ? TauRearm::kFreshEntry
                                  : TauRearm::kImmediate;
   options.max_gap = readDouble(root, "max_gap", path, 1.0);
+  options.supervisor.min_reset_interval = readDouble(root, "min_reset_interval", path, 0.0);
+  options.noise_sigma = readDouble(root, "noise_sigma", path, 0.0);
+  options.reset_floor = readResetFloor(root, path);
+  options.reset_floor_kappa = readDouble(root, "reset_floor_kappa", path, kDefaultResetFloorKappa);
   options.validate(n);
   return options;
 }

@@ -62,6 +62,12 @@ void EstimatorOptions::validate(int n) const {
   if (!(std::isfinite(max_gap) && max_gap > 0.0))
     throw Error(ErrorKind::kConfig, "max_gap", "must be a positive number of seconds");
   supervisor.validate();
+  if (!(std::isfinite(noise_sigma) && noise_sigma >= 0.0))
+    throw Error(ErrorKind::kConfig, "noise_sigma", "must be a finite std >= 0 (units of y)");
+  if (reset_floor && !(std::isfinite(*reset_floor) && *reset_floor >= 0.0))
+    throw Error(ErrorKind::kConfig, "reset_floor", "must be auto or a finite V >= 0 (0 = off)");
+  if (!(std::isfinite(reset_floor_kappa) && reset_floor_kappa > 0.0))
+    throw Error(ErrorKind::kConfig, "reset_floor_kappa", "must be a finite number > 0");
 }
 
 SampledEstimator::SampledEstimator(const ObserverConfig& config, const EstimatorOptions& options)
@@ -73,6 +79,7 @@ SampledEstimator::SampledEstimator(const ObserverConfig& config, const Estimator
       t_last_reset_(std::numeric_limits<double>::quiet_NaN()) {
   if (options_.x_hat0.size() == 0) options_.x_hat0 = Vector::Zero(n());
   options_.validate(n());
+  setNoiseOptions(options_.noise_sigma, options_.reset_floor, options_.reset_floor_kappa);
   x_hat_ = options_.x_hat0;
   x_hat_baseline_ = options_.x_hat0;
 }
@@ -96,6 +103,19 @@ void SampledEstimator::setSupervisorOptions(const SupervisorOptions& options) {
   options.validate();
   options_.supervisor = options;
   supervisor_.setOptions(options);
+}
+
+void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double> reset_floor,
+                                       double kappa) {
+  EstimatorOptions next = options_;
+  next.noise_sigma = noise_sigma;
+  next.reset_floor = reset_floor;
+  next.reset_floor_kappa = kappa;
+  next.validate(n());
+  // V_floor: the number given, else κ trace(P Σ) (0 without declared noise: the paper's rule)
+  next.supervisor.v_floor = reset_floor ? *reset_floor : autoResetFloor(config_, noise_sigma, kappa);
+  options_ = next;
+  supervisor_.setOptions(options_.supervisor);
 }
 
 std::optional<EstimatorStep> SampledEstimator::validate(const Sample& sample) const {
@@ -158,6 +178,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   step.dt = dt;
   step.status = SampleStatus::kFlowed;
   double flowed = 0.0;
+  const int suppressed_before = supervisor_.suppressedByFloor();
   Vector y_from = y_last_;
   for (int events = 0; flowed < dt; ++events) {
     const double rest = dt - flowed;
@@ -182,6 +203,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
     restart_pending_ = true;  // the state is lost; the estimates keep their last values
     return rejected(RejectReason::kNumerical, "estimate turned non-finite; restarting");
   }
+  step.suppressed_by_floor = supervisor_.suppressedByFloor() - suppressed_before;
   if (!step.resets.empty()) t_last_reset_ = t_start_ + step.resets.back().t;
   t_last_ = sample.t;
   y_last_ = sample.y;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "reset_uio/core/noise_floor.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/reset_event.h"
 #include "reset_uio/core/reset_observer.h"
@@ -28,8 +29,11 @@ constexpr double kDefaultMaxGap = 1.0;  // seconds between samples before a rest
 struct EstimatorOptions {
   Vector x_hat0;                  // x̂(0); empty = 0
   Vector box_lower, box_upper;    // the known box of x(0) (Assumption 1), n entries each
-  SupervisorOptions supervisor;
+  SupervisorOptions supervisor;   // its v_floor is set by SampledEstimator from the three below
   double max_gap = kDefaultMaxGap;  // seconds; a longer gap between samples reinitialises
+  double noise_sigma = 0.0;       // std of the white noise on each y (units of y); 0 = none declared
+  std::optional<double> reset_floor;  // V_floor; empty = auto: κ trace(P Σ) (noise_floor.h); 0 = off
+  double reset_floor_kappa = kDefaultResetFloorKappa;  // κ of the auto floor
   void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
 };
 
@@ -67,6 +71,7 @@ struct EstimatorStep {
   SupervisorDecision decision;      // the law and (lyap-trm2) at t_k
   std::vector<ResetRecord> resets;  // the jumps inside (t_{k-1}, t_k], in order (usually 0 or 1)
   std::vector<Matrix> vertices_before;  // e_vi(t_j^-) as columns, per jump
+  int suppressed_by_floor = 0;      // onsets of resets blocked only by the floor in this interval
 };
 
 class SampledEstimator {
@@ -79,6 +84,11 @@ class SampledEstimator {
   void reinitialize(const Vector& x_hat0 = Vector(), const Vector& box_lower = Vector(),
                     const Vector& box_upper = Vector());
   void setSupervisorOptions(const SupervisorOptions& options);  // from the next sample on
+  // noise_sigma, reset_floor (empty = auto) and κ as in EstimatorOptions; validated (Error
+  // naming the option), the floor resolved, in force from the next sample on.
+  void setNoiseOptions(double noise_sigma, std::optional<double> reset_floor, double kappa);
+  double resetFloor() const { return options_.supervisor.v_floor; }  // V_floor in force
+  int suppressedByFloor() const { return supervisor_.suppressedByFloor(); }  // since the (re)start
 
   bool initialized() const { return initialized_; }
   bool needsInput() const;               // B ≠ 0: u is required to flow
