@@ -21,11 +21,17 @@ namespace {
 const char* kUsage =
     "usage: ruio_design replay OBSERVER.yaml --samples=CSV [--params=NODE.yaml]\n"
     "         [--law=1..4] [--epsilon=E] [--xhat0=a,b,..] [--box-lower=..] [--box-upper=..]\n"
-    "         [--rearm=immediate|fresh] [--no-reset] [--max-gap=S] [--json] [--csv=OUT]\n\n"
+    "         [--rearm=immediate|fresh] [--no-reset] [--max-gap=S] [--json] [--csv=OUT]\n"
+    "         [--noise-sigma=S] [--reset-floor=auto|V] [--reset-floor-kappa=K]\n"
+    "         [--min-reset-interval=S]\n\n"
     "Runs the sampled R-UIO of reset_uio_node (same SampledEstimator) and its C-UIO baseline\n"
     "over CSV rows  t,u_1..u_q,y_1..y_p  (seconds; u(t) holds from t on; a header line is\n"
     "skipped). Options come from the node's param file (--params: x_hat0, initial_state_box,\n"
     "reset_law, epsilon, ...) and the flags override them; the box is required.\n"
+    "Noise-aware supervision: a reset only while max_i V_i > V_floor, V_floor = K trace(P Sigma)\n"
+    "(auto; Sigma the C-UIO's error covariance under white noise of std S on each y; 0 without\n"
+    "--noise-sigma) or the V given (0 = the paper); none sooner than --min-reset-interval s\n"
+    "after the last one.\n"
     "Prints the resets (k, t since start, V_i before/after, V_i(tau_k)) and the last estimate;\n"
     "--json prints the same as JSON (a reset's stamp = t_0 + t, located inside its interval);\n"
     "--csv=OUT writes per row t,x_hat_1..x_hat_n,x_hat_baseline_1..x_hat_baseline_n,resets,reason\n"
@@ -92,6 +98,16 @@ EstimatorOptions optionsFrom(const CliArgs& cli, int n) {
     params["rearm_on_fresh_entry"] = rearm == "fresh";
   }
   if (cli.has("no-reset")) params["enable_reset"] = false;
+  if (cli.has("noise-sigma")) params["noise_sigma"] = cli.getDouble("noise-sigma", 0.0);
+  if (cli.has("reset-floor-kappa"))
+    params["reset_floor_kappa"] = cli.getDouble("reset-floor-kappa", kDefaultResetFloorKappa);
+  if (cli.has("min-reset-interval"))
+    params["min_reset_interval"] = cli.getDouble("min-reset-interval", 0.0);
+  if (cli.has("reset-floor")) {
+    const std::string floor = cli.get("reset-floor", "auto");
+    if (floor == "auto") params["reset_floor"] = "auto";
+    else params["reset_floor"] = cli.getDouble("reset-floor", 0.0);
+  }
   return parseEstimatorOptions(params, n, cli.has("params") ? cli.get("params", "") : "options");
 }
 
@@ -110,7 +126,8 @@ void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const
 
 int run(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"samples", "params", "law", "epsilon", "xhat0", "box-lower",
-                           "box-upper", "max-gap", "csv", "rearm"},
+                           "box-upper", "max-gap", "csv", "rearm", "noise-sigma", "reset-floor",
+                           "reset-floor-kappa", "min-reset-interval"},
                     {"json", "no-reset"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   if (!cli.has("samples")) throw UsageError("--samples=CSV is required");
@@ -130,6 +147,7 @@ int run(const std::vector<std::string>& args) {
   nlohmann::json resets = nlohmann::json::array();
   std::map<std::string, int> rejected;
   double t_prev = 0.0;
+  int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
   for (const Row& row : rows) {
     input.push(row.t, row.u);
     Sample sample{row.t, Vector(), row.y};
@@ -137,6 +155,7 @@ int run(const std::vector<std::string>& args) {
     const EstimatorStep step = estimator.process(sample);
     if (step.status == SampleStatus::kRejected) ++rejected[toString(step.reason)];
     else t_prev = row.t;
+    suppressed += step.suppressed_by_floor;
     for (const auto& r : step.resets) resets.push_back(resetJson(r, estimator.startTime() + r.t));
     if (csv.is_open()) writeCsvRow(csv, row.t, estimator, step);
   }
@@ -145,13 +164,20 @@ int run(const std::vector<std::string>& args) {
                         {"rejected", rejected}, {"x_hat", toJson(estimator.estimate())},
                         {"x_hat_baseline", toJson(estimator.baselineEstimate())},
                         {"law", static_cast<int>(estimator.options().supervisor.law)},
-                        {"epsilon", estimator.options().supervisor.epsilon}};
+                        {"epsilon", estimator.options().supervisor.epsilon},
+                        {"noise_sigma", estimator.options().noise_sigma},
+                        {"reset_floor", estimator.resetFloor()},
+                        {"min_reset_interval", estimator.options().supervisor.min_reset_interval},
+                        {"suppressed_by_floor", suppressed}};
   if (cli.has("json")) {
     std::cout << out.dump(2) << "\n";
     return kOk;
   }
   std::cout << rows.size() << " samples, " << resets.size() << " resets (law "
             << describe(estimator.options().supervisor.law) << ")\n";
+  if (estimator.resetFloor() > 0.0)
+    std::cout << "  reset floor V_floor = " << estimator.resetFloor() << ": " << suppressed
+              << " resets suppressed\n";
   for (const auto& r : resets)
     std::cout << "  k=" << r["index"] << " t=" << r["t"] << " s  V_before=" << r["V_before"]
               << " V_after=" << r["V_after"] << " V_tau=" << r["V_tau"] << "\n";

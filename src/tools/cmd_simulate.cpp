@@ -16,12 +16,14 @@ namespace {
 const char* kUsage =
     "usage: ruio_design simulate OBSERVER.yaml --x0=X --box-lower=LO --box-upper=HI\n"
     "         [--xhat0=V] [--law=1..4] [--epsilon=E] [--rearm=immediate|fresh]\n"
+    "         [--min-reset-interval=S]\n"
     "         [--t-end=T] [--dt=S] [--settling-threshold=0.02] [--relative-settling]\n"
     "         [--csv=FILE] [--json]\n\n"
     "Simulates the plant with the C-UIO (baseline) and the R-UIO from the same x(0), exactly:\n"
     "flows by matrix exponential, reset instants located inside a step (the result does not\n"
     "depend on --dt). Vectors are comma lists, e.g. --x0=-5,-5,10. The vertex set is the box\n"
-    "[LO, HI] (Assumption 1); x_hat(0) defaults to 0. --json prints\n"
+    "[LO, HI] (Assumption 1); x_hat(0) defaults to 0. --min-reset-interval: no reset sooner\n"
+    "than S seconds after the last one (0 = the paper). --json prints\n"
     "{\"baseline\": {\"l2_norm\", \"settling_time\"}, \"reset\": {\"law\", \"epsilon\",\n"
     "\"first_reset_time\", \"l2_norm\", \"settling_time\", \"reset_count\", \"reset_times\"}}.\n"
     "--csv writes per step the columns t, x_1..x_n, x_hat_1.., x_hat_baseline_1.., e_1.., V_1..V_Nv,\n"
@@ -69,6 +71,7 @@ SimulationOptions options(const CliArgs& cli) {
   const std::string rearm = cli.get("rearm", "immediate");
   if (rearm != "immediate" && rearm != "fresh") throw UsageError("--rearm must be immediate or fresh");
   o.supervisor.rearm = rearm == "fresh" ? TauRearm::kFreshEntry : TauRearm::kImmediate;
+  o.supervisor.min_reset_interval = cli.getDouble("min-reset-interval", 0.0);
   o.t_end = cli.getDouble("t-end", o.t_end);
   o.dt = cli.getDouble("dt", o.dt);
   o.settling.threshold = cli.getDouble("settling-threshold", 0.02);
@@ -80,7 +83,7 @@ SimulationOptions options(const CliArgs& cli) {
 int run(const std::vector<std::string>& args) {
   const CliArgs cli(args,
                     {"x0", "box-lower", "box-upper", "xhat0", "law", "epsilon", "rearm", "t-end",
-                     "dt", "settling-threshold", "csv"},
+                     "dt", "settling-threshold", "csv", "min-reset-interval"},
                     {"json", "relative-settling"});
   const std::string path = cli.positional(0, "OBSERVER.yaml");
   const SimulationOptions opts = options(cli);
@@ -122,7 +125,8 @@ int run(const std::vector<std::string>& args) {
 const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs R-UIO", kUsage, run,
                                  {{"x0", "--x0"}, {"x_hat0", "--xhat0"}, {"box_lower", "--box-lower"},
                                   {"box_upper", "--box-upper"}, {"t_end", "--t-end"}, {"dt", "--dt"},
-                                  {"law", "--law"}, {"epsilon", "--epsilon"}}});
+                                  {"law", "--law"}, {"epsilon", "--epsilon"},
+                                  {"min_reset_interval", "--min-reset-interval"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools
