@@ -15,6 +15,11 @@ bool law_proven          # only law 1 has the stability proof (Theorem 3)
 float64 epsilon
 bool enable_reset
 bool rearm_on_fresh_entry
+float64 noise_sigma      # declared std of the noise on each y (0 = none)
+float64 reset_floor      # V_floor in force (0 = off)
+bool reset_floor_auto    # V_floor = reset_floor_kappa * trace(P Sigma)
+float64 reset_floor_kappa
+float64 min_reset_interval   # s (0 = off)
 uint32 vertex_count      # N_v, vertex trajectories of the initial box
 float64[] x_hat0
 float64[] box_lower

@@ -9,3 +9,5 @@ float64 law_lhs          # the law's condition is law_lhs < law_rhs (reset_law.h
 float64 law_rhs
 float64 law_margin       # law_rhs - law_lhs: > 0 inside the jump set
 bool in_jump_set
+float64 floor            # V_floor: a reset needs max > floor (0 = off, the paper)
+uint32 suppressed_by_floor  # resets due but blocked by the floor since the (re)start

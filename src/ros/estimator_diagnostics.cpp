@@ -57,6 +57,10 @@ void EstimatorDiagnostics::observer(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("epsilon", o.epsilon);
   status.add("enable_reset", o.enable_reset);
   status.add("rearm on fresh entry", o.rearm == TauRearm::kFreshEntry);
+  status.add("noise sigma", est_.options().noise_sigma);
+  status.add("reset floor", o.v_floor);
+  status.add("resets suppressed by floor", est_.suppressedByFloor());
+  status.add("min reset interval (s)", o.min_reset_interval);
   status.summary(diagnostic_msgs::DiagnosticStatus::OK,
                  est_.initialized() ? "running" : "waiting for the first y");
 }

@@ -44,6 +44,8 @@ LyapunovValues toLyapunovMsg(const SampledEstimator& est, const std_msgs::Header
   msg.law_rhs = law.rhs;
   msg.law_margin = law.rhs - law.lhs;
   msg.in_jump_set = law.holds();
+  msg.floor = est.resetFloor();                      // reset only while max > floor
+  msg.suppressed_by_floor = static_cast<uint32_t>(est.suppressedByFloor());
   return msg;
 }
 
@@ -82,6 +84,11 @@ DesignSummary toDesignSummaryMsg(const ObserverConfig& config, const EstimatorOp
   msg.epsilon = options.supervisor.epsilon;
   msg.enable_reset = options.supervisor.enable_reset;
   msg.rearm_on_fresh_entry = options.supervisor.rearm == TauRearm::kFreshEntry;
+  msg.noise_sigma = options.noise_sigma;
+  msg.reset_floor = options.supervisor.v_floor;
+  msg.reset_floor_auto = !options.reset_floor.has_value();
+  msg.reset_floor_kappa = options.reset_floor_kappa;
+  msg.min_reset_interval = options.supervisor.min_reset_interval;
   msg.vertex_count = static_cast<uint32_t>(boxVertices(options.box_lower, options.box_upper).cols());
   msg.x_hat0 = toStd(options.x_hat0);
   msg.box_lower = toStd(options.box_lower);

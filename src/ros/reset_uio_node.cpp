@@ -34,6 +34,10 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", out_queue);
   design_pub_ = pnh_.advertise<DesignSummary>("design", 1, true);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  // dynamic_reconfigure starts from these params ("auto" is no double; κ's default is the core's)
+  pnh_.setParam("reset_floor_auto", !config_.estimator.reset_floor.has_value());
+  pnh_.setParam("reset_floor", config_.estimator.reset_floor.value_or(0.0));
+  pnh_.setParam("reset_floor_kappa", config_.estimator.reset_floor_kappa);
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ResetUIOConfig>>(pnh_);
   reconfigure_->setCallback([this](ResetUIOConfig& c, uint32_t level) { onReconfigure(c, level); });
   reinit_srv_ = pnh_.advertiseService("reinitialize", &ResetUioNode::onReinitialize, this);
@@ -162,7 +166,11 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
     options.epsilon = c.epsilon;
     options.enable_reset = c.enable_reset;
     options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
+    options.min_reset_interval = c.min_reset_interval;
     estimator_.setSupervisorOptions(options);
+    estimator_.setNoiseOptions(c.noise_sigma,
+                               c.reset_floor_auto ? std::nullopt : std::optional(c.reset_floor),
+                               c.reset_floor_kappa);
   } catch (const Error& err) {
     ROS_ERROR_STREAM("reset_uio_node: reconfigure refused: " << err.what());
     return;
@@ -171,7 +179,8 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
   ROS_INFO_STREAM("reset_uio_node: from the next sample: law " << describe(options.law)
                   << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset
                   << ", rearm_on_fresh_entry " << c.rearm_on_fresh_entry << ", publish_baseline "
-                  << publish_baseline_);
+                  << publish_baseline_ << ", reset floor " << estimator_.resetFloor()
+                  << ", min_reset_interval " << options.min_reset_interval);
   if (design_pub_) publishDesign();
 }
 
