@@ -8,6 +8,7 @@
 #include <string>
 
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/sampled_estimator.h"
 
 namespace reset_uio::test {
 
@@ -17,6 +18,14 @@ inline std::string sourcePath(const std::string& relative) {
 inline PlantConfig paperPlant() { return loadPlantConfig(sourcePath("config/paper_example_plant.yaml")); }
 inline ObserverConfig paperObserver() {
   return loadObserverConfig(sourcePath("config/paper_example_observer.yaml"));
+}
+// The estimator options of the paper's run: x̂(0) = 0, x(0) known except x2 ∈ [-5, 5].
+inline EstimatorOptions paperOptions() {
+  EstimatorOptions o;
+  o.x_hat0 = Vector::Zero(3);
+  o.box_lower = (Vector(3) << -5, -5, 10).finished();
+  o.box_upper = (Vector(3) << -5, 5, 10).finished();
+  return o;
 }
 inline Matrix rows(std::initializer_list<std::initializer_list<double>> r) {
   Matrix M(static_cast<long>(r.size()), static_cast<long>(r.begin()->size()));

@@ -17,15 +17,9 @@
 namespace reset_uio {
 namespace {
 
-const Vector kX0 = (Vector(3) << -5, -5, 10).finished();
+using test::paperOptions;
 
-EstimatorOptions paperOptions() {
-  EstimatorOptions o;
-  o.x_hat0 = Vector::Zero(3);
-  o.box_lower = (Vector(3) << -5, -5, 10).finished();
-  o.box_upper = (Vector(3) << -5, 5, 10).finished();
-  return o;
-}
+const Vector kX0 = (Vector(3) << -5, -5, 10).finished();
 
 SimulationOptions paperSimulation(int law, double t_end = 20.0) {
   SimulationOptions o;

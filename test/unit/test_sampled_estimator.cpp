@@ -17,6 +17,7 @@
 namespace reset_uio {
 namespace {
 
+using test::paperOptions;
 using test::rows;
 
 // The paper's plant, its K (LQR, Q = R = I) and Y, and the chosen P, F, A_R
@@ -40,13 +41,6 @@ ObserverConfig paperConfig() {
   return c;
 }
 
-EstimatorOptions paperOptions() {
-  EstimatorOptions o;
-  o.x_hat0 = Vector::Zero(3);
-  o.box_lower = (Vector(3) << -5, -5, 10).finished();
-  o.box_upper = (Vector(3) << -5, 5, 10).finished();
-  return o;
-}
 
 const Vector kX0 = (Vector(3) << -5, -5, 10).finished();
 
