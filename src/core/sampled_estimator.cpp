@@ -101,8 +101,10 @@ void SampledEstimator::reinitialize(const Vector& x_hat0, const Vector& box_lowe
 
 void SampledEstimator::setSupervisorOptions(const SupervisorOptions& options) {
   options.validate();
+  const double v_floor = options_.supervisor.v_floor;  // the floor is setNoiseOptions' to set
   options_.supervisor = options;
-  supervisor_.setOptions(options);
+  options_.supervisor.v_floor = v_floor;
+  supervisor_.setOptions(options_.supervisor);
 }
 
 void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double> reset_floor,

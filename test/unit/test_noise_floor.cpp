@@ -153,7 +153,17 @@ TEST(ResetFloor, AutoFloorIsKappaTracePSigmaWithSigmaSolvingTheLyapunovEquation)
   o.reset_floor_kappa = 2.0;
   EXPECT_NEAR(SampledEstimator(config, o).resetFloor(), autoResetFloor(config, 0.05, 2.0), 1e-15);
   o.reset_floor = 0.125;  // a number overrides auto
-  EXPECT_EQ(SampledEstimator(config, o).resetFloor(), 0.125);
+  SampledEstimator est(config, o);
+  EXPECT_EQ(est.resetFloor(), 0.125);
+  SupervisorOptions law2 = est.options().supervisor;
+  law2.law = ResetLaw::kSum;
+  law2.v_floor = 7.0;  // the floor belongs to setNoiseOptions: kept
+  est.setSupervisorOptions(law2);
+  EXPECT_EQ(est.resetFloor(), 0.125);
+  EXPECT_EQ(est.supervisor().options().v_floor, 0.125);
+  est.setNoiseOptions(0.05, std::nullopt, 1.0);
+  EXPECT_NEAR(est.resetFloor(), autoResetFloor(config, 0.05, 1.0), 1e-15);
+  EXPECT_EQ(est.options().supervisor.law, ResetLaw::kSum);
 }
 
 TEST(ResetFloor, WithNoiseResetsBelowTheFloorAreSuppressedAndCounted) {

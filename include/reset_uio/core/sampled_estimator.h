@@ -84,6 +84,7 @@ class SampledEstimator {
   void reinitialize(const Vector& x_hat0 = Vector(), const Vector& box_lower = Vector(),
                     const Vector& box_upper = Vector());
   void setSupervisorOptions(const SupervisorOptions& options);  // from the next sample on
+                                                                // (its v_floor is not used)
   // noise_sigma, reset_floor (empty = auto) and κ as in EstimatorOptions; validated (Error
   // naming the option), the floor resolved, in force from the next sample on.
   void setNoiseOptions(double noise_sigma, std::optional<double> reset_floor, double kappa);
