@@ -3,8 +3,14 @@
 // on the paper's example (x(0) = (-5, -5, 10), x2 ∈ [-5, 5], x̂(0) = 0).
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "paper_fixture.h"
 #include "reset_uio/core/errors.h"
@@ -240,6 +246,55 @@ TEST(MinResetInterval, ConsecutiveResetsAreAtLeastTheIntervalApartAndLocatedAtIt
   const SimulationResult z = simulate(config, zero);
   ASSERT_EQ(z.resets.size(), free_run.resets.size());
   for (size_t k = 0; k < z.resets.size(); ++k) EXPECT_EQ(z.resets[k].t, free_run.resets[k].t);
+}
+
+TEST(ResetFloor, ReplayJsonReportsTheFloorAndTheSuppressedResets) {
+  const ObserverConfig config = test::paperObserver();
+  const std::string dir = "/tmp/ruio_noise_floor_" + std::to_string(getpid());
+  ASSERT_EQ(mkdir(dir.c_str(), 0700), 0);
+  const std::string samples = dir + "/samples.csv";
+  {
+    std::ofstream out(samples);
+    out << std::setprecision(17) << "t,u_1,y_1,y_2\n";
+    SampledPlant plant(config.plant, 0.01, kX0, 0.05, 3);
+    for (long k = 0; k <= 3000; ++k) {
+      const double t = k / 100.0, u = std::sin(t);
+      const Vector y = plant.output();
+      out << t << "," << u << "," << y(0) << "," << y(1) << "\n";
+      plant.step(Vector::Constant(1, u), Vector::Constant(1, 0.5 * std::sin(2.0 * t) + 0.2));
+    }
+  }
+  const std::string common = "replay " + test::sourcePath("config/paper_example_observer.yaml") +
+                             " --samples=" + samples + " --box-lower=-5,-5,10 --box-upper=-5,5,10 --json";
+  const test::ToolRun floored = test::runDesignTool(common + " --noise-sigma=0.05", dir);
+  const test::ToolRun paper = test::runDesignTool(common + " --noise-sigma=0.05 --reset-floor=0", dir);
+  const test::ToolRun spaced = test::runDesignTool(common + " --min-reset-interval=5", dir);
+  const test::ToolRun bad = test::runDesignTool(common + " --reset-floor=-1", dir);
+  std::remove(samples.c_str());
+  rmdir(dir.c_str());
+  ASSERT_EQ(floored.code, 0) << floored.err;
+  ASSERT_EQ(paper.code, 0) << paper.err;
+  ASSERT_EQ(spaced.code, 0) << spaced.err;
+  const auto f = nlohmann::json::parse(floored.out), p = nlohmann::json::parse(paper.out),
+             sp = nlohmann::json::parse(spaced.out);
+  const double floor = f["reset_floor"].get<double>();
+  EXPECT_NEAR(floor, autoResetFloor(config, 0.05, kDefaultResetFloorKappa), 1e-12 * floor);
+  EXPECT_EQ(f["noise_sigma"].get<double>(), 0.05);
+  EXPECT_GE(f["suppressed_by_floor"].get<int>(), 1);
+  EXPECT_LT(f["reset_count"].get<int>(), p["reset_count"].get<int>());
+  for (const auto& r : f["resets"]) {
+    double max_V = 0.0;
+    for (const auto& v : r["V_before"]) max_V = std::max(max_V, v.get<double>());
+    EXPECT_GT(max_V, floor) << "reset at t = " << r["t"];
+  }
+  EXPECT_EQ(p["reset_floor"].get<double>(), 0.0);
+  EXPECT_EQ(p["suppressed_by_floor"].get<int>(), 0);
+  EXPECT_EQ(sp["min_reset_interval"].get<double>(), 5.0);
+  ASSERT_GE(sp["resets"].size(), 2u);  // law 1 alone resets every ~2.9 s
+  for (size_t k = 1; k < sp["resets"].size(); ++k)
+    EXPECT_GE(sp["resets"][k]["t"].get<double>() - sp["resets"][k - 1]["t"].get<double>(), 5.0 - 1e-9);
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("reset_floor"), std::string::npos) << bad.err;
 }
 
 TEST(NoiseOptions, BadValuesAreErrorsNamingTheOption) {
