@@ -8,6 +8,7 @@
 
 #include "reset_uio/ResetUIOConfig.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/vertex_supervisor.h"
 #include "reset_uio/ros/node_config.h"
 
@@ -112,6 +113,11 @@ TEST(NodeConfig, ReconfigureDefaultsAreTheCoresDefaults) {
   EXPECT_EQ(d.epsilon, core.epsilon);
   EXPECT_EQ(d.enable_reset, core.enable_reset);
   EXPECT_EQ(d.rearm_on_fresh_entry, core.rearm == reset_uio::TauRearm::kFreshEntry);
+  EXPECT_EQ(d.min_reset_interval, core.min_reset_interval);
+  const reset_uio::EstimatorOptions estimator;
+  EXPECT_EQ(d.noise_sigma, estimator.noise_sigma);
+  EXPECT_EQ(d.reset_floor_auto, !estimator.reset_floor.has_value());
+  EXPECT_EQ(d.reset_floor_kappa, estimator.reset_floor_kappa);
   EXPECT_EQ(reset_uio::ResetUIOConfig::__getMin__().reset_law, reset_uio::kFirstResetLaw);
   EXPECT_EQ(reset_uio::ResetUIOConfig::__getMax__().reset_law, reset_uio::kLastResetLaw);
 }
