@@ -487,8 +487,7 @@ std::vector<LmiSolution> solveGrid(const Theorem1Data& data, const LmiGrid& grid
   job.tasks = chains.size();
   job.jobs = options.jobs;
   job.record_length = kRecordHeader + static_cast<size_t>(m);
-  // One record buffer per process, allocated at its first point and reused: the SDPs then
-  // see the same heap in a worker as in the caller, and CSDP's BLAS calls round alike.
+  // One record buffer per process, allocated at its first point and reused.
   Record buffer;
   job.run = [&](size_t c, const EmitRecord& emit) {
     solveChain(data, points, chains[c], options, [&](size_t i, const RawSolution& r) {

@@ -125,7 +125,10 @@ LmiSolution solveTheorem1(const Theorem1Data& data, const LmiGridPoint& point,
 
 // Every grid point, in grid order. progress(done, total) is called from the calling
 // thread. With options.jobs > 1 the λ_f chains run in forked worker processes
-// (fork_pool.h: CSDP is not thread-safe); results are identical to jobs = 1. A point whose
+// (fork_pool.h: CSDP is not thread-safe); results are identical to jobs = 1 up to the last
+// bits: CSDP's iterates (OpenMP, ATLAS BLAS) can round differently with the process's memory
+// layout, seen at one of the 1000 default-grid points as t differing by 7e-15 between runs
+// whose only difference was the length of the -o argument. A point whose
 // solve throws, or that a dead worker never delivered, is solved again here; one that
 // still throws is a failed point (status kFailed), never an exception.
 using GridProgress = std::function<void(size_t done, size_t total)>;
