@@ -39,6 +39,9 @@ struct Trajectory {
 struct RunMetrics {
   double l2_norm = 0.0;
   double settling_time = 0.0;
+  // Set by simulateSampled() only (sampled_simulation.h): ‖e‖₂ over the transient window
+  // and the RMS of ‖e‖ after it.
+  double transient_l2 = 0.0, steady_rms = 0.0;
 };
 
 struct SimulationResult {

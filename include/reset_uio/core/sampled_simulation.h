@@ -1,0 +1,39 @@
+#pragma once
+// The sampled counterpart of simulate() (simulator.h), as the node runs it: the plant
+// sampled exactly at a fixed rate by SampledPlant (u, v held over each step, y + white
+// Gaussian noise of std noise_sigma, seeded) feeds the very SampledEstimator the node runs
+// (R-UIO beside its C-UIO, noise_sigma passed on so the auto reset floor applies).
+// The errors e_k = x̂(t_k) - x(t_k) are known at the samples only, so the indices are over
+// samples: ‖e‖₂² = trapezoid rule of ‖e_k‖² over [0, t_end] (over [0, transient] for the
+// transient index), the steady-state RMS = sqrt(mean ‖e_k‖² over t_k > transient), the
+// settling time = the last t_k with ‖e_k‖ above the threshold. Units: seconds, units of x.
+#include <cstdint>
+
+#include <yaml-cpp/yaml.h>
+
+#include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/simulator.h"
+
+namespace reset_uio {
+
+struct SamplingOptions {
+  double sample_rate = 0.0;       // Hz; 0 = the continuous simulate() (no samples)
+  double noise_sigma = 0.0;       // std of the white noise on each y (units of y)
+  std::uint64_t noise_seed = 1;   // the noise's seed (a run is reproducible from it)
+  double transient = 10.0;        // seconds: the transient window [0, transient]
+  bool sampled() const { return sample_rate > 0.0; }
+  // Error(kConfig) naming "sample_rate", "noise_sigma" (also when σ > 0 without a sample
+  // rate: the continuous path has no samples to add noise to) or "transient".
+  void validate() const;
+};
+
+// The optional top-level keys `noise_sigma` (std, units of y) and `sample_rate` (Hz) of a
+// plant or observer YAML (or, without them, of its notes: design writes them there);
+// absent keys keep the defaults (continuous, no noise). Error naming the key if bad.
+SamplingOptions parseSamplingKeys(const YAML::Node& root);
+
+// Needs sampling.sampled(); Error naming the option otherwise (see validate()).
+SimulationResult simulateSampled(const ObserverConfig& config, const SimulationOptions& options,
+                                 const SamplingOptions& sampling);
+
+}  // namespace reset_uio

@@ -1,0 +1,149 @@
+#include "reset_uio/core/sampled_simulation.h"
+
+#include <cmath>
+#include <limits>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sampled_plant.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio {
+
+void SamplingOptions::validate() const {
+  if (!(std::isfinite(sample_rate) && sample_rate >= 0.0))
+    throw Error(ErrorKind::kConfig, "sample_rate", "must be a finite rate > 0 (Hz)");
+  if (!(std::isfinite(noise_sigma) && noise_sigma >= 0.0))
+    throw Error(ErrorKind::kConfig, "noise_sigma", "must be a finite std >= 0 (units of y)");
+  if (noise_sigma > 0.0 && !sampled())
+    throw Error(ErrorKind::kConfig, "noise_sigma",
+                "needs a sample rate (the continuous simulation has no samples to add noise to)");
+  if (!(std::isfinite(transient) && transient > 0.0))
+    throw Error(ErrorKind::kConfig, "transient", "must be a finite number of seconds > 0");
+}
+
+SamplingOptions parseSamplingKeys(const YAML::Node& root) {
+  SamplingOptions o;
+  if (!root.IsMap()) return o;
+  // An observer file written by design carries the plant's keys in its notes.
+  const bool top = root["sample_rate"].IsDefined() || root["noise_sigma"].IsDefined();
+  const bool in_notes = !top && root["notes"].IsDefined() && root["notes"].IsMap();
+  const YAML::Node node = in_notes ? root["notes"] : root;
+  const std::string path = in_notes ? "notes" : "";
+  if (node["sample_rate"].IsDefined() && !node["sample_rate"].IsNull()) {
+    o.sample_rate = readDouble(node, "sample_rate", path);
+    if (!(o.sample_rate > 0.0)) throw Error(ErrorKind::kConfig, "sample_rate", "must be a finite rate > 0 (Hz)");
+  }
+  o.noise_sigma = readDouble(node, "noise_sigma", path, 0.0);
+  o.validate();
+  return o;
+}
+
+namespace {
+
+Vector signal(const SignalFn& fn, double t, long size, const char* name) {
+  if (!fn) return Vector::Zero(size);
+  Vector v = fn(t);
+  if (v.size() != size) throw Error(ErrorKind::kSize, name, "signal has the wrong size");
+  return v;
+}
+
+// The indices of one observer over the error samples e_k at t_k = k h.
+class SampledMetrics {
+ public:
+  SampledMetrics(double h, double transient, SettlingOptions settling)
+      : h_(h), transient_(transient), settling_(settling) {}
+  void add(long k, const Vector& e) {
+    const double sq = e.squaredNorm(), t = static_cast<double>(k) * h_;
+    if (k == 0) {
+      threshold_ = settling_.relative ? settling_.threshold * std::sqrt(sq) : settling_.threshold;
+    } else {
+      const double area = 0.5 * h_ * (last_sq_ + sq);  // trapezoid over [t_{k-1}, t_k]
+      l2_sq_ += area;
+      if (t <= transient_ + 1e-9 * h_) transient_sq_ += area;
+    }
+    if (t > transient_ + 1e-9 * h_) {
+      steady_sum_ += sq;
+      ++steady_count_;
+    }
+    if (std::sqrt(sq) > threshold_) settling_time_ = t;
+    last_sq_ = sq;
+  }
+  RunMetrics result() const {
+    RunMetrics m;
+    m.l2_norm = std::sqrt(l2_sq_);
+    m.settling_time = settling_time_;
+    m.transient_l2 = std::sqrt(transient_sq_);
+    m.steady_rms = steady_count_ ? std::sqrt(steady_sum_ / static_cast<double>(steady_count_))
+                                 : std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
+
+ private:
+  double h_, transient_;
+  SettlingOptions settling_;
+  double threshold_ = 0.0, last_sq_ = 0.0, l2_sq_ = 0.0, transient_sq_ = 0.0;
+  double steady_sum_ = 0.0, settling_time_ = 0.0;
+  long steady_count_ = 0;
+};
+
+}  // namespace
+
+SimulationResult simulateSampled(const ObserverConfig& config, const SimulationOptions& options,
+                                 const SamplingOptions& sampling) {
+  const long n = config.plant.n(), q = config.plant.q(), m = config.plant.m();
+  options.validate(static_cast<int>(n));
+  sampling.validate();
+  if (!sampling.sampled()) throw Error(ErrorKind::kConfig, "sample_rate", "must be > 0 for the sampled path");
+  const double h = 1.0 / sampling.sample_rate;
+  const long steps = std::lround(options.t_end / h);
+  if (steps < 1) throw Error(ErrorKind::kConfig, "sample_rate", "gives no sample before t_end");
+  if (steps > 100000000L) throw Error(ErrorKind::kConfig, "sample_rate", "more than 1e8 samples");
+
+  SampledPlant plant(config.plant, h, options.x0, sampling.noise_sigma,
+                     static_cast<unsigned long>(sampling.noise_seed));
+  EstimatorOptions eo;
+  eo.x_hat0 = options.x_hat0.size() ? options.x_hat0 : Vector::Zero(n);
+  eo.box_lower = options.box_lower;
+  eo.box_upper = options.box_upper;
+  eo.supervisor = options.supervisor;
+  eo.max_gap = std::max(kDefaultMaxGap, 2.0 * h);  // a fixed rate never restarts
+  eo.noise_sigma = sampling.noise_sigma;           // the auto reset floor applies
+  SampledEstimator estimator(config, eo);
+
+  SimulationResult result;
+  SampledMetrics reset_metrics(h, sampling.transient, options.settling);
+  SampledMetrics base_metrics(h, sampling.transient, options.settling);
+  Vector u_held = signal(options.u, 0.0, q, "u");
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * h;
+    if (k > 0) {
+      plant.step(u_held, signal(options.v, static_cast<double>(k - 1) * h, m, "v"));
+    }
+    const EstimatorStep step = estimator.process({t, u_held, plant.output()});
+    if (step.status == SampleStatus::kRejected)
+      throw Error(ErrorKind::kInput, "sample_rate", "sample at t = " + std::to_string(t) +
+                                                            " rejected: " + step.detail);
+    for (const ResetRecord& r : step.resets) result.resets.push_back(r);
+    const Vector& x = plant.state();
+    reset_metrics.add(k, estimator.estimate() - x);
+    base_metrics.add(k, estimator.baselineEstimate() - x);
+    if (options.record) {
+      Trajectory& tr = result.trajectory;
+      tr.t.push_back(t);
+      tr.x.push_back(x);
+      tr.x_hat.push_back(estimator.estimate());
+      tr.x_hat_baseline.push_back(estimator.baselineEstimate());
+      tr.e.push_back(estimator.estimate() - x);
+      tr.V.push_back(estimator.supervisor().lyapunov());
+      tr.s.push_back(estimator.supervisor().sector());
+      tr.vertices.push_back(estimator.supervisor().vertices());
+    }
+    u_held = signal(options.u, t, q, "u");  // held over [t_k, t_{k+1}]
+  }
+  result.reset = reset_metrics.result();
+  result.baseline = base_metrics.result();
+  return result;
+}
+
+}  // namespace reset_uio
