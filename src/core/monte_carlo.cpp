@@ -29,6 +29,7 @@ void MonteCarloOptions::validate(int n) const {
     throw Error(ErrorKind::kConfig, "monte_carlo/improvement_threshold", "must be >= 0");
   if (jobs < 1) throw Error(ErrorKind::kConfig, "jobs", "must be >= 1");
   supervisor.validate();
+  sampling.validate();
 }
 
 std::vector<int> defaultUncertainStates(const Matrix& C) {
@@ -135,6 +136,8 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
     sim.record = false;
     for (int k = next++; k < o.trials; k = next++) {
       try {
+        if (o.make_u) sim.u = o.make_u();
+        if (o.make_v) sim.v = o.make_v();
         sim.x0 = X0.col(k);
         sim.box_lower = sim.x0;  // measured states pinned to their true value
         sim.box_upper = sim.x0;
@@ -142,7 +145,10 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
           sim.box_lower(i) -= o.half_width;
           sim.box_upper(i) += o.half_width;
         }
-        const SimulationResult r = simulate(config, sim);
+        SamplingOptions sampling = o.sampling;
+        sampling.noise_seed += static_cast<std::uint64_t>(k);
+        const SimulationResult r = o.sampling.sampled() ? simulateSampled(config, sim, sampling)
+                                                        : simulate(config, sim);
         RunComparison& c = runs[static_cast<size_t>(k)];
         c.baseline = r.baseline;
         c.reset = r.reset;
@@ -178,6 +184,7 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
   MonteCarloSummary s;
   s.trials = o.trials;
   s.law = o.supervisor.law;
+  s.sampled = o.sampling.sampled();
   const double thr = o.improvement_threshold, pct = 100.0 / o.trials;
   for (const RunComparison& c : runs) {
     const bool l2_up = c.l2_improvement > thr, ts_up = c.ts_improvement > thr;
@@ -197,6 +204,10 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
     s.avg_ts_baseline += c.baseline.settling_time / o.trials;
     s.avg_ts_reset += c.reset.settling_time / o.trials;
     s.avg_resets += static_cast<double>(c.resets) / o.trials;
+    s.avg_transient_l2_baseline += c.baseline.transient_l2 / o.trials;
+    s.avg_transient_l2_reset += c.reset.transient_l2 / o.trials;
+    s.avg_steady_rms_baseline += c.baseline.steady_rms / o.trials;
+    s.avg_steady_rms_reset += c.reset.steady_rms / o.trials;
   }
   if (runs_out) *runs_out = std::move(runs);
   return s;

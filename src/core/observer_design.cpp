@@ -1,6 +1,8 @@
 #include "reset_uio/core/observer_design.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/number_text.h"
@@ -11,6 +13,7 @@ DesignOptions parseDesignOptions(const PlantConfig& plant) {
   DesignOptions options;
   options.lmi = parseLmiSection(plant.root);
   options.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
+  options.monte_carlo.sampling = parseSamplingKeys(plant.root);  // absent: the exact path
   return options;
 }
 
@@ -55,6 +58,16 @@ void requireUsableGrid(const DesignResult& r) {
                     " feasible points, but none with F indefinite (no jump sector); widen the grid");
 }
 
+// The shortest text that reads back as the same double.
+std::string roundTrip(double value) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof(text), "%.*g", digits, value);
+    if (std::strtod(text, nullptr) == value) break;
+  }
+  return text;
+}
+
 // The design summary that observer.yaml carries in notes: (margins, LMI-stab3, ranking).
 void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& out) {
   const DesignCandidate& best = r.best();
@@ -81,6 +94,10 @@ void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& o
                          formatFixed(mc.avg_l2_improvement, 2) + " %, avg T_s " +
                          formatFixed(mc.avg_ts_improvement, 2) + " %, worse: " +
                          formatFixed(mc.worse_share, 1) + " %";
+  if (o.monte_carlo.sampling.sampled()) {  // the plant's keys, read back by parseSamplingKeys
+    notes["sample_rate"] = roundTrip(o.monte_carlo.sampling.sample_rate);
+    notes["noise_sigma"] = roundTrip(o.monte_carlo.sampling.noise_sigma);
+  }
 }
 
 }  // namespace

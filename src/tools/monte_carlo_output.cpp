@@ -23,6 +23,12 @@ nlohmann::json toJson(const MonteCarloSummary& s) {
   j["avg_ts_baseline"] = s.avg_ts_baseline;
   j["avg_ts_reset"] = s.avg_ts_reset;
   j["avg_resets"] = s.avg_resets;
+  if (s.sampled) {  // appended keys; the continuous summary's JSON is unchanged
+    j["avg_transient_l2_baseline"] = s.avg_transient_l2_baseline;
+    j["avg_transient_l2_reset"] = s.avg_transient_l2_reset;
+    j["avg_steady_rms_baseline"] = s.avg_steady_rms_baseline;
+    j["avg_steady_rms_reset"] = s.avg_steady_rms_reset;
+  }
   return j;
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/sampled_simulation.h"
 #include "reset_uio/core/simulator.h"
 
 namespace reset_uio {
@@ -34,6 +35,12 @@ struct MonteCarloOptions {
   double t_end = 20.0, dt = 0.05;  // dt only sets the step; resets are located inside it
   double improvement_threshold = 1.0;  // percent: "improved" means by more than this
   int jobs = 1;                    // threads (simulate() is re-entrant)
+  // sampling.sampled(): every trial runs simulateSampled() instead of simulate(), trial k
+  // (0-based) with the noise seed sampling.noise_seed + k (reproducible for any `jobs`).
+  SamplingOptions sampling;
+  // Makes the u and v of one trial (a fresh generator per trial: random walks are
+  // stateful); empty = zero inputs.
+  std::function<SignalFn()> make_u, make_v;
   void validate(int n) const;      // Error(kConfig, "monte_carlo/..." or "jobs") naming the option
 };
 
@@ -62,6 +69,11 @@ struct MonteCarloSummary {
   double avg_l2_improvement = 0.0, avg_ts_improvement = 0.0;
   double avg_l2_baseline = 0.0, avg_l2_reset = 0.0, avg_ts_baseline = 0.0, avg_ts_reset = 0.0;
   double avg_resets = 0.0;
+  // Sampled runs only (MonteCarloOptions::sampling): averages over runs of the transient
+  // ‖e‖₂ and of the steady-state RMS of ‖e‖ (RunMetrics), per observer.
+  bool sampled = false;
+  double avg_transient_l2_baseline = 0.0, avg_transient_l2_reset = 0.0;
+  double avg_steady_rms_baseline = 0.0, avg_steady_rms_reset = 0.0;
 };
 
 // Band index of an improvement in percent: < 20 → 0, [20, 40) → 1, … , ≥ 80 → 4.
