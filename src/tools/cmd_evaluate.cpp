@@ -6,8 +6,10 @@
 #include "command.h"
 #include "monte_carlo_output.h"
 #include "progress_bar.h"
+#include "sampling_flags.h"
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio::tools {
 namespace {
@@ -15,7 +17,8 @@ namespace {
 const char* kUsage =
     "usage: ruio_design evaluate OBSERVER.yaml [--trials=N] [--seed=S] [--law=L|all]\n"
     "                            [--epsilon=E] [--half-width=W] [--rearm=immediate|fresh]\n"
-    "                            [--jobs=J] [--json] [--quiet]\n\n"
+    "                            [--jobs=J] [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N]\n"
+    "                            [--transient=T]] [--u=SIGNAL] [--v=SIGNAL] [--json] [--quiet]\n\n"
     "Monte Carlo of the R-UIO against its C-UIO (Table performance-index-percent): N trials\n"
     "(default 1000, seed 1) with x(0) ~ U[-20, 20]^n, x_hat(0) = 0, the unmeasured states'\n"
     "interval = true value +- W (default 5), law L (1..4, default 1; 'all' = 1..4), epsilon E\n"
@@ -25,12 +28,26 @@ const char* kUsage =
     "~7600 resets per run, with the default immediate rule, and takes minutes).\n"
     "--json: {\"laws\": [{\"law\", \"avg_l2_improvement\", \"avg_ts_improvement\", \"l2_bands\",\n"
     "\"ts_bands\", \"worse_share\", ...}]} (percent).\n"
+    "--sample-rate=HZ: every trial runs the node's sampled path (see simulate --help), y +\n"
+    "white noise of std S (--noise-sigma), trial k seeded --noise-seed + k (default 1), the\n"
+    "auto reset floor in force; the observer file's top-level keys sample_rate (Hz) and\n"
+    "noise_sigma (units of y) give the defaults (written by design). --json then appends per\n"
+    "law \"avg_transient_l2_baseline\", \"avg_transient_l2_reset\" (||e||2 over [0, T],\n"
+    "--transient, default 10 s), \"avg_steady_rms_baseline\", \"avg_steady_rms_reset\" (RMS of\n"
+    "||e|| over t > T), the table a line per law. --noise-sigma > 0 needs a sample rate.\n"
+    "--u, --v: the known / unknown input of every trial (default 0), as in simulate --help.\n"
     "Exit codes: 0 ok, 2 bad arguments, 3 malformed observer file, 4 I/O error.\n";
 
 int run(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"trials", "seed", "law", "epsilon", "half-width", "jobs", "rearm"}, {"json", "quiet"});
-  const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
+  std::set<std::string> value_flags = {"trials", "seed", "law", "epsilon", "half-width", "jobs", "rearm"};
+  value_flags.insert(std::begin(kSamplingFlags), std::end(kSamplingFlags));
+  const CliArgs cli(args, value_flags, {"json", "quiet"});
+  const std::string path = cli.positional(0, "OBSERVER.yaml");
+  const ObserverConfig config = loadObserverConfig(path);
   MonteCarloOptions o;
+  o.sampling = samplingFromFlags(cli, parseSamplingKeys(loadYamlFile(path)));
+  if (cli.has("u")) o.make_u = signalFromFlag(cli.get("u", ""), "u", config.plant.q());
+  if (cli.has("v")) o.make_v = signalFromFlag(cli.get("v", ""), "v", config.plant.m());
   // trials, epsilon, half width and jobs are checked by MonteCarloOptions::validate (kFlags).
   o.trials = static_cast<int>(cli.getInt("trials", o.trials));
   o.seed = static_cast<std::uint64_t>(cli.getInt("seed", static_cast<long>(o.seed), 0));
@@ -73,13 +90,22 @@ int run(const std::vector<std::string>& args) {
     std::cout << "law " << static_cast<int>(s.law) << ": " << describe(s.law) << "; mean ||e||2 "
               << s.avg_l2_baseline << " -> " << s.avg_l2_reset << ", mean T_s " << s.avg_ts_baseline
               << " -> " << s.avg_ts_reset << " s, " << s.avg_resets << " resets per run\n";
+  for (const auto& s : summaries)
+    if (s.sampled)
+      std::cout << "law " << static_cast<int>(s.law) << " sampled at " << o.sampling.sample_rate
+                << " Hz, noise sigma " << o.sampling.noise_sigma << ": mean ||e||2 over [0, "
+                << o.sampling.transient << "] s " << s.avg_transient_l2_baseline << " -> "
+                << s.avg_transient_l2_reset << ", mean steady RMS ||e|| " << s.avg_steady_rms_baseline
+                << " -> " << s.avg_steady_rms_reset << " (C-UIO -> R-UIO)\n";
   return kOk;
 }
 
 const RegisterCommand kRegister({"evaluate", "Monte Carlo table of an observer for reset laws 1-4",
                                  kUsage, run,
                                  {{"monte_carlo/trials", "--trials"}, {"monte_carlo/half_width", "--half-width"},
-                                  {"epsilon", "--epsilon"}, {"jobs", "--jobs"}}});
+                                  {"epsilon", "--epsilon"}, {"jobs", "--jobs"},
+                                  {"sample_rate", "--sample-rate"}, {"noise_sigma", "--noise-sigma"},
+                                  {"transient", "--transient"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

@@ -6,8 +6,10 @@
 #include "cli_args.h"
 #include "command.h"
 #include "output_format.h"
+#include "sampling_flags.h"
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/sampled_simulation.h"
 #include "reset_uio/core/simulator.h"
 
 namespace reset_uio::tools {
@@ -18,7 +20,8 @@ const char* kUsage =
     "         [--xhat0=V] [--law=1..4] [--epsilon=E] [--rearm=immediate|fresh]\n"
     "         [--min-reset-interval=S]\n"
     "         [--t-end=T] [--dt=S] [--settling-threshold=0.02] [--relative-settling]\n"
-    "         [--csv=FILE] [--json]\n\n"
+    "         [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N] [--transient=T]]\n"
+    "         [--u=SIGNAL] [--v=SIGNAL] [--csv=FILE] [--json]\n\n"
     "Simulates the plant with the C-UIO (baseline) and the R-UIO from the same x(0), exactly:\n"
     "flows by matrix exponential, reset instants located inside a step (the result does not\n"
     "depend on --dt). Vectors are comma lists, e.g. --x0=-5,-5,10. The vertex set is the box\n"
@@ -29,6 +32,16 @@ const char* kUsage =
     "--csv writes per step the columns t, x_1..x_n, x_hat_1.., x_hat_baseline_1.., e_1.., V_1..V_Nv,\n"
     "s_1..s_Nv and the vertex errors e_v<j>_<i> (vertex j, component i; all 1-based)\n"
     "(a reset appears as two rows with the same t: before and after the jump).\n"
+    "--sample-rate=HZ runs the node's path instead: the plant sampled exactly at HZ (u, v\n"
+    "held), y + white Gaussian noise of std S (--noise-sigma, units of y, default 0; seeded by\n"
+    "--noise-seed, default 1) fed to the SampledEstimator the node runs, S passed on so the\n"
+    "auto reset floor applies; the indices are then over the samples (trapezoid rule) and\n"
+    "--json adds \"transient_l2\" (||e||2 over [0, T], --transient, default 10 s) and\n"
+    "\"steady_rms\" (RMS of ||e|| over t > T) to both observers and a \"sampling\" object.\n"
+    "--noise-sigma > 0 without --sample-rate is refused (the exact path has no samples).\n"
+    "--u, --v: the known / unknown input (default 0), every entry the same scalar signal:\n"
+    "constant:VALUE, step:INITIAL,FINAL,TIME, sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]] (Hz,\n"
+    "rad) or random_walk:SIGMA[,SEED], e.g. --v=sine:0.5,2,0,0.2.\n"
     "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file, 4 I/O error.\n";
 
 void writeCsv(const std::string& path, const SimulationResult& r) {
@@ -55,7 +68,7 @@ void writeCsv(const std::string& path, const SimulationResult& r) {
   }
 }
 
-SimulationOptions options(const CliArgs& cli) {
+SimulationOptions options(const CliArgs& cli, int q, int m) {
   SimulationOptions o;
   const auto need = [&](const char* flag) {
     auto v = cli.getVector(flag);
@@ -77,18 +90,23 @@ SimulationOptions options(const CliArgs& cli) {
   o.settling.threshold = cli.getDouble("settling-threshold", 0.02);
   o.settling.relative = cli.has("relative-settling");
   o.record = cli.has("csv");
+  if (cli.has("u")) o.u = signalFromFlag(cli.get("u", ""), "u", q)();
+  if (cli.has("v")) o.v = signalFromFlag(cli.get("v", ""), "v", m)();
   return o;
 }
 
 int run(const std::vector<std::string>& args) {
-  const CliArgs cli(args,
-                    {"x0", "box-lower", "box-upper", "xhat0", "law", "epsilon", "rearm", "t-end",
-                     "dt", "settling-threshold", "csv", "min-reset-interval"},
+  std::set<std::string> value_flags = {"x0", "box-lower", "box-upper", "xhat0", "law", "epsilon",
+                                       "rearm", "t-end", "dt", "settling-threshold", "csv",
+                                       "min-reset-interval"};
+  value_flags.insert(std::begin(kSamplingFlags), std::end(kSamplingFlags));
+  const CliArgs cli(args, value_flags,
                     {"json", "relative-settling"});
   const std::string path = cli.positional(0, "OBSERVER.yaml");
-  const SimulationOptions opts = options(cli);
   const ObserverConfig config = loadObserverConfig(path);
-  const SimulationResult r = simulate(config, opts);
+  const SimulationOptions opts = options(cli, config.plant.q(), config.plant.m());
+  const SamplingOptions samp = samplingFromFlags(cli, SamplingOptions{});
+  const SimulationResult r = samp.sampled() ? simulateSampled(config, opts, samp) : simulate(config, opts);
   if (cli.has("csv")) writeCsv(cli.get("csv", ""), r);
   nlohmann::json times = nlohmann::json::array();
   for (const auto& rec : r.resets) times.push_back(rec.t);
@@ -102,6 +120,14 @@ int run(const std::vector<std::string>& args) {
                     {"settling_time", r.reset.settling_time},
                     {"reset_count", r.resets.size()},
                     {"reset_times", times}};
+    if (samp.sampled()) {  // appended keys; the exact path's JSON is unchanged
+      for (auto [key, m] : {std::pair{"baseline", &r.baseline}, std::pair{"reset", &r.reset}}) {
+        out[key]["transient_l2"] = m->transient_l2;
+        out[key]["steady_rms"] = numberOrNull(m->steady_rms);
+      }
+      out["sampling"] = {{"sample_rate", samp.sample_rate}, {"noise_sigma", samp.noise_sigma},
+                         {"noise_seed", samp.noise_seed}, {"transient", samp.transient}};
+    }
     std::cout << out.dump(2) << "\n";
     return kOk;
   }
@@ -119,6 +145,11 @@ int run(const std::vector<std::string>& args) {
             << "resets: " << r.resets.size();
   for (size_t k = 0; k < r.resets.size() && k < 10; ++k) std::cout << (k ? ", " : " at ") << r.resets[k].t;
   std::cout << (r.resets.size() > 10 ? ", ..." : "") << "\n";
+  if (samp.sampled())
+    std::cout << "sampled at " << samp.sample_rate << " Hz, noise sigma " << samp.noise_sigma
+              << "; ||e||2 over [0, " << samp.transient << "] s: " << r.baseline.transient_l2 << "  "
+              << r.reset.transient_l2 << "; steady RMS ||e||: " << r.baseline.steady_rms << "  "
+              << r.reset.steady_rms << "\n";
   return kOk;
 }
 
@@ -126,7 +157,9 @@ const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs 
                                  {{"x0", "--x0"}, {"x_hat0", "--xhat0"}, {"initial_state_box/lower", "--box-lower"},
                                   {"initial_state_box/upper", "--box-upper"}, {"t_end", "--t-end"}, {"dt", "--dt"},
                                   {"law", "--law"}, {"epsilon", "--epsilon"},
-                                  {"min_reset_interval", "--min-reset-interval"}}});
+                                  {"min_reset_interval", "--min-reset-interval"},
+                                  {"sample_rate", "--sample-rate"}, {"noise_sigma", "--noise-sigma"},
+                                  {"transient", "--transient"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools
