@@ -1,5 +1,6 @@
 #pragma once
 // The paper's simulation example, shared by the unit tests.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
 #include "reset_uio/core/sampled_estimator.h"
 
 namespace reset_uio::test {
@@ -58,6 +60,17 @@ inline ToolRun runDesignTool(const std::string& args, const std::string& dir) {
   r.err = ss.str();
   std::remove(err_file.c_str());
   return r;
+}
+
+// f() throws an Error whose message names `option` (a gtest failure otherwise).
+template <typename F>
+void expectErrorNaming(const std::string& option, F&& f) {
+  try {
+    f();
+    FAIL() << "expected an Error naming " << option;
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find(option), std::string::npos) << err.what();
+  }
 }
 
 }  // namespace reset_uio::test

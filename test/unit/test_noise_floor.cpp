@@ -68,15 +68,7 @@ NoisyRun runNoisy(SampledEstimator& est, double sigma, double t_end, unsigned lo
   return run;
 }
 
-template <typename F>
-void expectErrorNaming(const std::string& option, F&& f) {
-  try {
-    f();
-    FAIL() << "expected an Error naming " << option;
-  } catch (const Error& err) {
-    EXPECT_NE(std::string(err.what()).find(option), std::string::npos) << err.what();
-  }
-}
+using test::expectErrorNaming;
 
 // Σ by the Kronecker form (I ⊗ N + N ⊗ I) vec Σ = -vec(σ² L Lᵀ), independent of SLICOT.
 Matrix kroneckerCovariance(const Matrix& N, const Matrix& L, double sigma) {

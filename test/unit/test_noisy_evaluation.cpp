@@ -37,15 +37,7 @@ SamplingOptions at(double rate, double sigma = 0.0, std::uint64_t seed = 1) {
   return s;
 }
 
-template <typename F>
-void expectErrorNaming(const std::string& option, F&& f) {
-  try {
-    f();
-    FAIL() << "expected an Error naming " << option;
-  } catch (const Error& err) {
-    EXPECT_NE(std::string(err.what()).find(option), std::string::npos) << err.what();
-  }
-}
+using test::expectErrorNaming;
 
 // Σ_j |Δ‖e‖²| over the resets of a recorded exact run (the two rows with the same t).
 double jumpSum(const Trajectory& tr) {
