@@ -20,6 +20,10 @@ void SamplingOptions::validate() const {
                 "needs a sample rate (the continuous simulation has no samples to add noise to)");
   if (!(std::isfinite(transient) && transient > 0.0))
     throw Error(ErrorKind::kConfig, "transient", "must be a finite number of seconds > 0");
+  if (reset_floor && !(std::isfinite(*reset_floor) && *reset_floor >= 0.0))
+    throw Error(ErrorKind::kConfig, "reset_floor", "must be a finite V_floor >= 0 (0 = off)");
+  if (reset_floor && !sampled())
+    throw Error(ErrorKind::kConfig, "reset_floor", "needs a sample rate (the floor is the sampled path's)");
 }
 
 SamplingOptions parseSamplingKeys(const YAML::Node& root) {
@@ -109,6 +113,7 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
   eo.supervisor = options.supervisor;
   eo.max_gap = std::max(kDefaultMaxGap, 2.0 * h);  // a fixed rate never restarts
   eo.noise_sigma = sampling.noise_sigma;           // the auto reset floor applies
+  eo.reset_floor = sampling.reset_floor;           // unless a floor is given
   SampledEstimator estimator(config, eo);
 
   SimulationResult result;

@@ -18,7 +18,8 @@ const char* kUsage =
     "usage: ruio_design evaluate OBSERVER.yaml [--trials=N] [--seed=S] [--law=L|all]\n"
     "                            [--epsilon=E] [--half-width=W] [--rearm=immediate|fresh]\n"
     "                            [--jobs=J] [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N]\n"
-    "                            [--transient=T]] [--u=SIGNAL] [--v=SIGNAL] [--json] [--quiet]\n\n"
+    "                            [--transient=T] [--reset-floor=V]] [--u=SIGNAL] [--v=SIGNAL]\n"
+    "                            [--json] [--quiet]\n\n"
     "Monte Carlo of the R-UIO against its C-UIO (Table performance-index-percent): N trials\n"
     "(default 1000, seed 1) with x(0) ~ U[-20, 20]^n, x_hat(0) = 0, the unmeasured states'\n"
     "interval = true value +- W (default 5), law L (1..4, default 1; 'all' = 1..4), epsilon E\n"
@@ -30,8 +31,9 @@ const char* kUsage =
     "\"ts_bands\", \"worse_share\", ...}]} (percent).\n"
     "--sample-rate=HZ: every trial runs the node's sampled path (see simulate --help), y +\n"
     "white noise of std S (--noise-sigma), trial k seeded --noise-seed + k (default 1), the\n"
-    "auto reset floor in force; the observer file's top-level keys sample_rate (Hz) and\n"
-    "noise_sigma (units of y) give the defaults (written by design). --json then appends per\n"
+    "auto reset floor in force (--reset-floor=V: V_floor instead, 0 = off); the observer\n"
+    "file's top-level keys sample_rate (Hz) and noise_sigma (units of y), or without them its\n"
+    "notes (design writes them there), give the defaults. --json then appends per\n"
     "law \"avg_transient_l2_baseline\", \"avg_transient_l2_reset\" (||e||2 over [0, T],\n"
     "--transient, default 10 s), \"avg_steady_rms_baseline\", \"avg_steady_rms_reset\" (RMS of\n"
     "||e|| over t > T), the table a line per law. --noise-sigma > 0 needs a sample rate.\n"
@@ -105,7 +107,8 @@ const RegisterCommand kRegister({"evaluate", "Monte Carlo table of an observer f
                                  {{"monte_carlo/trials", "--trials"}, {"monte_carlo/half_width", "--half-width"},
                                   {"epsilon", "--epsilon"}, {"jobs", "--jobs"},
                                   {"sample_rate", "--sample-rate"}, {"noise_sigma", "--noise-sigma"},
-                                  {"transient", "--transient"}}});
+                                  {"transient", "--transient"},
+                                  {"reset_floor", "--reset-floor"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

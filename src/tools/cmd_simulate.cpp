@@ -20,7 +20,8 @@ const char* kUsage =
     "         [--xhat0=V] [--law=1..4] [--epsilon=E] [--rearm=immediate|fresh]\n"
     "         [--min-reset-interval=S]\n"
     "         [--t-end=T] [--dt=S] [--settling-threshold=0.02] [--relative-settling]\n"
-    "         [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N] [--transient=T]]\n"
+    "         [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N] [--transient=T]\n"
+    "          [--reset-floor=V]]\n"
     "         [--u=SIGNAL] [--v=SIGNAL] [--csv=FILE] [--json]\n\n"
     "Simulates the plant with the C-UIO (baseline) and the R-UIO from the same x(0), exactly:\n"
     "flows by matrix exponential, reset instants located inside a step (the result does not\n"
@@ -35,9 +36,10 @@ const char* kUsage =
     "--sample-rate=HZ runs the node's path instead: the plant sampled exactly at HZ (u, v\n"
     "held), y + white Gaussian noise of std S (--noise-sigma, units of y, default 0; seeded by\n"
     "--noise-seed, default 1) fed to the SampledEstimator the node runs, S passed on so the\n"
-    "auto reset floor applies; the indices are then over the samples (trapezoid rule) and\n"
-    "--json adds \"transient_l2\" (||e||2 over [0, T], --transient, default 10 s) and\n"
-    "\"steady_rms\" (RMS of ||e|| over t > T) to both observers and a \"sampling\" object.\n"
+    "auto reset floor applies (--reset-floor=V sets V_floor instead, 0 = off); the indices\n"
+    "are then over the samples (trapezoid rule) and --json adds \"transient_l2\" (||e||2\n"
+    "over [0, T], --transient, default 10 s) and \"steady_rms\" (RMS of ||e|| over t > T) to\n"
+    "both observers and a \"sampling\" object.\n"
     "--noise-sigma > 0 without --sample-rate is refused (the exact path has no samples).\n"
     "--u, --v: the known / unknown input (default 0), every entry the same scalar signal:\n"
     "constant:VALUE, step:INITIAL,FINAL,TIME, sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]] (Hz,\n"
@@ -159,7 +161,8 @@ const RegisterCommand kRegister({"simulate", "exact hybrid simulation, C-UIO vs 
                                   {"law", "--law"}, {"epsilon", "--epsilon"},
                                   {"min_reset_interval", "--min-reset-interval"},
                                   {"sample_rate", "--sample-rate"}, {"noise_sigma", "--noise-sigma"},
-                                  {"transient", "--transient"}}});
+                                  {"transient", "--transient"},
+                                  {"reset_floor", "--reset-floor"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

@@ -9,7 +9,8 @@
 
 namespace reset_uio::tools {
 
-const char* const kSamplingFlags[6] = {"sample-rate", "noise-sigma", "noise-seed", "transient", "u", "v"};
+const char* const kSamplingFlags[7] = {"sample-rate", "noise-sigma", "noise-seed", "transient",
+                                      "reset-floor", "u", "v"};
 
 SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o) {
   o.sample_rate = cli.getDouble("sample-rate", o.sample_rate);
@@ -17,6 +18,7 @@ SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o) {
   o.noise_sigma = cli.getDouble("noise-sigma", o.noise_sigma);
   o.noise_seed = static_cast<std::uint64_t>(cli.getInt("noise-seed", static_cast<long>(o.noise_seed), 0));
   o.transient = cli.getDouble("transient", o.transient);
+  if (cli.has("reset-floor")) o.reset_floor = cli.getDouble("reset-floor", 0.0);
   o.validate();
   return o;
 }

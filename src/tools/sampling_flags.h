@@ -1,6 +1,7 @@
 #pragma once
 // The flags of the sampled, noisy path shared by simulate and evaluate.
-// --sample-rate=HZ, --noise-sigma=S, --noise-seed=N, --transient=T over SamplingOptions
+// --sample-rate=HZ, --noise-sigma=S, --noise-seed=N, --transient=T, --reset-floor=V
+// (default auto; 0 = off) over SamplingOptions
 // (sampled_simulation.h). --u / --v: a test signal of signal_generator.h on one line,
 // every entry of the vector the same scalar:
 //   constant:VALUE | step:INITIAL,FINAL,TIME | sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]]
@@ -21,7 +22,7 @@ namespace reset_uio::tools {
 // sample rate <= 0 or NaN, Error naming noise_sigma / transient (reported under the flag).
 SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o);
 // The value flags above, for CliArgs.
-extern const char* const kSamplingFlags[6];
+extern const char* const kSamplingFlags[7];
 
 std::function<SignalFn()> signalFromFlag(const std::string& text, const std::string& flag, int size);
 

@@ -108,6 +108,19 @@ TEST(SampledSimulation, ZeroSigmaAddsNoNoise) {
   EXPECT_GT(noisy.baseline.steady_rms, 10.0 * a.baseline.steady_rms);
 }
 
+TEST(SampledSimulation, TheAutoFloorAppliesWithTheDeclaredNoiseAndCanBeTurnedOff) {
+  const ObserverConfig config = test::paperObserver();
+  SamplingOptions s = at(100.0, 0.05, 7);
+  const SimulationResult with_auto = simulateSampled(config, paperRun(1), s);
+  s.reset_floor = 0.0;
+  const SimulationResult off = simulateSampled(config, paperRun(1), s);
+  // Noise-free the run has 7 resets; with σ = 0.05 the floor (κ trace(P Σ) ≈ 0.0107,
+  // doc/noise.md) stops the late ones, without it the noise keeps resetting.
+  EXPECT_LT(with_auto.resets.size(), off.resets.size());
+  EXPECT_LE(with_auto.resets.size(), 3u);
+  EXPECT_LE(with_auto.reset.steady_rms, off.reset.steady_rms);
+}
+
 TEST(NoisyMonteCarlo, IsReproducibleFromItsSeed) {
   const ObserverConfig config = test::paperObserver();
   MonteCarloOptions o;
@@ -143,6 +156,12 @@ TEST(SamplingOptions, BadValuesNameTheOption) {
   SamplingOptions t = at(100.0);
   t.transient = 0.0;
   expectErrorNaming("transient", [&] { t.validate(); });
+  SamplingOptions floor = at(100.0);
+  floor.reset_floor = -1.0;
+  expectErrorNaming("reset_floor", [&] { floor.validate(); });
+  floor = at(0.0);
+  floor.reset_floor = 0.0;  // a floor needs the sampled path
+  expectErrorNaming("reset_floor", [&] { floor.validate(); });
   expectErrorNaming("sample_rate", [] { parseSamplingKeys(YAML::Load("{sample_rate: 0}")); });
   expectErrorNaming("noise_sigma", [] { parseSamplingKeys(YAML::Load("{sample_rate: 50, noise_sigma: -1}")); });
   const SamplingOptions keys = parseSamplingKeys(YAML::Load("{sample_rate: 50, noise_sigma: 0.02}"));

@@ -8,6 +8,7 @@
 // transient index), the steady-state RMS = sqrt(mean ‖e_k‖² over t_k > transient), the
 // settling time = the last t_k with ‖e_k‖ above the threshold. Units: seconds, units of x.
 #include <cstdint>
+#include <optional>
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,9 +22,11 @@ struct SamplingOptions {
   double noise_sigma = 0.0;       // std of the white noise on each y (units of y)
   std::uint64_t noise_seed = 1;   // the noise's seed (a run is reproducible from it)
   double transient = 10.0;        // seconds: the transient window [0, transient]
+  std::optional<double> reset_floor;  // V_floor; empty = auto (noise_floor.h), 0 = off
   bool sampled() const { return sample_rate > 0.0; }
   // Error(kConfig) naming "sample_rate", "noise_sigma" (also when σ > 0 without a sample
-  // rate: the continuous path has no samples to add noise to) or "transient".
+  // rate: the continuous path has no samples to add noise to), "transient" or
+  // "reset_floor" (a floor needs a sample rate; it must be finite and >= 0).
   void validate() const;
 };
 
