@@ -121,6 +121,19 @@ TEST(SampledSimulation, TheAutoFloorAppliesWithTheDeclaredNoiseAndCanBeTurnedOff
   EXPECT_LE(with_auto.reset.steady_rms, off.reset.steady_rms);
 }
 
+TEST(SampledSimulation, TheUnknownInputMovesThePlantButNotTheError) {
+  // (UIO-Cond): e' = N e whatever v, so v changes x but the error only through y's
+  // linear interpolation between samples (O(h²)); u enters both plant and observer.
+  const ObserverConfig config = test::paperObserver();
+  SimulationOptions with_v = paperRun(1, true);
+  with_v.v = [](double t) { return Vector::Constant(1, 0.5 * std::sin(4.0 * M_PI * t) + 0.2); };
+  const SimulationResult a = simulateSampled(config, paperRun(1, true), at(100.0));
+  const SimulationResult b = simulateSampled(config, with_v, at(100.0));
+  EXPECT_GT((a.trajectory.x.back() - b.trajectory.x.back()).norm(), 0.1);
+  EXPECT_NEAR(a.reset.l2_norm, b.reset.l2_norm, 1e-6);
+  EXPECT_EQ(a.resets.size(), b.resets.size());
+}
+
 TEST(NoisyMonteCarlo, IsReproducibleFromItsSeed) {
   const ObserverConfig config = test::paperObserver();
   MonteCarloOptions o;
