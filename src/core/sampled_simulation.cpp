@@ -45,13 +45,6 @@ SamplingOptions parseSamplingKeys(const YAML::Node& root) {
 
 namespace {
 
-Vector signal(const SignalFn& fn, double t, long size, const char* name) {
-  if (!fn) return Vector::Zero(size);
-  Vector v = fn(t);
-  if (v.size() != size) throw Error(ErrorKind::kSize, name, "signal has the wrong size");
-  return v;
-}
-
 // The indices of one observer over the error samples e_k at t_k = k h.
 class SampledMetrics {
  public:
@@ -119,11 +112,11 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
   SimulationResult result;
   SampledMetrics reset_metrics(h, sampling.transient, options.settling);
   SampledMetrics base_metrics(h, sampling.transient, options.settling);
-  Vector u_held = signal(options.u, 0.0, q, "u");
+  Vector u_held = signalAt(options.u, 0.0, q, "u");
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * h;
     if (k > 0) {
-      plant.step(u_held, signal(options.v, static_cast<double>(k - 1) * h, m, "v"));
+      plant.step(u_held, signalAt(options.v, static_cast<double>(k - 1) * h, m, "v"));
     }
     const EstimatorStep step = estimator.process({t, u_held, plant.output()});
     if (step.status == SampleStatus::kRejected)
@@ -144,7 +137,7 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       tr.s.push_back(estimator.supervisor().sector());
       tr.vertices.push_back(estimator.supervisor().vertices());
     }
-    u_held = signal(options.u, t, q, "u");  // held over [t_k, t_{k+1}]
+    u_held = signalAt(options.u, t, q, "u");  // held over [t_k, t_{k+1}]
   }
   result.reset = reset_metrics.result();
   result.baseline = base_metrics.result();

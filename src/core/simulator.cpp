@@ -43,14 +43,14 @@ CachedDiscretizer jointFlow(const ObserverConfig& c) {
   return CachedDiscretizer(A, B);
 }
 
-Vector signal(const SignalFn& fn, double t, long size, const char* name) {
+}  // namespace
+
+Vector signalAt(const SignalFn& fn, double t, long size, const char* name) {
   if (!fn) return Vector::Zero(size);
   Vector v = fn(t);
   if (v.size() != size) throw Error(ErrorKind::kSize, name, "signal has the wrong size");
   return v;
 }
-
-}  // namespace
 
 SimulationResult simulate(const ObserverConfig& config, const SimulationOptions& options) {
   const long n = config.plant.n(), q = config.plant.q(), m = config.plant.m();
@@ -89,7 +89,7 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
   while (t < options.t_end - 1e-12) {
     const double h = std::min(options.dt, options.t_end - t);
     const double s = options.supervisor.enable_reset ? supervisor.flowToEvent(h) : (supervisor.flow(h), h);
-    w << signal(options.u, t, q, "u"), signal(options.v, t, m, "v");
+    w << signalAt(options.u, t, q, "u"), signalAt(options.v, t, m, "v");
     const Vector x = xi.head(n);
     reset_metrics.addFlow(t, observer.Z() - config.cuio.M * x, s);  // e = Z - M x
     base_metrics.addFlow(t, baseline.Z() - config.cuio.M * x, s);

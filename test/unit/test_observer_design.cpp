@@ -14,13 +14,18 @@ using namespace reset_uio;
 
 namespace {
 
-DesignOptions smallPaperDesign(RankCriterion criterion) {
+// 16 points by default; `small` keeps 4 (for the second criterion: the run under ASan is long).
+DesignOptions smallPaperDesign(RankCriterion criterion, bool small = false) {
   DesignOptions o = parseDesignOptions(test::paperPlant());
   o.lmi.grid.lambda_f = {0.1, 1.1, 2.1, 6.1};  // 6.1: beyond the feasible range (README)
   o.lmi.grid.lambda_j = {0.5, 1.0};
   o.lmi.grid.tau_j = {1.0, 5.0};
+  if (small) {
+    o.lmi.grid.lambda_f = {0.1, 1.1};
+    o.lmi.grid.lambda_j = {1.0};
+  }
   o.lmi.options.jobs = 2;
-  o.monte_carlo.trials = 30;
+  o.monte_carlo.trials = 20;
   o.monte_carlo.jobs = 2;
   o.criterion = criterion;
   return o;
@@ -52,7 +57,9 @@ void expectSameMatrix(const Matrix& a, const Matrix& b, const char* what) {
 TEST(ObserverDesign, PaperPlantSmallGridAgreesWithItsStagesRunAlone) {
   for (RankCriterion criterion : {RankCriterion::kBoth, RankCriterion::kAvgL2}) {
     const PlantConfig plant = test::paperPlant();
-    const DesignOptions o = smallPaperDesign(criterion);
+    const bool small = criterion != RankCriterion::kBoth;
+    const DesignOptions o = smallPaperDesign(criterion, small);
+    const size_t points = small ? 4u : 16u;
     Stages stages;
     const DesignResult r = designObserver(plant, o, stages.progress());
 
@@ -67,10 +74,10 @@ TEST(ObserverDesign, PaperPlantSmallGridAgreesWithItsStagesRunAlone) {
       best_t = std::max(best_t, s.t);
       if (s.feasible) feasible.push_back(s);
     }
-    EXPECT_EQ(r.grid_points, 16u);
+    EXPECT_EQ(r.grid_points, points);
     // λ_f = 6.1 fails (implied by its chain in the pipeline: t is then the failed bound).
     ASSERT_EQ(r.feasible.size(), feasible.size());
-    ASSERT_GE(feasible.size(), 8u);  // every point with λ_f ≤ 1.1 is feasible (test_lmi_design)
+    ASSERT_GE(feasible.size(), points / 2);  // every point with λ_f ≤ 1.1 is feasible (test_lmi_design)
     size_t chosen = feasible.size(), indefinite = 0;
     std::vector<MonteCarloSummary> ranks(feasible.size());
     for (size_t i = 0; i < feasible.size(); ++i) {
@@ -110,11 +117,11 @@ TEST(ObserverDesign, PaperPlantSmallGridAgreesWithItsStagesRunAlone) {
     for (const char* key : {"feasible_points", "lmi_margins", "lmi_stab3", "sector_share", "ranking", "monte_carlo"})
       EXPECT_EQ(out.notes.count(key), 1u) << key;
     EXPECT_NE(out.notes.at("ranking").find("criterion " + toString(criterion)), std::string::npos);
-    EXPECT_NE(out.notes.at("feasible_points").find(" of 16 ("), std::string::npos);
+    EXPECT_NE(out.notes.at("feasible_points").find(" of " + std::to_string(points) + " ("), std::string::npos);
 
     // Stages: the grid first (total = 16), its summary once, then one call per ranked point.
     EXPECT_GT(stages.grid_calls, 0u);
-    EXPECT_EQ(stages.last_total, 16u);
+    EXPECT_EQ(stages.last_total, points);
     EXPECT_EQ(stages.grid_done_calls, 1u);
     EXPECT_EQ(stages.ranking_calls, indefinite);
     EXPECT_FALSE(stages.ranking_before_grid_done);

@@ -16,6 +16,8 @@
 namespace reset_uio {
 
 using SignalFn = std::function<Vector(double t)>;  // u(t) or v(t); empty = zero
+// fn(t), zero for an empty fn; Error(kSize, name) unless it has `size` entries.
+Vector signalAt(const SignalFn& fn, double t, long size, const char* name);
 
 struct SimulationOptions {
   Vector x0;                     // true initial state
