@@ -23,11 +23,12 @@ FLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
        -fno-sanitize-recover=undefined -fsanitize-coverage-ignorelist="$HERE/coverage_ignorelist.txt"
        -DRUIO_SOURCE_DIR="\"$REPO\""
        -I"$REPO/include" -isystem /usr/include/eigen3 -isystem /usr/include/csdp)
-LIBS=(-lyaml-cpp -lglog -lpthread)
+LIBS=(-lyaml-cpp -lglog -lpthread -lslicot -llapack -lblas -lgfortran)  # SLICOT: the auto reset floor's Lyapunov solve
 
 # The core files each target needs (the YAML parsers need no solver; the estimator no design).
 CONFIG_SRCS=(config_io errors yaml_fields linear_system observer_config reset_observer discretization)
-SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator initial_box vertex_supervisor event_location reset_law simulator metrics)
+SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator initial_box vertex_supervisor event_location reset_law
+             reset_event noise_floor lyapunov simulator metrics)
 
 # Objects are stale when older than their source, any header, this script or the ignore list.
 newest_header=$( { find "$REPO/include" -name '*.h' -printf '%T@\n'
