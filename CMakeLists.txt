@@ -105,7 +105,7 @@ catkin_install_python(PROGRAMS bench/ros/results_section.py scripts/count_test_r
   scripts/plot_run.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench/valgrind_node.sh
-  scripts/demo.sh scripts/noise_study.sh scripts/ruio scripts/rviz_screenshot.sh
+  scripts/demo.sh scripts/noise_study.sh scripts/ruio scripts/rviz_screenshot.sh scripts/sigma_study.sh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests and benchmarks ------------------------------------------------------------

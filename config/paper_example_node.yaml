@@ -11,7 +11,7 @@ enable_reset: true
 rearm_on_fresh_entry: false
 publish_baseline: true      # ~baseline_estimate: the C-UIO on the same samples
 max_gap: 1.0                # s between y samples before the observer reinitialises
-noise_sigma: 0.0            # std of the noise on each y (0 = none declared)
+noise_sigma: 0.0            # std of the noise on each y (0 = none declared; auto = estimated online)
 reset_floor: auto           # reset only while max_i V_i > kappa trace(P Sigma) (0 with noise_sigma 0)
 reset_floor_kappa: 1.0
 min_reset_interval: 0.0     # s between resets (0 = the paper)

@@ -16,6 +16,8 @@ float64 epsilon
 bool enable_reset
 bool rearm_on_fresh_entry
 float64 noise_sigma      # declared std of the noise on each y (0 = none)
+bool noise_sigma_auto    # sigma estimated online instead (its value: ~lyapunov/noise_sigma)
+float64 noise_sigma_window   # s, time constant of the online estimate
 float64 reset_floor      # V_floor in force (0 = off)
 bool reset_floor_auto    # V_floor = reset_floor_kappa * trace(P Sigma)
 float64 reset_floor_kappa

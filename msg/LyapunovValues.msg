@@ -11,3 +11,5 @@ float64 law_margin       # law_rhs - law_lhs: > 0 inside the jump set
 bool in_jump_set
 float64 floor            # V_floor: a reset needs max > floor (0 = off, the paper)
 uint32 suppressed_by_floor  # resets due but blocked by the floor since the (re)start
+float64 noise_sigma      # sigma the auto floor uses: declared, or the online estimate (auto; 0 until valid)
+bool noise_sigma_estimated  # noise_sigma_auto and the estimate is valid (the transient is over)

@@ -1,13 +1,17 @@
 """The noise study of the reset floor (doc/noise.md): the paper plant at 100 Hz, white noise
 on both outputs, replayed through `ruio_design replay`, R-UIO against its C-UIO baseline.
 
-  noise_study.py generate OBSERVER.yaml OUT.csv TRUTH.csv --sigma=S [--seed=N]
+  noise_study.py generate OBSERVER.yaml OUT.csv TRUTH.csv --sigma=S [--seed=N] [--rate=HZ]
       writes the samples t,u_1,y_1,y_2 (replay's input) and the true state t,x_1..x_n:
       x(0) = (-5, -5, 10), u = sin t, v = 0.5 sin 2t + 0.2, both held over each sample (ZOH),
-      y_k = C x_k + w_k, w_k ~ N(0, S^2) per output, 60 s at 100 Hz
+      y_k = C x_k + w_k, w_k ~ N(0, S^2) per output, 60 s at HZ (default 100) Hz
   noise_study.py metrics TRUTH.csv REPLAY.csv REPLAY.json
       prints one JSON line: ||e||_2 over 0-10 s (trapezoid) and the RMS of ||e|| over t > 10 s,
       R-UIO and C-UIO, the reset count and the resets suppressed by the floor
+  noise_study.py sigma REPLAY.csv --sigma=S
+      the online estimate of a `replay --noise-sigma=auto --csv` run against the true S: one
+      JSON line with t_valid (first t with an estimate), t_10 (from when on it stays within
+      10 % of S; null if never), the estimate at the end, its mean and std over t > 30 s
 """
 import argparse
 import json
@@ -29,7 +33,7 @@ def generate(args):
         plant = yaml.safe_load(handle)["plant"]
     A, B, C, D = (np.array(plant[k], dtype=float) for k in ("A", "B", "C", "D"))
     n, q, m = A.shape[0], B.shape[1], D.shape[1]
-    h = 1.0 / RATE
+    h = 1.0 / args.rate
     block = np.zeros((n + q + m, n + q + m))
     block[:n, :n], block[:n, n:n + q], block[:n, n + q:] = A, B, D
     step = scipy.linalg.expm(block * h)
@@ -39,7 +43,7 @@ def generate(args):
     with open(args.samples, "w") as samples, open(args.truth, "w") as truth:
         samples.write("t,u_1," + ",".join(f"y_{i + 1}" for i in range(C.shape[0])) + "\n")
         truth.write("t," + ",".join(f"x_{i + 1}" for i in range(n)) + "\n")
-        for k in range(int(round(T_END * RATE)) + 1):
+        for k in range(int(round(T_END * args.rate)) + 1):
             t = k * h
             u, v = math.sin(t), 0.5 * math.sin(2.0 * t) + 0.2
             y = C @ x + args.sigma * rng.standard_normal(C.shape[0])
@@ -70,6 +74,28 @@ def metrics(args):
     print(json.dumps(result))
 
 
+def sigma(args):
+    with open(args.replay) as handle:
+        header = handle.readline().strip().split(",")
+    if "noise_sigma_estimate" not in header:
+        sys.exit("noise_study: " + args.replay + " has no noise_sigma_estimate column (--noise-sigma=auto)")
+    column = header.index("noise_sigma_estimate")
+    data = np.genfromtxt(args.replay, delimiter=",", skip_header=1, usecols=(0, column))
+    t, est = data[:, 0], data[:, 1]
+    valid = est > 0.0
+    result = {"t_valid": float(t[np.argmax(valid)]) if valid.any() else None,
+              "final": float(est[-1]), "mean_after_30": float(np.mean(est[t > 30.0])),
+              "std_after_30": float(np.std(est[t > 30.0]))}
+    if args.sigma > 0.0:
+        outside = np.abs(est - args.sigma) > 0.1 * args.sigma
+        last_out = np.nonzero(outside)[0]
+        if not outside[-1]:
+            result["t_10"] = float(t[last_out[-1] + 1]) if last_out.size else float(t[0])
+        else:
+            result["t_10"] = None
+    print(json.dumps(result))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -79,12 +105,16 @@ def main():
     gen.add_argument("truth")
     gen.add_argument("--sigma", type=float, required=True)
     gen.add_argument("--seed", type=int, default=1)
+    gen.add_argument("--rate", type=float, default=RATE)
     met = sub.add_parser("metrics")
     met.add_argument("truth")
     met.add_argument("replay")
     met.add_argument("json")
+    sig = sub.add_parser("sigma")
+    sig.add_argument("replay")
+    sig.add_argument("--sigma", type=float, required=True)
     args = parser.parse_args()
-    generate(args) if args.command == "generate" else metrics(args)
+    {"generate": generate, "metrics": metrics, "sigma": sigma}[args.command](args)
 
 
 if __name__ == "__main__":

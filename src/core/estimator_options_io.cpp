@@ -19,6 +19,25 @@ std::optional<double> readResetFloor(const YAML::Node& root, const std::string& 
     throw Error(ErrorKind::kConfig, path + "/reset_floor", "a number is needed when reset_floor_auto is false");
   return readDouble(root, "reset_floor", path);
 }
+
+bool isAuto(const YAML::Node& field) { return field && field.IsScalar() && field.Scalar() == "auto"; }
+
+// noise_sigma: a number, or auto (estimated online, noise_estimate.h). noise_sigma_auto
+// (optional, the node's dynamic_reconfigure switch, written back to the param server):
+// true = auto whatever noise_sigma says, false = the number noise_sigma.
+void readNoiseSigma(const YAML::Node& root, const std::string& path, EstimatorOptions& options) {
+  const bool written_auto = isAuto(root["noise_sigma"]);
+  options.noise_sigma_auto = readBool(root, "noise_sigma_auto", path, written_auto);
+  if (written_auto) {
+    if (!options.noise_sigma_auto)
+      throw Error(ErrorKind::kConfig, path + "/noise_sigma",
+                  "a number is needed when noise_sigma_auto is false");
+    options.noise_sigma = 0.0;  // none declared: the estimate replaces it
+  } else {
+    options.noise_sigma = readDouble(root, "noise_sigma", path, options.noise_sigma);
+  }
+  options.noise_sigma_window = readDouble(root, "noise_sigma_window", path, options.noise_sigma_window);
+}
 }  // namespace
 
 EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std::string& path) {
@@ -37,7 +56,7 @@ EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std:
                 : TauRearm::kImmediate;
   options.max_gap = readDouble(root, "max_gap", path, options.max_gap);
   s.min_reset_interval = readDouble(root, "min_reset_interval", path, s.min_reset_interval);
-  options.noise_sigma = readDouble(root, "noise_sigma", path, options.noise_sigma);
+  readNoiseSigma(root, path, options);
   options.reset_floor = readResetFloor(root, path);
   options.reset_floor_kappa = readDouble(root, "reset_floor_kappa", path, options.reset_floor_kappa);
   options.validate(n);

@@ -57,7 +57,9 @@ void EstimatorOptions::validate(int n) const {
     throw Error(ErrorKind::kConfig, "max_gap", "must be a positive number of seconds");
   supervisor.validate();
   if (!(std::isfinite(noise_sigma) && noise_sigma >= 0.0))
-    throw Error(ErrorKind::kConfig, "noise_sigma", "must be a finite std >= 0 (units of y)");
+    throw Error(ErrorKind::kConfig, "noise_sigma", "must be a finite std >= 0 (units of y) or auto");
+  if (!(std::isfinite(noise_sigma_window) && noise_sigma_window > 0.0))
+    throw Error(ErrorKind::kConfig, "noise_sigma_window", "must be a finite number of seconds > 0");
   if (reset_floor && !(std::isfinite(*reset_floor) && *reset_floor >= 0.0))
     throw Error(ErrorKind::kConfig, "reset_floor", "must be auto or a finite V >= 0 (0 = off)");
   if (!(std::isfinite(reset_floor_kappa) && reset_floor_kappa > 0.0))
@@ -73,6 +75,7 @@ SampledEstimator::SampledEstimator(const ObserverConfig& config, const Estimator
       t_last_reset_(std::numeric_limits<double>::quiet_NaN()) {
   if (options_.x_hat0.size() == 0) options_.x_hat0 = Vector::Zero(n());
   options_.validate(n());
+  setNoiseSigmaAuto(options_.noise_sigma_auto);
   setNoiseOptions(options_.noise_sigma, options_.reset_floor, options_.reset_floor_kappa);
   x_hat_ = options_.x_hat0;
   x_hat_baseline_ = options_.x_hat0;
@@ -108,10 +111,48 @@ void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double>
   next.reset_floor = reset_floor;
   next.reset_floor_kappa = kappa;
   next.validate(n());
-  // V_floor: the number given, else κ trace(P Σ) (0 without declared noise: the paper's rule)
-  next.supervisor.v_floor = reset_floor ? *reset_floor : autoResetFloor(config_, noise_sigma, kappa);
+  next.supervisor.v_floor = resolveFloor(next);
   options_ = next;
   supervisor_.setOptions(options_.supervisor);
+  floor_from_estimate_ = false;  // the estimate's floor is re-resolved at the next sample
+}
+
+void SampledEstimator::setNoiseSigmaAuto(bool on) {
+  if (on && !noise_) {
+    NoiseEstimator fresh(config_, options_.noise_sigma_window);  // throws before any change
+    unit_floor_ = autoResetFloor(config_, 1.0, 1.0);             // trace(P Σ) at σ = 1 (Σ ∝ σ²)
+    if (initialized_)  // the C-UIO's vertex trajectories now: e^{N (t - t_0)} e_vi(0)
+      fresh.restart(discretize(config_.cuio.N, Matrix::Zero(n(), 0), supervisor_.time()).Phi *
+                    initialVertexErrors(options_.x_hat0, options_.box_lower, options_.box_upper));
+    noise_ = std::move(fresh);
+  } else if (!on) {
+    noise_.reset();
+  }
+  options_.noise_sigma_auto = on;
+  options_.supervisor.v_floor = resolveFloor(options_);
+  supervisor_.setOptions(options_.supervisor);
+  floor_from_estimate_ = false;
+}
+
+double SampledEstimator::resolveFloor(const EstimatorOptions& o) const {
+  if (o.reset_floor) return *o.reset_floor;  // the number given (0 = off)
+  if (o.noise_sigma_auto)  // κ σ̂² trace(P Σ₁); 0 (the paper's rule) until σ̂ is valid
+    return noise_ && noise_->valid()
+               ? o.reset_floor_kappa * noise_->sigma() * noise_->sigma() * unit_floor_
+               : 0.0;
+  return autoResetFloor(config_, o.noise_sigma, o.reset_floor_kappa);  // κ trace(P Σ), 0 for σ = 0
+}
+
+void SampledEstimator::updateNoiseEstimate(double dt, const Vector& y) {
+  noise_->add(dt, y - config_.plant.C * x_hat_baseline_);  // the C-UIO's residual y - C x̂
+  if (!options_.noise_sigma_auto || options_.reset_floor || !noise_->valid()) return;
+  if (floor_from_estimate_ && t_last_ >= t_floor_update_ &&
+      t_last_ - t_floor_update_ < kNoiseFloorUpdatePeriod)
+    return;
+  options_.supervisor.v_floor = resolveFloor(options_);  // from the next sample's decision on
+  supervisor_.setOptions(options_.supervisor);
+  t_floor_update_ = t_last_;
+  floor_from_estimate_ = true;
 }
 
 std::optional<EstimatorStep> SampledEstimator::validate(const Sample& sample) const {
@@ -153,6 +194,7 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
   supervisor_.setOptions(options_.supervisor);
   supervisor_.initialize(
       initialVertexErrors(options_.x_hat0, options_.box_lower, options_.box_upper), 0.0);
+  if (noise_) noise_->restart(supervisor_.vertices());  // the C-UIO's transient starts again
   initialized_ = true;
   restart_pending_ = false;
   t_last_ = t_start_ = sample.t;
@@ -206,6 +248,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   x_hat_ = x_hat;
   x_hat_baseline_ = x_hat_baseline;
   decision_ = step.decision;
+  if (noise_) updateNoiseEstimate(dt, sample.y);
   return step;
 }
 

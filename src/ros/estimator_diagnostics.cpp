@@ -58,6 +58,13 @@ void EstimatorDiagnostics::observer(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("enable_reset", o.enable_reset);
   status.add("rearm on fresh entry", o.rearm == TauRearm::kFreshEntry);
   status.add("noise sigma", est_.options().noise_sigma);
+  status.add("noise sigma auto", est_.options().noise_sigma_auto);
+  if (const NoiseEstimator* noise = est_.noiseEstimator()) {
+    status.add("noise sigma estimate", noise->sigma());  // 0 until valid
+    status.add("noise sigma estimate valid", noise->valid());
+    status.add("noise sigma transient over", noise->transientOver());
+    status.add("noise sigma samples used", noise->samplesUsed());
+  }
   status.add("reset floor", o.v_floor);
   status.add("resets suppressed by floor", est_.suppressedByFloor());
   status.add("min reset interval (s)", o.min_reset_interval);

@@ -47,6 +47,8 @@ LyapunovValues toLyapunovMsg(const SampledEstimator& est, const std_msgs::Header
   msg.in_jump_set = law.holds();
   msg.floor = est.resetFloor();                      // reset only while max > floor
   msg.suppressed_by_floor = static_cast<uint32_t>(est.suppressedByFloor());
+  msg.noise_sigma = est.noiseSigmaInUse();           // declared, or σ̂ (auto; 0 until valid)
+  msg.noise_sigma_estimated = est.noiseSigmaEstimateValid();
   return msg;
 }
 
@@ -86,6 +88,8 @@ DesignSummary toDesignSummaryMsg(const ObserverConfig& config, const EstimatorOp
   msg.enable_reset = options.supervisor.enable_reset;
   msg.rearm_on_fresh_entry = options.supervisor.rearm == TauRearm::kFreshEntry;
   msg.noise_sigma = options.noise_sigma;
+  msg.noise_sigma_auto = options.noise_sigma_auto;
+  msg.noise_sigma_window = options.noise_sigma_window;
   msg.reset_floor = options.supervisor.v_floor;
   msg.reset_floor_auto = !options.reset_floor.has_value();
   msg.reset_floor_kappa = options.reset_floor_kappa;

@@ -35,6 +35,8 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", out_queue);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
   // dynamic_reconfigure starts from these params ("auto" is no double; κ's default is the core's)
+  pnh_.setParam("noise_sigma_auto", config_.estimator.noise_sigma_auto);
+  pnh_.setParam("noise_sigma", config_.estimator.noise_sigma);
   pnh_.setParam("reset_floor_auto", !config_.estimator.reset_floor.has_value());
   pnh_.setParam("reset_floor", config_.estimator.reset_floor.value_or(0.0));
   pnh_.setParam("reset_floor_kappa", config_.estimator.reset_floor_kappa);
@@ -171,6 +173,8 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
     options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
     options.min_reset_interval = c.min_reset_interval;
     estimator_.setSupervisorOptions(options);
+    if (c.noise_sigma_auto != estimator_.options().noise_sigma_auto)
+      estimator_.setNoiseSigmaAuto(c.noise_sigma_auto);  // on: a fresh estimate
     estimator_.setNoiseOptions(c.noise_sigma,
                                c.reset_floor_auto ? std::nullopt : std::optional(c.reset_floor),
                                c.reset_floor_kappa);
@@ -183,6 +187,7 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
                   << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset
                   << ", rearm_on_fresh_entry " << c.rearm_on_fresh_entry << ", publish_baseline "
                   << publish_baseline_ << ", reset floor " << estimator_.resetFloor()
+                  << (c.noise_sigma_auto ? " (noise sigma auto)" : "")
                   << ", min_reset_interval " << options.min_reset_interval);
   if (design_pub_) publishDesign();  // not yet advertised during the start-up call
 }

@@ -22,8 +22,8 @@ const char* kUsage =
     "usage: ruio_design replay OBSERVER.yaml --samples=CSV [--params=NODE.yaml]\n"
     "         [--law=1..4] [--epsilon=E] [--xhat0=a,b,..] [--box-lower=..] [--box-upper=..]\n"
     "         [--rearm=immediate|fresh] [--no-reset] [--max-gap=S] [--json] [--csv=OUT]\n"
-    "         [--noise-sigma=S] [--reset-floor=auto|V] [--reset-floor-kappa=K]\n"
-    "         [--min-reset-interval=S]\n\n"
+    "         [--noise-sigma=S|auto] [--noise-sigma-window=S] [--reset-floor=auto|V]\n"
+    "         [--reset-floor-kappa=K] [--min-reset-interval=S]\n\n"
     "Runs the sampled R-UIO of reset_uio_node (same SampledEstimator) and its C-UIO baseline\n"
     "over CSV rows  t,u_1..u_q,y_1..y_p  (seconds; u(t) holds from t on; a header line is\n"
     "skipped). Options come from the node's param file (--params: x_hat0, initial_state_box,\n"
@@ -31,11 +31,14 @@ const char* kUsage =
     "Noise-aware supervision: a reset only while max_i V_i > V_floor, V_floor = K trace(P Sigma)\n"
     "(auto; Sigma the C-UIO's error covariance under white noise of std S on each y; 0 without\n"
     "--noise-sigma) or the V given (0 = the paper); none sooner than --min-reset-interval s\n"
-    "after the last one.\n"
+    "after the last one. --noise-sigma=auto estimates S online from the C-UIO's residual\n"
+    "y - C x_hat once the transient is over (time constant --noise-sigma-window, default 30 s);\n"
+    "the auto floor is 0 until the estimate is valid, then follows it.\n"
     "Prints the resets (k, t since start, V_i before/after, V_i(tau_k)) and the last estimate;\n"
     "--json prints the same as JSON (a reset's stamp = t_0 + t, located inside its interval);\n"
     "--csv=OUT writes per row t,x_hat_1..x_hat_n,x_hat_baseline_1..x_hat_baseline_n,resets,reason\n"
-    "(resets: jumps inside the interval; reason: why a sample was rejected or restarted, or none).\n"
+    "(resets: jumps inside the interval; reason: why a sample was rejected or restarted, or none)\n"
+    "and, with --noise-sigma=auto, noise_sigma_estimate,reset_floor (0 until the estimate is valid).\n"
     "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file or samples file, 4 I/O error.\n";
 
 struct Row {
@@ -98,7 +101,10 @@ EstimatorOptions optionsFrom(const CliArgs& cli, int n) {
     params["rearm_on_fresh_entry"] = rearm == "fresh";
   }
   if (cli.has("no-reset")) params["enable_reset"] = false;
-  if (cli.has("noise-sigma")) params["noise_sigma"] = cli.getDouble("noise-sigma", 0.0);
+  if (cli.get("noise-sigma", "") == "auto") params["noise_sigma"] = "auto";
+  else if (cli.has("noise-sigma")) params["noise_sigma"] = cli.getDouble("noise-sigma", 0.0);
+  if (cli.has("noise-sigma-window"))
+    params["noise_sigma_window"] = cli.getDouble("noise-sigma-window", kDefaultNoiseSigmaWindow);
   if (cli.has("reset-floor-kappa"))
     params["reset_floor_kappa"] = cli.getDouble("reset-floor-kappa", kDefaultResetFloorKappa);
   if (cli.has("min-reset-interval"))
@@ -121,13 +127,15 @@ void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const
   out << t;
   for (long i = 0; i < est.estimate().size(); ++i) out << "," << est.estimate()(i);
   for (long i = 0; i < est.baselineEstimate().size(); ++i) out << "," << est.baselineEstimate()(i);
-  out << "," << s.resets.size() << "," << toString(s.reason) << "\n";
+  out << "," << s.resets.size() << "," << toString(s.reason);
+  if (est.options().noise_sigma_auto) out << "," << est.noiseSigmaEstimate() << "," << est.resetFloor();
+  out << "\n";
 }
 
 int run(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"samples", "params", "law", "epsilon", "xhat0", "box-lower",
                            "box-upper", "max-gap", "csv", "rearm", "noise-sigma", "reset-floor",
-                           "reset-floor-kappa", "min-reset-interval"},
+                           "reset-floor-kappa", "min-reset-interval", "noise-sigma-window"},
                     {"json", "no-reset"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   if (!cli.has("samples")) throw UsageError("--samples=CSV is required");
@@ -141,13 +149,16 @@ int run(const std::vector<std::string>& args) {
     csv << std::setprecision(17) << "t";
     for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_" << i;
     for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_baseline_" << i;
-    csv << ",resets,reason\n";
+    csv << ",resets,reason";
+    if (estimator.options().noise_sigma_auto) csv << ",noise_sigma_estimate,reset_floor";
+    csv << "\n";
   }
   HeldInput input;
   nlohmann::json resets = nlohmann::json::array();
   std::map<std::string, int> rejected;
   double t_prev = 0.0;
   int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
+  nlohmann::json valid_at;  // null until σ̂ is valid (auto)
   for (const Row& row : rows) {
     input.push(row.t, row.u);
     Sample sample{row.t, Vector(), row.y};
@@ -158,6 +169,7 @@ int run(const std::vector<std::string>& args) {
     suppressed += step.suppressed_by_floor;
     for (const auto& r : step.resets) resets.push_back(resetJson(r, estimator.startTime() + r.t));
     if (csv.is_open()) writeCsvRow(csv, row.t, estimator, step);
+    if (valid_at.is_null() && estimator.noiseSigmaEstimateValid()) valid_at = row.t;
   }
   nlohmann::json out = {{"samples", rows.size()}, {"resets", resets},
                         {"reset_count", estimator.supervisor().resetCount()},
@@ -168,13 +180,26 @@ int run(const std::vector<std::string>& args) {
                         {"noise_sigma", estimator.options().noise_sigma},
                         {"reset_floor", estimator.resetFloor()},
                         {"min_reset_interval", estimator.options().supervisor.min_reset_interval},
-                        {"suppressed_by_floor", suppressed}};
+                        {"suppressed_by_floor", suppressed},
+                        {"noise_sigma_auto", estimator.options().noise_sigma_auto}};
+  if (estimator.options().noise_sigma_auto) {
+    out["noise_sigma_estimate"] = estimator.noiseSigmaEstimate();   // 0 until valid
+    out["noise_sigma_estimate_valid"] = estimator.noiseSigmaEstimateValid();
+    out["noise_sigma_valid_at"] = valid_at;                         // first valid sample's t, or null
+  }
   if (cli.has("json")) {
     std::cout << out.dump(2) << "\n";
     return kOk;
   }
   std::cout << rows.size() << " samples, " << resets.size() << " resets (law "
             << describe(estimator.options().supervisor.law) << ")\n";
+  if (estimator.options().noise_sigma_auto) {
+    if (estimator.noiseSigmaEstimateValid())
+      std::cout << "  noise sigma (auto) = " << estimator.noiseSigmaEstimate() << ", valid from t = "
+                << valid_at.get<double>() << " s\n";
+    else
+      std::cout << "  noise sigma (auto): no estimate yet (the transient is not over or too few samples)\n";
+  }
   if (estimator.resetFloor() > 0.0)
     std::cout << "  reset floor V_floor = " << estimator.resetFloor() << ": " << suppressed
               << " resets suppressed\n";

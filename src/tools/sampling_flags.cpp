@@ -15,6 +15,9 @@ const char* const kSamplingFlags[7] = {"sample-rate", "noise-sigma", "noise-seed
 SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o) {
   o.sample_rate = cli.getDouble("sample-rate", o.sample_rate);
   if (cli.has("sample-rate") && !(o.sample_rate > 0.0)) throw UsageError("--sample-rate must be > 0 (Hz)");
+  if (cli.get("noise-sigma", "") == "auto")
+    throw UsageError("--noise-sigma=auto is replay's (the node's estimate of an unknown sigma); here "
+                     "--noise-sigma is the std of the noise added to the simulated y and needs a number");
   o.noise_sigma = cli.getDouble("noise-sigma", o.noise_sigma);
   o.noise_seed = static_cast<std::uint64_t>(cli.getInt("noise-seed", static_cast<long>(o.noise_seed), 0));
   o.transient = cli.getDouble("transient", o.transient);

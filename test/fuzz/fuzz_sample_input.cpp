@@ -103,6 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   opt.box_lower = Vector::Constant(n, -half);
   opt.box_upper = Vector::Constant(n, half);
   opt.x_hat0 = Vector::Zero(n);
+  opt.noise_sigma_auto = (mode & 128) != 0;  // the online σ̂ (noise_estimate.h) and its floor
 
   reset_uio::SampledEstimator est(cfg, opt);  // valid options: must not throw
   double t = 0.0;
@@ -143,6 +144,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!est.estimate().allFinite()) fail("non-finite R-UIO estimate after an accepted sample", k);
     if (!est.baselineEstimate().allFinite()) fail("non-finite C-UIO estimate after an accepted sample", k);
     if (!est.supervisor().vertices().allFinite()) fail("non-finite vertex errors after an accepted sample", k);
+    if (!(std::isfinite(est.noiseSigmaEstimate()) && est.noiseSigmaEstimate() >= 0.0))
+      fail("non-finite or negative noise sigma estimate", k);
+    if (!(std::isfinite(est.resetFloor()) && est.resetFloor() >= 0.0)) fail("non-finite reset floor", k);
   }
   return 0;
 }

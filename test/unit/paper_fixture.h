@@ -3,14 +3,17 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sampled_plant.h"
 
 namespace reset_uio::test {
 
@@ -38,6 +41,21 @@ inline Matrix rows(std::initializer_list<std::initializer_list<double>> r) {
     ++i;
   }
   return M;
+}
+
+// A `replay --samples` CSV (t,u_1,y_1,y_2) of the paper plant at 100 Hz for 30 s from
+// x(0) = (-5, -5, 10): u = sin t, v = 0.5 sin 2t + 0.2, y + white noise of std sigma (seeded).
+inline void writeNoisySamples(const std::string& path, const ObserverConfig& config, double sigma,
+                              unsigned long seed) {
+  std::ofstream out(path);
+  out << std::setprecision(17) << "t,u_1,y_1,y_2\n";
+  SampledPlant plant(config.plant, 0.01, (Vector(3) << -5, -5, 10).finished(), sigma, seed);
+  for (long k = 0; k <= 3000; ++k) {
+    const double t = k / 100.0, u = std::sin(t);
+    const Vector y = plant.output();
+    out << t << "," << u << "," << y(0) << "," << y(1) << "\n";
+    plant.step(Vector::Constant(1, u), Vector::Constant(1, 0.5 * std::sin(2.0 * t) + 0.2));
+  }
 }
 
 // One run of the ruio_design binary: exit code, stdout, and stderr (through a file in dir).

@@ -1,5 +1,6 @@
-// Continuous Lyapunov solver (SLICOT SB03MD) against independent computations: the
-// Kronecker-product linear system, closed forms, and Van Loan's Gramian (metrics.h).
+// Continuous and discrete (Stein) Lyapunov solvers (SLICOT SB03MD) against independent
+// computations: the Kronecker-product linear system, closed forms, Van Loan's Gramian
+// (metrics.h) and the series Σ_k Aᵏ Q Aᵏᵀ.
 #include <gtest/gtest.h>
 
 #include <unsupported/Eigen/KroneckerProduct>
@@ -116,6 +117,44 @@ TEST(Lyapunov, BadInputsNameTheField) {
   Matrix Anan = -Matrix::Identity(2, 2);
   Anan(0, 1) = std::nan("");
   EXPECT_THROW(solveLyapunov(Anan, Matrix::Identity(2, 2)), Error);
+}
+
+TEST(DiscreteLyapunov, MatchesKroneckerAndTheSeries) {
+  std::srand(3);
+  const Matrix A = 0.4 * Matrix::Random(4, 4);  // ‖A‖ < 1: Schur stable
+  const Matrix Q = randomSymmetric(4, 5);
+  const LyapunovSolution s = solveDiscreteLyapunov(A, Q);
+  // vec(A X Aᵀ) = (A ⊗ A) vec X: (I - A ⊗ A) vec X = vec Q.
+  const Matrix T = Matrix::Identity(16, 16) - Eigen::kroneckerProduct(A, A);
+  const Vector x = T.fullPivLu().solve(Eigen::Map<const Vector>(Q.data(), 16));
+  EXPECT_LT((s.X - Eigen::Map<const Matrix>(x.data(), 4, 4)).norm(), 1e-12 * s.X.norm());
+  Matrix series = Matrix::Zero(4, 4), Ak = Matrix::Identity(4, 4);
+  for (int k = 0; k < 400; ++k, Ak = A * Ak) series += Ak * Q * Ak.transpose();
+  EXPECT_LT((s.X - series).norm(), 1e-10 * s.X.norm());
+  EXPECT_LT(s.residual, kLyapunovResidualTolerance);
+  // Scalar closed form: X = q / (1 - a²).
+  EXPECT_NEAR(solveDiscreteLyapunov(Matrix::Constant(1, 1, 0.9), Matrix::Constant(1, 1, 2.0)).X(0, 0),
+              2.0 / (1.0 - 0.81), 1e-12);
+}
+
+TEST(DiscreteLyapunov, SingularEquationAndBadInputsAreErrors) {
+  // λ(A) = {2, 0.5}: λ₁ λ₂ = 1, A X Aᵀ - X is singular.
+  Matrix A(2, 2);
+  A << 2, 0, 0, 0.5;
+  try {
+    solveDiscreteLyapunov(A, Matrix::Identity(2, 2), "S");
+    FAIL() << "expected Error";
+  } catch (const Error& err) {
+    EXPECT_EQ(err.kind(), ErrorKind::kSolver);
+    EXPECT_EQ(err.field().rfind("S", 0), 0u) << err.what();
+    EXPECT_NE(std::string(err.what()).find("Stein"), std::string::npos) << err.what();
+  }
+  try {
+    solveDiscreteLyapunov(0.5 * Matrix::Identity(2, 2), Matrix::Identity(3, 3), "S");
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.field(), "S Q");
+  }
 }
 
 }  // namespace

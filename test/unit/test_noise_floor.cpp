@@ -245,17 +245,7 @@ TEST(ResetFloor, ReplayJsonReportsTheFloorAndTheSuppressedResets) {
   const std::string dir = "/tmp/ruio_noise_floor_" + std::to_string(getpid());
   ASSERT_EQ(mkdir(dir.c_str(), 0700), 0);
   const std::string samples = dir + "/samples.csv";
-  {
-    std::ofstream out(samples);
-    out << std::setprecision(17) << "t,u_1,y_1,y_2\n";
-    SampledPlant plant(config.plant, 0.01, kX0, 0.05, 3);
-    for (long k = 0; k <= 3000; ++k) {
-      const double t = k / 100.0, u = std::sin(t);
-      const Vector y = plant.output();
-      out << t << "," << u << "," << y(0) << "," << y(1) << "\n";
-      plant.step(Vector::Constant(1, u), Vector::Constant(1, 0.5 * std::sin(2.0 * t) + 0.2));
-    }
-  }
+  test::writeNoisySamples(samples, config, 0.05, 3);
   const std::string common = "replay " + test::sourcePath("config/paper_example_observer.yaml") +
                              " --samples=" + samples + " --box-lower=-5,-5,10 --box-upper=-5,5,10 --json";
   const test::ToolRun floored = test::runDesignTool(common + " --noise-sigma=0.05", dir);

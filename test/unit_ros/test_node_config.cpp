@@ -116,6 +116,7 @@ TEST(NodeConfig, ReconfigureDefaultsAreTheCoresDefaults) {
   EXPECT_EQ(d.min_reset_interval, core.min_reset_interval);
   const reset_uio::EstimatorOptions estimator;
   EXPECT_EQ(d.noise_sigma, estimator.noise_sigma);
+  EXPECT_EQ(d.noise_sigma_auto, estimator.noise_sigma_auto);
   EXPECT_EQ(d.reset_floor_auto, !estimator.reset_floor.has_value());
   EXPECT_EQ(d.reset_floor_kappa, estimator.reset_floor_kappa);
   EXPECT_EQ(reset_uio::ResetUIOConfig::__getMin__().reset_law, reset_uio::kFirstResetLaw);

@@ -12,10 +12,14 @@
 // the observers at x̂(0) and the vertices at e_vi(0) = x̂(0) - v_i over the box corners.
 // Bad samples are rejected with a reason and leave the state untouched: never a throw,
 // never a non-finite estimate.
+// With noise_sigma_auto, σ of the auto floor is estimated online from the C-UIO's residual
+// y - C x̂ once the transient is over (noise_estimate.h); the floor is 0 until the estimate
+// is valid and then follows it (re-resolved at most every kNoiseFloorUpdatePeriod).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "reset_uio/core/noise_estimate.h"
 #include "reset_uio/core/noise_floor.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/reset_event.h"
@@ -25,6 +29,7 @@
 namespace reset_uio {
 
 constexpr double kDefaultMaxGap = 1.0;  // seconds between samples before a restart
+constexpr double kNoiseFloorUpdatePeriod = 1.0;  // s between floor updates from σ̂ (auto)
 
 struct EstimatorOptions {
   Vector x_hat0;                  // x̂(0); empty = 0
@@ -32,6 +37,8 @@ struct EstimatorOptions {
   SupervisorOptions supervisor;   // its v_floor is set by SampledEstimator from the three below
   double max_gap = kDefaultMaxGap;  // seconds; a longer gap between samples reinitialises
   double noise_sigma = 0.0;       // std of the white noise on each y (units of y); 0 = none declared
+  bool noise_sigma_auto = false;  // σ estimated online (noise_estimate.h); noise_sigma is then unused
+  double noise_sigma_window = kDefaultNoiseSigmaWindow;  // s, T_w of the estimate (auto only)
   std::optional<double> reset_floor;  // V_floor; empty = auto: κ trace(P Σ) (noise_floor.h); 0 = off
   double reset_floor_kappa = kDefaultResetFloorKappa;  // κ of the auto floor
   void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
@@ -88,7 +95,18 @@ class SampledEstimator {
   // noise_sigma, reset_floor (empty = auto) and κ as in EstimatorOptions; validated (Error
   // naming the option), the floor resolved, in force from the next sample on.
   void setNoiseOptions(double noise_sigma, std::optional<double> reset_floor, double kappa);
+  // noise_sigma_auto on (a fresh estimate, the floor 0 until it is valid) or off (back to
+  // noise_sigma). Error(kConfig, "noise_sigma") if the design's residual has no direct noise.
+  void setNoiseSigmaAuto(bool on);
   double resetFloor() const { return options_.supervisor.v_floor; }  // V_floor in force
+  // The online σ̂ (auto): 0 until valid and whenever auto is off.
+  double noiseSigmaEstimate() const { return noise_ ? noise_->sigma() : 0.0; }
+  bool noiseSigmaEstimateValid() const { return noise_ && noise_->valid(); }
+  // σ the auto floor uses: σ̂ with auto (0 until valid), else noise_sigma.
+  double noiseSigmaInUse() const {
+    return options_.noise_sigma_auto ? noiseSigmaEstimate() : options_.noise_sigma;
+  }
+  const NoiseEstimator* noiseEstimator() const { return noise_ ? &*noise_ : nullptr; }
   int suppressedByFloor() const { return supervisor_.suppressedByFloor(); }  // since the (re)start
 
   bool initialized() const { return initialized_; }
@@ -111,6 +129,8 @@ class SampledEstimator {
   std::optional<EstimatorStep> validate(const Sample& sample) const;
   EstimatorStep start(const Sample& sample, RejectReason why);
   EstimatorStep advance(const Sample& sample, const Vector& u);
+  double resolveFloor(const EstimatorOptions& options) const;  // V_floor the options ask for
+  void updateNoiseEstimate(double dt, const Vector& y);        // after an accepted flow
 
   ObserverConfig config_;
   EstimatorOptions options_;
@@ -120,6 +140,10 @@ class SampledEstimator {
   bool initialized_ = false, restart_pending_ = true;
   double t_last_ = 0.0, t_start_ = 0.0, t_last_reset_;
   Vector y_last_, x_hat_, x_hat_baseline_;
+  std::optional<NoiseEstimator> noise_;   // with noise_sigma_auto
+  double unit_floor_ = 0.0;               // trace(P Σ) at σ = 1: V_floor = κ σ̂² unit_floor_
+  double t_floor_update_ = 0.0;
+  bool floor_from_estimate_ = false;      // v_floor was set from σ̂ (at t_floor_update_)
 };
 
 }  // namespace reset_uio
