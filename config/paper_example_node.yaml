@@ -1,7 +1,12 @@
 # reset_uio_node params for the paper example (Section Simulation): x(0) = (-5, -5, 10) is
 # known except x2 ∈ [-5, 5] (Assumption 1), the observer starts at x̂(0) = 0.
 # Loaded beside config/paper_example_observer.yaml (the `ruio_design design` output).
+# x̂(0) = 0 explicitly: it is the paper's start, behind every number of Table tble-ISE and
+# the tests that assert them. Without this key the node takes x̂(0) from the first y
+# (x_hat0: from_output, the default for user plants; doc/initialization.md).
 x_hat0: [0.0, 0.0, 0.0]
+slab_k: 3.0                 # from_output only: vertices of the box cut by |C x - y(0)| <= slab_k noise_sigma
+                            # (auto: sigma_hat once valid, the whole box before)
 initial_state_box:
   lower: [-5.0, -5.0, 10.0]
   upper: [-5.0, 5.0, 10.0]
@@ -10,6 +15,9 @@ epsilon: 0.005              # (lyap-trm2)
 enable_reset: true
 rearm_on_fresh_entry: false
 publish_baseline: true      # ~baseline_estimate: the C-UIO on the same samples
+kalman: false               # ~kalman_estimate, ~gdm_estimate: the Kalman baselines (doc/kalman.md;
+                            # paper_example.launch turns them on)
+kalman_q_v: 1.0             # (units of v)^2/s: v's random-walk intensity in the augmented filter
 max_gap: 1.0                # s between y samples before the observer reinitialises
 noise_sigma: 0.0            # std of the noise on each y (0 = none declared; auto = estimated online)
 reset_floor: auto           # reset only while max_i V_i > kappa trace(P Sigma) (0 with noise_sigma 0)

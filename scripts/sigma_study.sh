@@ -33,7 +33,8 @@ for rate in $RATES; do
     for seed in $SEEDS; do
       base="$OUT/r${rate}_s${sigma}_seed${seed}"
       $PY generate "$OBS" "$base.samples.csv" "$base.truth.csv" --sigma="$sigma" --seed="$seed" --rate="$rate"
-      common=(replay "$OBS" --samples="$base.samples.csv" --box-lower=-5,-5,10 --box-upper=-5,5,10 --json)
+      # --xhat0=0,0,0: the paper's start (replay's default is from_output), as noise_study.sh
+      common=(replay "$OBS" --samples="$base.samples.csv" --box-lower=-5,-5,10 --box-upper=-5,5,10 --xhat0=0,0,0 --json)
       "$TOOL" "${common[@]}" --noise-sigma="$sigma" --csv="$base.declared.csv" >"$base.declared.json"
       "$TOOL" "${common[@]}" --noise-sigma=auto $WINDOW --csv="$base.auto.csv" >"$base.auto.json"
       declared=$($PY metrics "$base.truth.csv" "$base.declared.csv" "$base.declared.json")

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <thread>
+#include <utility>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/yaml_fields.h"
 
@@ -28,6 +31,12 @@ void MonteCarloOptions::validate(int n) const {
   if (!(improvement_threshold >= 0.0) || !std::isfinite(improvement_threshold))
     throw Error(ErrorKind::kConfig, "monte_carlo/improvement_threshold", "must be >= 0");
   if (jobs < 1) throw Error(ErrorKind::kConfig, "jobs", "must be >= 1");
+  if (x_hat0.size() != 0) {
+    requireShape(x_hat0, n, 1, "monte_carlo/x_hat0");
+    requireFinite(x_hat0, "monte_carlo/x_hat0");
+  }
+  if (!(std::isfinite(slab_k) && slab_k >= 0.0))
+    throw Error(ErrorKind::kConfig, "monte_carlo/slab_k", "must be a finite number >= 0");
   supervisor.validate();
   sampling.validate();
 }
@@ -85,6 +94,8 @@ MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C
   o.dt = readDouble(mc, "dt", path, o.dt);
   o.supervisor.epsilon = readDouble(mc, "epsilon", path, o.supervisor.epsilon);
   o.supervisor.law = resetLawFromInt(readInt(mc, "law", path, static_cast<int>(o.supervisor.law)), path + "/law");
+  o.x_hat0_mode = readInitialEstimate(mc, "x_hat0", path, n, &o.x_hat0, o.x_hat0_mode);
+  o.slab_k = readDouble(mc, "slab_k", path, o.slab_k);
   o.validate(static_cast<int>(n));
   return o;
 }
@@ -94,9 +105,14 @@ int improvementBand(double improvement) {
   return std::min(4, static_cast<int>(improvement / 20.0));
 }
 
+InitialBox monteCarloBox(int n, const MonteCarloOptions& o) {
+  return {o.box_lower.size() ? o.box_lower : Vector::Constant(n, -20.0),
+          o.box_upper.size() ? o.box_upper : Vector::Constant(n, 20.0)};
+}
+
 Matrix monteCarloInitialStates(int n, const MonteCarloOptions& o) {
-  const Vector lo = o.box_lower.size() ? o.box_lower : Vector::Constant(n, -20.0);
-  const Vector hi = o.box_upper.size() ? o.box_upper : Vector::Constant(n, 20.0);
+  const InitialBox box = monteCarloBox(n, o);
+  const Vector &lo = box.lower, &hi = box.upper;
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Matrix X(n, o.trials);
@@ -113,38 +129,55 @@ double improvement(double baseline, double reset) {
 
 }  // namespace
 
+SimulationOptions monteCarloTrialOptions(const ObserverConfig& config, const MonteCarloOptions& o,
+                                         const Vector& x0) {
+  const long n = config.plant.n();
+  SimulationOptions sim;
+  sim.x_hat0 = o.x_hat0.size() ? o.x_hat0 : Vector::Zero(n);  // x̂(0) = 0: the paper
+  sim.x_hat0_mode = o.x_hat0_mode;
+  sim.slab_k = o.slab_k;
+  sim.supervisor = o.supervisor;
+  sim.settling = o.settling;
+  sim.t_end = o.t_end;
+  sim.dt = o.dt;
+  sim.record = false;
+  if (o.make_u) sim.u = o.make_u();
+  if (o.make_v) sim.v = o.make_v();
+  sim.x0 = x0;
+  if (o.x_hat0_mode == InitialEstimate::kFromOutput) {
+    // The per-trial box below is centred on the truth (an oracle that would make x̂(0) from
+    // y(0) exact): from_output gets the honest box, the one x(0) is drawn from.
+    const InitialBox box = monteCarloBox(static_cast<int>(n), o);
+    sim.box_lower = box.lower;
+    sim.box_upper = box.upper;
+    return sim;
+  }
+  sim.box_lower = x0;  // measured states pinned to their true value
+  sim.box_upper = x0;
+  const std::vector<int> uncertain =
+      o.uncertain_given || !o.uncertain.empty() ? o.uncertain : defaultUncertainStates(config.plant.C);
+  for (int i : uncertain) {
+    if (i < 0 || i >= x0.size()) continue;  // a wrong-sized x0 is simulate()'s error to report
+    sim.box_lower(i) -= o.half_width;
+    sim.box_upper(i) += o.half_width;
+  }
+  return sim;
+}
+
 MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOptions& o,
                                 const TrialProgress& progress, std::vector<RunComparison>* runs_out) {
   const int n = config.plant.n();
   o.validate(n);
   const Matrix X0 = monteCarloInitialStates(n, o);
-  const std::vector<int> uncertain = o.uncertain_given || !o.uncertain.empty()
-                                         ? o.uncertain
-                                         : defaultUncertainStates(config.plant.C);
   std::vector<RunComparison> runs(static_cast<size_t>(o.trials));
   std::atomic<int> next{0}, done{0};
   std::mutex error_mutex;
   std::exception_ptr error;
 
   auto worker = [&] {
-    SimulationOptions sim;
-    sim.x_hat0 = Vector::Zero(n);  // x̂(0) = 0
-    sim.supervisor = o.supervisor;
-    sim.settling = o.settling;
-    sim.t_end = o.t_end;
-    sim.dt = o.dt;
-    sim.record = false;
     for (int k = next++; k < o.trials; k = next++) {
       try {
-        if (o.make_u) sim.u = o.make_u();
-        if (o.make_v) sim.v = o.make_v();
-        sim.x0 = X0.col(k);
-        sim.box_lower = sim.x0;  // measured states pinned to their true value
-        sim.box_upper = sim.x0;
-        for (int i : uncertain) {
-          sim.box_lower(i) -= o.half_width;
-          sim.box_upper(i) += o.half_width;
-        }
+        const SimulationOptions sim = monteCarloTrialOptions(config, o, X0.col(k));
         SamplingOptions sampling = o.sampling;
         sampling.noise_seed += static_cast<std::uint64_t>(k);
         const SimulationResult r = o.sampling.sampled() ? simulateSampled(config, sim, sampling)
@@ -152,6 +185,8 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
         RunComparison& c = runs[static_cast<size_t>(k)];
         c.baseline = r.baseline;
         c.reset = r.reset;
+        c.kalman = r.kalman;
+        c.gdm = r.gdm;
         c.l2_improvement = improvement(r.baseline.l2_norm, r.reset.l2_norm);
         c.ts_improvement = improvement(r.baseline.settling_time, r.reset.settling_time);
         c.resets = static_cast<int>(r.resets.size());
@@ -185,6 +220,8 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
   s.trials = o.trials;
   s.law = o.supervisor.law;
   s.sampled = o.sampling.sampled();
+  s.kalman = s.sampled && o.sampling.kalman.augmented();
+  s.gdm = s.sampled && o.sampling.kalman.gdm();
   const double thr = o.improvement_threshold, pct = 100.0 / o.trials;
   for (const RunComparison& c : runs) {
     const bool l2_up = c.l2_improvement > thr, ts_up = c.ts_improvement > thr;
@@ -208,39 +245,69 @@ MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOp
     s.avg_transient_l2_reset += c.reset.transient_l2 / o.trials;
     s.avg_steady_rms_baseline += c.baseline.steady_rms / o.trials;
     s.avg_steady_rms_reset += c.reset.steady_rms / o.trials;
+    s.avg_transient_l2_improvement += improvement(c.baseline.transient_l2, c.reset.transient_l2) / o.trials;
+    if (c.kalman) s.avg_transient_l2_kalman += c.kalman->transient_l2 / o.trials;
+    if (c.kalman) s.avg_steady_rms_kalman += c.kalman->steady_rms / o.trials;
+    if (c.gdm) s.avg_transient_l2_gdm += c.gdm->transient_l2 / o.trials;
+    if (c.gdm) s.avg_steady_rms_gdm += c.gdm->steady_rms / o.trials;
   }
+  s.resets_per_second = s.avg_resets / o.t_end;
   if (runs_out) *runs_out = std::move(runs);
   return s;
 }
 
-RankCriterion rankCriterionFromString(const std::string& name) {
-  if (name == "both") return RankCriterion::kBoth;
-  if (name == "l2_share") return RankCriterion::kL2Share;
-  if (name == "avg_l2") return RankCriterion::kAvgL2;
-  if (name == "avg_ts") return RankCriterion::kAvgTs;
-  throw Error(ErrorKind::kConfig, "criterion",
-              "unknown criterion '" + name + "' (expected both, l2_share, avg_l2 or avg_ts)");
+double MonteCarloSummary::steadyRmsRatio() const {
+  if (avg_steady_rms_baseline > 0.0) return avg_steady_rms_reset / avg_steady_rms_baseline;
+  return avg_steady_rms_reset > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
 }
 
-std::string toString(RankCriterion c) {
-  switch (c) {
-    case RankCriterion::kBoth: return "both";
-    case RankCriterion::kL2Share: return "l2_share";
-    case RankCriterion::kAvgL2: return "avg_l2";
-    case RankCriterion::kAvgTs: return "avg_ts";
+namespace {
+
+struct CriterionName {
+  RankCriterion criterion;
+  const char* name;
+};
+constexpr CriterionName kCriteria[] = {
+    {RankCriterion::kBoth, "both"},           {RankCriterion::kL2Share, "l2_share"},
+    {RankCriterion::kAvgL2, "avg_l2"},        {RankCriterion::kAvgTs, "avg_ts"},
+    {RankCriterion::kSteadyRms, "steady_rms"}, {RankCriterion::kResetRate, "reset_rate"}};
+
+}  // namespace
+
+RankCriterion rankCriterionFromString(const std::string& name) {
+  std::string names;
+  for (const CriterionName& c : kCriteria) {
+    if (name == c.name) return c.criterion;
+    names += (names.empty() ? "" : ", ") + std::string(c.name);
   }
+  throw Error(ErrorKind::kConfig, "criterion", "unknown criterion '" + name + "' (expected one of " + names + ")");
+}
+
+std::string toString(RankCriterion criterion) {
+  for (const CriterionName& c : kCriteria)
+    if (c.criterion == criterion) return c.name;
   return "both";
 }
 
-bool ranksBetter(const MonteCarloSummary& a, const MonteCarloSummary& b, RankCriterion c) {
-  auto key = [c](const MonteCarloSummary& s) -> std::pair<double, double> {
+bool needsSampling(RankCriterion c) { return c == RankCriterion::kSteadyRms || c == RankCriterion::kResetRate; }
+
+bool ranksBetter(const MonteCarloSummary& a, const MonteCarloSummary& b, RankCriterion c, double penalty) {
+  // Lexicographic keys, larger is better.
+  auto key = [c, penalty](const MonteCarloSummary& s) -> std::array<double, 3> {
     switch (c) {
-      case RankCriterion::kBoth: return {s.both_improved_share, s.avg_l2_improvement};
-      case RankCriterion::kL2Share: return {s.l2_improved_share, s.avg_l2_improvement};
-      case RankCriterion::kAvgL2: return {s.avg_l2_improvement, s.both_improved_share};
-      case RankCriterion::kAvgTs: return {s.avg_ts_improvement, s.avg_l2_improvement};
+      case RankCriterion::kBoth: return {s.both_improved_share, s.avg_l2_improvement, 0.0};
+      case RankCriterion::kL2Share: return {s.l2_improved_share, s.avg_l2_improvement, 0.0};
+      case RankCriterion::kAvgL2: return {s.avg_l2_improvement, s.both_improved_share, 0.0};
+      case RankCriterion::kAvgTs: return {s.avg_ts_improvement, s.avg_l2_improvement, 0.0};
+      case RankCriterion::kSteadyRms: {
+        const double ratio = s.steadyRmsRatio();
+        const bool quiet = ratio <= kSteadyRmsTolerance;
+        return {quiet ? 1.0 : -ratio, quiet ? s.avg_transient_l2_improvement : 0.0, -s.resets_per_second};
+      }
+      case RankCriterion::kResetRate:
+        return {s.avg_transient_l2_improvement - penalty * s.resets_per_second, -s.steadyRmsRatio(), 0.0};
     }
-    return {0.0, 0.0};
+    return {0.0, 0.0, 0.0};
   };
   return key(a) > key(b);
 }

@@ -1,6 +1,7 @@
 #include "reset_uio/core/observer_design.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -14,7 +15,20 @@ DesignOptions parseDesignOptions(const PlantConfig& plant) {
   options.lmi = parseLmiSection(plant.root);
   options.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
   options.monte_carlo.sampling = parseSamplingKeys(plant.root);  // absent: the exact path
+  const SamplingOptions& sampling = options.monte_carlo.sampling;
+  if (sampling.sampled() && sampling.noise_sigma > 0.0) options.criterion = RankCriterion::kSteadyRms;
   return options;
+}
+
+void DesignOptions::validate(int n) const {
+  lmi.options.validate();
+  monte_carlo.validate(n);
+  if (needsSampling(criterion) && !monte_carlo.sampling.sampled())
+    throw Error(ErrorKind::kConfig, "criterion",
+                "'" + toString(criterion) + "' ranks by the sampled, noisy Monte Carlo: declare sample_rate "
+                "(and noise_sigma) in the plant file or pass --sample-rate");
+  if (!(reset_penalty >= 0.0) || !std::isfinite(reset_penalty))
+    throw Error(ErrorKind::kConfig, "reset_penalty", "must be a finite number >= 0");
 }
 
 ObserverConfig observerConfigFor(const LinearSystem& plant, const CuioDesign& cuio,
@@ -56,7 +70,15 @@ void requireUsableGrid(const DesignResult& r) {
     throw Error(ErrorKind::kInfeasible, "lmi/grid",
                 std::to_string(r.feasible.size()) +
                     " feasible points, but none with F indefinite (no jump sector); widen the grid");
+  if (r.rankable == 0)
+    throw Error(ErrorKind::kInfeasible, "lmi/grid",
+                "LMI-stab3 fails at all " + std::to_string(r.indefinite) +
+                    " feasible points with F indefinite (check would reject them); try another lmi/objective");
 }
+
+// Ranked: F indefinite (a jump sector) and LMI-stab3 holds or is marginal, i.e. what
+// `ruio_design check` accepts: design never writes an observer that check rejects.
+bool rankable(const LmiSolution& s) { return s.f_indefinite && s.stab3.acceptable(); }
 
 // The shortest text that reads back as the same double.
 std::string roundTrip(double value) {
@@ -66,6 +88,18 @@ std::string roundTrip(double value) {
     if (std::strtod(text, nullptr) == value) break;
   }
   return text;
+}
+
+// Which solution of the LMIs was written (lmi_sdp.h), with the quantity it optimises.
+std::string lmiObjectiveNote(const LmiSolution& s, const LmiOptions& o) {
+  const std::string name = toString(o.objective);
+  if (o.objective == LmiObjective::kMaxMargin) return name;
+  const char* quantity = o.objective == LmiObjective::kMaxSector ? "trace F" : "||PH||2";
+  const std::string value = std::string(quantity) + " = " + formatShort(s.objective_value);
+  if (!s.objective_applied)
+    return name + " not applied (max-margin solution kept, t* = " + formatShort(s.t_max) + "), " + value;
+  return name + ", " + value + ", t >= " + formatShort(o.objective_theta) + " t* (t* = " +
+         formatShort(s.t_max) + ")";
 }
 
 // The design summary that observer.yaml carries in notes: (margins, LMI-stab3, ranking).
@@ -80,11 +114,14 @@ void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& o
                          ", LMI-stab2 " + formatFixed(s.margins.lmi2, 6) + ", min eig P " +
                          formatFixed(s.margins.p, 6) + " (trace P = 1), lambda_min/lambda_max(P) " +
                          formatShort(s.margins.p_ratio);
+  notes["lmi_objective"] = lmiObjectiveNote(s, o.lmi.options);
   for (size_t i = 0; i < r.warnings.size(); ++i) notes["warning_" + std::to_string(i + 1)] = r.warnings[i];
   notes["lmi_stab3"] = std::string(s.stab3.verdict()) + ", tau_w = " + std::to_string(s.stab3.tau_w) +
                        ", lambda_min = " + std::to_string(s.stab3.lambda_min);
   notes["sector_share"] = formatFixed(100.0 * s.sector_share, 1) + " % of the unit sphere";
-  notes["ranking"] = "criterion " + toString(o.criterion) + ", law " +
+  notes["ranking"] = "criterion " + toString(o.criterion) +
+                     (o.criterion == RankCriterion::kResetRate ? " (reset_penalty " + roundTrip(o.reset_penalty) + ")" : "") +
+                     ", law " +
                      std::to_string(static_cast<int>(o.monte_carlo.supervisor.law)) + ", " +
                      std::to_string(o.monte_carlo.trials) + " trials, seed " +
                      std::to_string(o.monte_carlo.seed);
@@ -94,9 +131,16 @@ void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& o
                          formatFixed(mc.avg_l2_improvement, 2) + " %, avg T_s " +
                          formatFixed(mc.avg_ts_improvement, 2) + " %, worse: " +
                          formatFixed(mc.worse_share, 1) + " %";
-  if (o.monte_carlo.sampling.sampled()) {  // the plant's keys, read back by parseSamplingKeys
-    notes["sample_rate"] = roundTrip(o.monte_carlo.sampling.sample_rate);
-    notes["noise_sigma"] = roundTrip(o.monte_carlo.sampling.noise_sigma);
+  if (o.monte_carlo.sampling.sampled()) {  // top-level keys, read back by parseSamplingKeys
+    out.sample_rate = o.monte_carlo.sampling.sample_rate;
+    out.noise_sigma = o.monte_carlo.sampling.noise_sigma;
+    notes["monte_carlo_sampled"] =
+        "transient ||e||2 (0-" + formatShort(o.monte_carlo.sampling.transient) + " s) " +
+        formatShort(mc.avg_transient_l2_baseline) + " -> " + formatShort(mc.avg_transient_l2_reset) + " (" +
+        formatFixed(mc.avg_transient_l2_improvement, 1) + " %), steady RMS " +
+        formatShort(mc.avg_steady_rms_baseline) + " -> " + formatShort(mc.avg_steady_rms_reset) + " (ratio " +
+        formatFixed(mc.steadyRmsRatio(), 3) + "), resets " + formatShort(mc.avg_resets) + " per run (" +
+        formatShort(mc.resets_per_second) + " /s), C-UIO -> R-UIO";
   }
 }
 
@@ -104,8 +148,7 @@ void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& o
 
 DesignResult designObserver(const PlantConfig& plant, const DesignOptions& options,
                             const DesignProgress& progress) {
-  options.lmi.options.validate();  // bad options fail before the first SDP
-  options.monte_carlo.validate(plant.sys.n());
+  options.validate(plant.sys.n());  // bad options fail before the first SDP
   DesignResult r;
   r.cuio = designCuio(plant.sys, plant.Y, plant.gain);  // (UIO-Cond)
   r.warnings = r.cuio.warnings;
@@ -116,11 +159,16 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
   r.best_margin = -1e300;
   for (const LmiSolution& s : grid) {
     r.best_margin = std::max(r.best_margin, s.t);
+    r.grid.push_back({s.point, s.t, s.feasible, s.feasible && s.f_indefinite, s.implied});
     if (!s.feasible) continue;
     r.feasible.push_back({s, false, {}});
     r.indefinite += s.f_indefinite;
+    r.rankable += rankable(s);
   }
   warnSingularP(grid, options.lmi.options.margin, r.warnings);
+  if (r.rankable < r.indefinite)
+    r.warnings.push_back(std::to_string(r.indefinite - r.rankable) +
+                         " feasible point(s) with F indefinite not ranked: LMI-stab3 fails there (check rejects them)");
   if (progress.grid_done) progress.grid_done(r);
   requireUsableGrid(r);
 
@@ -129,12 +177,16 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
   r.chosen = r.feasible.size();
   for (size_t i = 0; i < r.feasible.size(); ++i) {
     DesignCandidate& c = r.feasible[i];
-    if (!c.lmi.f_indefinite) continue;
-    c.mc = runMonteCarlo(observerConfigFor(plant.sys, r.cuio, c.lmi), options.monte_carlo);
+    if (!rankable(c.lmi)) continue;
+    std::vector<RunComparison> runs;  // kept for the best so far only (the report's histograms)
+    c.mc = runMonteCarlo(observerConfigFor(plant.sys, r.cuio, c.lmi), options.monte_carlo, {}, &runs);
     c.ranked = true;
-    if (r.chosen == r.feasible.size() || ranksBetter(c.mc, r.feasible[r.chosen].mc, options.criterion))
+    if (r.chosen == r.feasible.size() ||
+        ranksBetter(c.mc, r.feasible[r.chosen].mc, options.criterion, options.reset_penalty)) {
       r.chosen = i;
-    if (progress.ranking) progress.ranking(++ranked, r.indefinite);
+      r.chosen_runs = std::move(runs);
+    }
+    if (progress.ranking) progress.ranking(++ranked, r.rankable);
   }
   r.observer = observerConfigFor(plant.sys, r.cuio, r.best().lmi);
   writeNotes(r, options, r.observer);

@@ -53,6 +53,7 @@ void EstimatorOptions::validate(int n) const {
     requireFinite(x_hat0, "x_hat0");
   }
   InitialBox{box_lower, box_upper}.validate(n, "initial_state_box");
+  validateSlabK(slab_k);
   if (!(std::isfinite(max_gap) && max_gap > 0.0))
     throw Error(ErrorKind::kConfig, "max_gap", "must be a positive number of seconds");
   supervisor.validate();
@@ -88,10 +89,14 @@ bool SampledEstimator::needsInput() const {
 void SampledEstimator::reinitialize(const Vector& x_hat0, const Vector& box_lower,
                                     const Vector& box_upper) {
   EstimatorOptions next = options_;
-  if (x_hat0.size() != 0) next.x_hat0 = x_hat0;
+  if (x_hat0.size() != 0) {
+    next.x_hat0 = x_hat0;
+    next.x_hat0_mode = InitialEstimate::kGiven;
+  }
   if (box_lower.size() != 0) next.box_lower = box_lower;
   if (box_upper.size() != 0) next.box_upper = box_upper;
   next.validate(n());  // throws before anything changes
+  checkStart(next);
   options_ = next;
   restart_pending_ = true;
 }
@@ -111,6 +116,7 @@ void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double>
   next.reset_floor = reset_floor;
   next.reset_floor_kappa = kappa;
   next.validate(n());
+  checkStart(next);  // σ sets from_output's slab: its work limit
   next.supervisor.v_floor = resolveFloor(next);
   options_ = next;
   supervisor_.setOptions(options_.supervisor);
@@ -118,12 +124,15 @@ void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double>
 }
 
 void SampledEstimator::setNoiseSigmaAuto(bool on) {
+  EstimatorOptions next = options_;
+  next.noise_sigma_auto = on;
+  checkStart(next);  // auto changes from_output's slab: its work limit, before any change
   if (on && !noise_) {
     NoiseEstimator fresh(config_, options_.noise_sigma_window);  // throws before any change
     unit_floor_ = autoResetFloor(config_, 1.0, 1.0);             // trace(P Σ) at σ = 1 (Σ ∝ σ²)
     if (initialized_)  // the C-UIO's vertex trajectories now: e^{N (t - t_0)} e_vi(0)
       fresh.restart(discretize(config_.cuio.N, Matrix::Zero(n(), 0), supervisor_.time()).Phi *
-                    initialVertexErrors(options_.x_hat0, options_.box_lower, options_.box_upper));
+                    initial_set_.vertexErrors());
     noise_ = std::move(fresh);
   } else if (!on) {
     noise_.reset();
@@ -176,7 +185,7 @@ EstimatorStep SampledEstimator::process(const Sample& sample) {
     std::ostringstream out;
     out << "gap of " << sample.t - t_last_ << " s > max_gap " << options_.max_gap << " s";
     EstimatorStep step = start(sample, RejectReason::kGap);
-    step.detail = out.str();
+    step.detail = out.str() + (step.detail.empty() ? "" : "; " + step.detail);
     return step;
   }
   Vector u = sample.u;
@@ -188,12 +197,33 @@ EstimatorStep SampledEstimator::process(const Sample& sample) {
   return advance(sample, u);
 }
 
+void SampledEstimator::checkStart(const EstimatorOptions& options) const {
+  if (options.x_hat0_mode != InitialEstimate::kFromOutput) return;
+  // auto: a restart's slab is slab_k σ̂ with σ̂ > 0 (the count depends only on δ = 0 or > 0)
+  const double sigma = options.noise_sigma_auto ? 1.0 : options.noise_sigma;
+  outputActiveSets(config_.plant.C, InitialBox{options.box_lower, options.box_upper},  // Error(kConfig,
+                   Vector::Constant(p(), options.slab_k * sigma));                     // "x_hat0") over the limit
+}
+
 EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
-  observer_.initialize(options_.x_hat0, sample.y);   // Z(0) = x̂(0) + E y(0)
-  baseline_.initialize(options_.x_hat0, sample.y);
+  const InitialBox box{options_.box_lower, options_.box_upper};
+  try {  // x̂(0) given, or from y(0): box ∩ {|C x - y(0)| ≤ slab_k σ} (output_initialization.h)
+    if (options_.x_hat0_mode == InitialEstimate::kFromOutput && options_.noise_sigma_auto &&
+        !noiseSigmaEstimateValid())  // σ unknown (not 0): the slab cuts nothing, the box corners
+      initial_set_ = initialFromOutputUnknownNoise(config_.plant.C, box, sample.y);
+    else
+      initial_set_ = initialVertexSet(options_.x_hat0_mode, options_.x_hat0, box, config_.plant.C, sample.y,
+                                      options_.slab_k, noiseSigmaInUse());
+  } catch (const Error& err) {  // only the work limit (checked by checkStart): never a throw here
+    initial_set_ = initialFromEstimate(0.5 * (box.lower + box.upper), box);
+    initial_set_.fallback = true;
+    initial_set_.note = std::string("x_hat0 from_output refused (") + err.what() +
+                        "): the box corners, x_hat(0) = the box centre";
+  }
+  observer_.initialize(initial_set_.x_hat0, sample.y);   // Z(0) = x̂(0) + E y(0)
+  baseline_.initialize(initial_set_.x_hat0, sample.y);
   supervisor_.setOptions(options_.supervisor);
-  supervisor_.initialize(
-      initialVertexErrors(options_.x_hat0, options_.box_lower, options_.box_upper), 0.0);
+  supervisor_.initialize(initial_set_.vertexErrors(), 0.0);
   if (noise_) noise_->restart(supervisor_.vertices());  // the C-UIO's transient starts again
   initialized_ = true;
   restart_pending_ = false;
@@ -206,6 +236,7 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
   EstimatorStep step;
   step.status = SampleStatus::kInitialized;
   step.reason = why;
+  step.detail = initial_set_.note;
   return step;
 }
 

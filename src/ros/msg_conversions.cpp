@@ -25,9 +25,13 @@ StateEstimate toEstimateMsg(const SampledEstimator& est, const std_msgs::Header&
 }
 
 StateEstimate toBaselineMsg(const SampledEstimator& est, const std_msgs::Header& header) {
+  return toFilterMsg(est.baselineEstimate(), est, header);
+}
+
+StateEstimate toFilterMsg(const Vector& x_hat, const SampledEstimator& est, const std_msgs::Header& header) {
   StateEstimate msg;
   msg.header = header;
-  msg.x_hat = toStd(est.baselineEstimate());
+  msg.x_hat = toStd(x_hat);
   msg.time_since_start = est.timeSinceStart();
   return msg;
 }
@@ -94,8 +98,10 @@ DesignSummary toDesignSummaryMsg(const ObserverConfig& config, const EstimatorOp
   msg.reset_floor_auto = !options.reset_floor.has_value();
   msg.reset_floor_kappa = options.reset_floor_kappa;
   msg.min_reset_interval = options.supervisor.min_reset_interval;
-  msg.vertex_count = static_cast<uint32_t>(InitialBox{options.box_lower, options.box_upper}.vertexCount());
-  msg.x_hat0 = toStd(options.x_hat0);
+  const bool given = options.x_hat0_mode == InitialEstimate::kGiven;
+  msg.vertex_count = given ? static_cast<uint32_t>(InitialBox{options.box_lower, options.box_upper}.vertexCount()) : 0;
+  msg.x_hat0_mode = toString(options.x_hat0_mode);
+  if (given) msg.x_hat0 = toStd(options.x_hat0);
   msg.box_lower = toStd(options.box_lower);
   msg.box_upper = toStd(options.box_upper);
   for (const auto& [key, value] : config.notes) {

@@ -8,10 +8,13 @@
 #include "cli_args.h"
 #include "command.h"
 #include "output_format.h"
+#include "sampling_flags.h"
+#include "start_flags.h"
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/held_input.h"
+#include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/yaml_fields.h"
 
@@ -20,25 +23,38 @@ namespace {
 
 const char* kUsage =
     "usage: ruio_design replay OBSERVER.yaml --samples=CSV [--params=NODE.yaml]\n"
-    "         [--law=1..4] [--epsilon=E] [--xhat0=a,b,..] [--box-lower=..] [--box-upper=..]\n"
+    "         [--law=1..4] [--epsilon=E] [--xhat0=from_output|a,b,..] [--slab-k=K]\n"
+    "         [--box-lower=..] [--box-upper=..]\n"
     "         [--rearm=immediate|fresh] [--no-reset] [--max-gap=S] [--json] [--csv=OUT]\n"
     "         [--noise-sigma=S|auto] [--noise-sigma-window=S] [--reset-floor=auto|V]\n"
-    "         [--reset-floor-kappa=K] [--min-reset-interval=S]\n\n"
+    "         [--reset-floor-kappa=K] [--min-reset-interval=S] [--kalman=none|augmented|gdm|both]\n"
+    "         [--q-v=Q]\n\n"
     "Runs the sampled R-UIO of reset_uio_node (same SampledEstimator) and its C-UIO baseline\n"
     "over CSV rows  t,u_1..u_q,y_1..y_p  (seconds; u(t) holds from t on; a header line is\n"
     "skipped). Options come from the node's param file (--params: x_hat0, initial_state_box,\n"
-    "reset_law, epsilon, ...) and the flags override them; the box is required.\n"
+    "reset_law, epsilon, ...) and the flags override them; the box is required. x_hat(0)\n"
+    "defaults to from_output: at every (re)start from that sample's y, with the vertex set =\n"
+    "the box cut by |C x - y| <= K S (K = slab_k, default 3; S = noise_sigma); a list starts\n"
+    "from it with the box corners (the paper: --xhat0=0,0,0).\n"
     "Noise-aware supervision: a reset only while max_i V_i > V_floor, V_floor = K trace(P Sigma)\n"
-    "(auto; Sigma the C-UIO's error covariance under white noise of std S on each y; 0 without\n"
-    "--noise-sigma) or the V given (0 = the paper); none sooner than --min-reset-interval s\n"
+    "(auto; Sigma the C-UIO's error covariance under white noise of std S on each y; S from\n"
+    "--noise-sigma, else --params, else the observer file's noise_sigma (design writes it), else 0)\n"
+    "or the V given (0 = the paper); none sooner than --min-reset-interval s\n"
     "after the last one. --noise-sigma=auto estimates S online from the C-UIO's residual\n"
     "y - C x_hat once the transient is over (time constant --noise-sigma-window, default 30 s);\n"
-    "the auto floor is 0 until the estimate is valid, then follows it.\n"
-    "Prints the resets (k, t since start, V_i before/after, V_i(tau_k)) and the last estimate;\n"
+    "the auto floor is 0 until the estimate is valid, then follows it, and so do from_output's\n"
+    "slab (the whole box until then) and the Kalman baselines' R.\n"
+    "Prints the starts (t, x_hat(0), vertex count, note), the resets (k, t since start, V_i\n"
+    "before/after, V_i(tau_k)) and the last estimate;\n"
     "--json prints the same as JSON (a reset's stamp = t_0 + t, located inside its interval);\n"
     "--csv=OUT writes per row t,x_hat_1..x_hat_n,x_hat_baseline_1..x_hat_baseline_n,resets,reason\n"
     "(resets: jumps inside the interval; reason: why a sample was rejected or restarted, or none)\n"
     "and, with --noise-sigma=auto, noise_sigma_estimate,reset_floor (0 until the estimate is valid).\n"
+    "--kalman (default both): the Kalman baselines of the node's ~kalman_estimate and\n"
+    "~gdm_estimate on the samples the estimator accepted (augmented-state Kalman filter with\n"
+    "v a random walk of intensity Q, --q-v, default 1; Gillijns-De Moor filter), R from\n"
+    "--noise-sigma; the CSV then has x_hat_kf_1.., x_hat_gdm_1.., v_hat_gdm_1.. before\n"
+    "resets, and --json \"x_hat_kf\", \"x_hat_gdm\", \"v_hat_gdm\" (doc/kalman.md).\n"
     "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file or samples file, 4 I/O error.\n";
 
 struct Row {
@@ -81,15 +97,21 @@ std::vector<Row> readSamples(const std::string& path, int q, int p) {
   return rows;
 }
 
-EstimatorOptions optionsFrom(const CliArgs& cli, int n) {
+// As the node: the observer file's declared noise_sigma, then --params, then the flags.
+EstimatorOptions optionsFrom(const CliArgs& cli, const ObserverConfig& config) {
+  const int n = config.plant.n();
   YAML::Node params = cli.has("params") ? loadYamlFile(cli.get("params", "")) : YAML::Node();
+  if (config.noise_sigma > 0.0 && !params["noise_sigma"]) params["noise_sigma"] = config.noise_sigma;
   auto setVector = [&](const char* flag, const char* key, const char* sub) {
     if (const auto v = cli.getVector(flag)) {
       std::vector<double> entries(v->data(), v->data() + v->size());
       if (sub) params[key][sub] = entries; else params[key] = entries;
     }
   };
-  setVector("xhat0", "x_hat0", nullptr);
+  const StartFlags start = startFromFlags(cli);
+  if (start.mode == InitialEstimate::kFromOutput) params["x_hat0"] = toString(InitialEstimate::kFromOutput);
+  else setVector("xhat0", "x_hat0", nullptr);
+  if (start.slab_k) params["slab_k"] = *start.slab_k;
   setVector("box-lower", "initial_state_box", "lower");
   setVector("box-upper", "initial_state_box", "upper");
   if (cli.has("law")) params["reset_law"] = static_cast<int>(cli.getInt("law", 1));
@@ -123,23 +145,38 @@ nlohmann::json resetJson(const ResetRecord& r, double stamp) {
           {"x_hat_before", toJson(r.x_hat_before)}, {"x_hat_after", toJson(r.x_hat_after)}};
 }
 
-void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const EstimatorStep& s) {
+// The Kalman columns' vectors of one row (those of the filters that are on), in CSV order.
+std::vector<const Vector*> kalmanColumns(const KalmanBaselines& kb) {
+  std::vector<const Vector*> out;
+  if (kb.augmented()) out.push_back(&kb.augmented()->estimate());
+  if (kb.gdm()) out.push_back(&kb.gdm()->estimate());
+  if (kb.gdm()) out.push_back(&kb.gdm()->unknownInputEstimate());
+  return out;
+}
+
+void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const KalmanBaselines& kb,
+                 const EstimatorStep& s) {
   out << t;
   for (long i = 0; i < est.estimate().size(); ++i) out << "," << est.estimate()(i);
   for (long i = 0; i < est.baselineEstimate().size(); ++i) out << "," << est.baselineEstimate()(i);
+  for (const Vector* v : kalmanColumns(kb))
+    for (long i = 0; i < v->size(); ++i) out << "," << (*v)(i);
   out << "," << s.resets.size() << "," << toString(s.reason);
   if (est.options().noise_sigma_auto) out << "," << est.noiseSigmaEstimate() << "," << est.resetFloor();
   out << "\n";
 }
 
 int run(const std::vector<std::string>& args) {
-  const CliArgs cli(args, {"samples", "params", "law", "epsilon", "xhat0", "box-lower",
+  const CliArgs cli(args, {"samples", "params", "law", "epsilon", "xhat0", "slab-k", "box-lower",
                            "box-upper", "max-gap", "csv", "rearm", "noise-sigma", "reset-floor",
-                           "reset-floor-kappa", "min-reset-interval", "noise-sigma-window"},
+                           "reset-floor-kappa", "min-reset-interval", "noise-sigma-window", "kalman",
+                           "q-v"},
                     {"json", "no-reset"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   if (!cli.has("samples")) throw UsageError("--samples=CSV is required");
-  SampledEstimator estimator(config, optionsFrom(cli, config.plant.n()));
+  SampledEstimator estimator(config, optionsFrom(cli, config));
+  KalmanBaselines kalman(config.plant, kalmanFromFlags(cli, KalmanMode::kBoth),
+                         estimator.options().noise_sigma);
   const std::vector<Row> rows = readSamples(cli.get("samples", ""), estimator.q(), estimator.p());
 
   std::ofstream csv;
@@ -149,12 +186,18 @@ int run(const std::vector<std::string>& args) {
     csv << std::setprecision(17) << "t";
     for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_" << i;
     for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_baseline_" << i;
+    if (kalman.augmented())
+      for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_kf_" << i;
+    if (kalman.gdm()) {
+      for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_gdm_" << i;
+      for (int j = 1; j <= config.plant.m(); ++j) csv << ",v_hat_gdm_" << j;
+    }
     csv << ",resets,reason";
     if (estimator.options().noise_sigma_auto) csv << ",noise_sigma_estimate,reset_floor";
     csv << "\n";
   }
   HeldInput input;
-  nlohmann::json resets = nlohmann::json::array();
+  nlohmann::json resets = nlohmann::json::array(), starts = nlohmann::json::array();
   std::map<std::string, int> rejected;
   double t_prev = 0.0;
   int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
@@ -164,14 +207,20 @@ int run(const std::vector<std::string>& args) {
     Sample sample{row.t, Vector(), row.y};
     if (estimator.initialized()) sample.u = input.heldOver(t_prev, row.t).value_or(Vector());
     const EstimatorStep step = estimator.process(sample);
+    kalman.follow(estimator, sample, step);
     if (step.status == SampleStatus::kRejected) ++rejected[toString(step.reason)];
     else t_prev = row.t;
     suppressed += step.suppressed_by_floor;
     for (const auto& r : step.resets) resets.push_back(resetJson(r, estimator.startTime() + r.t));
-    if (csv.is_open()) writeCsvRow(csv, row.t, estimator, step);
+    if (step.status == SampleStatus::kInitialized)
+      starts.push_back({{"t", row.t}, {"x_hat0", toJson(estimator.initialSet().x_hat0)},
+                        {"vertices", estimator.initialSet().vertices.cols()},
+                        {"note", estimator.initialSet().note}});
+    if (csv.is_open()) writeCsvRow(csv, row.t, estimator, kalman, step);
     if (valid_at.is_null() && estimator.noiseSigmaEstimateValid()) valid_at = row.t;
   }
-  nlohmann::json out = {{"samples", rows.size()}, {"resets", resets},
+  nlohmann::json out = {{"samples", rows.size()}, {"resets", resets}, {"starts", starts},
+                        {"x_hat0_mode", toString(estimator.options().x_hat0_mode)},
                         {"reset_count", estimator.supervisor().resetCount()},
                         {"rejected", rejected}, {"x_hat", toJson(estimator.estimate())},
                         {"x_hat_baseline", toJson(estimator.baselineEstimate())},
@@ -181,12 +230,16 @@ int run(const std::vector<std::string>& args) {
                         {"reset_floor", estimator.resetFloor()},
                         {"min_reset_interval", estimator.options().supervisor.min_reset_interval},
                         {"suppressed_by_floor", suppressed},
-                        {"noise_sigma_auto", estimator.options().noise_sigma_auto}};
+                        {"noise_sigma_auto", estimator.options().noise_sigma_auto},
+                        {"kalman", {{"mode", toString(kalman.options().mode)}, {"q_v", kalman.options().q_v}}}};
   if (estimator.options().noise_sigma_auto) {
     out["noise_sigma_estimate"] = estimator.noiseSigmaEstimate();   // 0 until valid
     out["noise_sigma_estimate_valid"] = estimator.noiseSigmaEstimateValid();
     out["noise_sigma_valid_at"] = valid_at;                         // first valid sample's t, or null
   }
+  if (kalman.augmented()) out["x_hat_kf"] = toJson(kalman.augmented()->estimate());
+  if (kalman.gdm()) out["x_hat_gdm"] = toJson(kalman.gdm()->estimate());
+  if (kalman.gdm()) out["v_hat_gdm"] = toJson(kalman.gdm()->unknownInputEstimate());
   if (cli.has("json")) {
     std::cout << out.dump(2) << "\n";
     return kOk;
@@ -207,7 +260,13 @@ int run(const std::vector<std::string>& args) {
     std::cout << "  k=" << r["index"] << " t=" << r["t"] << " s  V_before=" << r["V_before"]
               << " V_after=" << r["V_after"] << " V_tau=" << r["V_tau"] << "\n";
   for (const auto& [reason, count] : rejected) std::cout << "  rejected " << reason << ": " << count << "\n";
+  for (const auto& s : starts)
+    std::cout << "  start t=" << s["t"] << " s  x_hat(0)=" << s["x_hat0"] << ", " << s["vertices"] << " vertices"
+              << (s["note"].get<std::string>().empty() ? "" : "; " + s["note"].get<std::string>()) << "\n";
   std::cout << "x_hat(T) = " << out["x_hat"] << "   baseline x_hat(T) = " << out["x_hat_baseline"] << "\n";
+  if (kalman.augmented()) std::cout << "augmented Kalman x_hat(T) = " << out["x_hat_kf"] << "\n";
+  if (kalman.gdm())
+    std::cout << "Gillijns-De Moor x_hat(T) = " << out["x_hat_gdm"] << "   v_hat = " << out["v_hat_gdm"] << "\n";
   return kOk;
 }
 

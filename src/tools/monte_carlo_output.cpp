@@ -28,6 +28,17 @@ nlohmann::json toJson(const MonteCarloSummary& s) {
     j["avg_transient_l2_reset"] = s.avg_transient_l2_reset;
     j["avg_steady_rms_baseline"] = s.avg_steady_rms_baseline;
     j["avg_steady_rms_reset"] = s.avg_steady_rms_reset;
+    j["avg_transient_l2_improvement"] = s.avg_transient_l2_improvement;
+    j["steady_rms_ratio"] = s.steadyRmsRatio();
+    j["resets_per_second"] = s.resets_per_second;
+  }
+  if (s.kalman) {
+    j["avg_transient_l2_kalman"] = s.avg_transient_l2_kalman;
+    j["avg_steady_rms_kalman"] = s.avg_steady_rms_kalman;
+  }
+  if (s.gdm) {
+    j["avg_transient_l2_gdm"] = s.avg_transient_l2_gdm;
+    j["avg_steady_rms_gdm"] = s.avg_steady_rms_gdm;
   }
   return j;
 }

@@ -103,7 +103,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   opt.box_lower = Vector::Constant(n, -half);
   opt.box_upper = Vector::Constant(n, half);
   opt.x_hat0 = Vector::Zero(n);
-  opt.noise_sigma_auto = (mode & 128) != 0;  // the online σ̂ (noise_estimate.h) and its floor
+  if (mode & 128) {  // one more option byte: the start and the noise (0 when the input ends)
+    const uint8_t start = in.byte();
+    // x̂(0) and the vertices from each start's fuzzed y (the box cut by the slab; noise 0.05)
+    if (!(start & 2)) {
+      opt.x_hat0_mode = reset_uio::InitialEstimate::kFromOutput;
+      opt.noise_sigma = 0.05;
+    }
+    opt.noise_sigma_auto = (start & 1) != 0;  // the online σ̂ (noise_estimate.h), its floor and slab
+  }
 
   reset_uio::SampledEstimator est(cfg, opt);  // valid options: must not throw
   double t = 0.0;

@@ -2,9 +2,11 @@
 // The paper's simulation example, shared by the unit tests.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -56,6 +58,36 @@ inline void writeNoisySamples(const std::string& path, const ObserverConfig& con
     out << t << "," << u << "," << y(0) << "," << y(1) << "\n";
     plant.step(Vector::Constant(1, u), Vector::Constant(1, 0.5 * std::sin(2.0 * t) + 0.2));
   }
+}
+
+// A fresh folder under /tmp, removed with its contents at the end of the scope.
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/ruio_cli_XXXXXX";
+    path_ = mkdtemp(tmpl);
+  }
+  ~TempDir() { std::system(("rm -rf '" + path_ + "'").c_str()); }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+  bool empty() const {
+    return std::system(("test -z \"$(ls -A '" + path_ + "')\"").c_str()) == 0;
+  }
+
+ private:
+  std::string path_;
+};
+
+inline void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// The paper plant with a small grid around the paper's choice, as dir/name.
+inline std::string smallGridPlant(const TempDir& dir, const std::string& grid,
+                                  const std::string& name = "plant.yaml") {
+  std::ifstream in(sourcePath("config/paper_example_plant.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf() << "\nlmi:\n  grid: " << grid << "\n";
+  write(dir.file(name), ss.str());
+  return dir.file(name);
 }
 
 // One run of the ruio_design binary: exit code, stdout, and stderr (through a file in dir).

@@ -4,9 +4,6 @@
 // RMS against the run with σ declared, σ = 0, outliers, bad inputs and the loaders.
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -268,6 +265,50 @@ TEST(NoiseEstimate, OutliersAreDroppedWithTheirTailAndARestartKeepsTheEstimate) 
   EXPECT_NEAR(gap.resetFloor(), autoResetFloor(config, before, 1.0), 1e-9 * gap.resetFloor());
 }
 
+// x_hat0: from_output with auto: σ unknown is no σ = 0 (the face through y(0) would miss x(0)
+// under noise), so the first start takes the whole box (its 8 corners, x̂(0) = (y_1, 0, y_2)
+// from y(0)); once σ̂ is valid a restart cuts the box by |C x - y| <= slab_k σ̂.
+TEST(NoiseEstimate, FromOutputStartsFromTheWholeBoxUntilSigmaIsEstimatedThenFromItsSlab) {
+  const ObserverConfig config = test::paperObserver();
+  EstimatorOptions o = autoOptions();
+  o.x_hat0_mode = InitialEstimate::kFromOutput;
+  o.box_lower = Vector::Constant(3, -20.0);
+  o.box_upper = Vector::Constant(3, 20.0);
+  SampledEstimator est(config, o);
+  const Vector y0 = (Vector(2) << -5.01, 10.02).finished();
+  const EstimatorStep first = est.process(Sample{0.0, Vector(), y0});
+  ASSERT_EQ(first.status, SampleStatus::kInitialized);
+  EXPECT_NE(first.detail.find("sigma not estimated yet"), std::string::npos) << first.detail;
+  EXPECT_EQ(est.initialSet().vertices.cols(), 8);
+  EXPECT_LT((est.initialSet().x_hat0 - (Vector(3) << -5.01, 0.0, 10.02).finished()).norm(), 1e-12);
+  EXPECT_LT((est.estimate() - est.initialSet().x_hat0).norm(), 1e-12);  // x̂ = Z - E y = x̂(0)
+  // The same with σ declared 0: the face through y(0), a segment along x_2.
+  EstimatorOptions zero = o;
+  zero.noise_sigma_auto = false;
+  SampledEstimator face(config, zero);
+  face.process(Sample{0.0, Vector(), y0});
+  EXPECT_EQ(face.initialSet().vertices.cols(), 2);
+
+  est.reinitialize();
+  run(est, 0.05, 20.0, 5);
+  ASSERT_TRUE(est.noiseSigmaEstimateValid());
+  const double sigma_hat = est.noiseSigmaEstimate();
+  est.reinitialize();
+  const Vector y1 = (Vector(2) << -4.9, 9.95).finished();
+  const EstimatorStep restart = est.process(Sample{100.0, Vector(), y1});
+  ASSERT_EQ(restart.status, SampleStatus::kInitialized);
+  EXPECT_EQ(restart.detail.find("sigma not estimated"), std::string::npos) << restart.detail;
+  const Matrix& V = est.initialSet().vertices;
+  ASSERT_EQ(V.cols(), 8);  // the prism y ± 3 σ̂ in x_1, x_3, the box in x_2
+  const double delta = kDefaultSlabK * sigma_hat;
+  EXPECT_NEAR(V.row(0).minCoeff(), y1(0) - delta, 1e-9);
+  EXPECT_NEAR(V.row(0).maxCoeff(), y1(0) + delta, 1e-9);
+  EXPECT_NEAR(V.row(2).minCoeff(), y1(1) - delta, 1e-9);
+  EXPECT_NEAR(V.row(2).maxCoeff(), y1(1) + delta, 1e-9);
+  EXPECT_EQ(V.row(1).minCoeff(), -20.0);
+  EXPECT_EQ(V.row(1).maxCoeff(), 20.0);
+}
+
 // A plant whose unknown input reaches its only output: rank CD = p, I + C E = 0.
 ObserverConfig everyOutputSeesTheUnknownInput() {
   ObserverConfig c;
@@ -382,9 +423,8 @@ TEST(NoiseEstimate, LoadersTakeAutoWhereItMeansSomethingAndRefuseItElsewhere) {
 
   // The CLI: replay takes --noise-sigma=auto; simulate refuses it (its noise is the truth).
   const ObserverConfig config = test::paperObserver();
-  const std::string dir = "/tmp/ruio_noise_estimate_" + std::to_string(getpid());
-  ASSERT_EQ(mkdir(dir.c_str(), 0700), 0);
-  const std::string samples = dir + "/samples.csv", csv = dir + "/out.csv";
+  const test::TempDir tmp;
+  const std::string dir = tmp.path(), samples = tmp.file("samples.csv"), csv = tmp.file("out.csv");
   test::writeNoisySamples(samples, config, 0.05, 3);
   const std::string observer = test::sourcePath("config/paper_example_observer.yaml");
   const std::string common = "replay " + observer + " --samples=" + samples +
@@ -397,9 +437,6 @@ TEST(NoiseEstimate, LoadersTakeAutoWhereItMeansSomethingAndRefuseItElsewhere) {
   std::ifstream csv_in(csv);
   std::string header;
   std::getline(csv_in, header);
-  std::remove(samples.c_str());
-  std::remove(csv.c_str());
-  rmdir(dir.c_str());
   ASSERT_EQ(replay.code, 0) << replay.err;
   const auto j = nlohmann::json::parse(replay.out);
   EXPECT_TRUE(j["noise_sigma_auto"].get<bool>());

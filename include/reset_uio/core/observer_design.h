@@ -23,9 +23,15 @@ struct DesignOptions {
   LmiSection lmi;                 // grid and LMI options (lmi/jobs: processes for the grid)
   MonteCarloOptions monte_carlo;  // trials, seed, supervisor law, ... (jobs: threads)
   RankCriterion criterion = RankCriterion::kBoth;
+  double reset_penalty = kDefaultResetPenalty;  // RankCriterion::kResetRate's price of a reset/s
+  // Error(kConfig) naming "criterion" (a noisy criterion without the sampled Monte Carlo) or
+  // "reset_penalty" (negative or not finite); the sections validate their own options.
+  void validate(int n) const;
 };
 
-// The plant file's lmi: and monte_carlo: sections, the criterion default.
+// The plant file's lmi: and monte_carlo: sections and its sample_rate / noise_sigma keys;
+// criterion steady_rms when the plant declares noise (sample_rate and noise_sigma > 0: a
+// design for real data must not lose to the C-UIO once the transient is over), else both.
 DesignOptions parseDesignOptions(const PlantConfig& plant);
 
 // One feasible grid point and, when F is indefinite, its Monte Carlo ranking.
@@ -35,13 +41,25 @@ struct DesignCandidate {
   MonteCarloSummary mc;
 };
 
+// Every grid point's verdict, for the report's map (the matrices stay in `feasible`).
+struct DesignGridPoint {
+  LmiGridPoint point;
+  double t = 0.0;             // the SDP margin
+  bool feasible = false;
+  bool f_indefinite = false;  // of a feasible point only (false otherwise)
+  bool implied = false;       // not solved: a smaller lambda_f failed (lmi_design.h)
+};
+
 struct DesignResult {
   CuioDesign cuio;
   size_t grid_points = 0;
+  std::vector<DesignGridPoint> grid;      // every point, in grid order
   double best_margin = 0.0;               // the largest SDP margin t over the grid
   std::vector<DesignCandidate> feasible;  // in grid order
-  size_t indefinite = 0;                  // feasible points with F indefinite (ranked)
+  size_t indefinite = 0;                  // feasible points with F indefinite
+  size_t rankable = 0;                    // of those, LMI-stab3 acceptable: the ranked ones
   size_t chosen = 0;                      // index into feasible
+  std::vector<RunComparison> chosen_runs; // the chosen point's Monte Carlo trials, in order
   std::vector<std::string> warnings;      // the C-UIO's and the grid's numerical concerns
   ObserverConfig observer;                // the chosen design
   const DesignCandidate& best() const { return feasible[chosen]; }

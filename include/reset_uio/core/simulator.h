@@ -6,10 +6,13 @@
 // node runs, and its reset instants are located inside a step (flowToEvent), so results
 // do not depend on dt. Errors flow by e' = N e exactly, which metrics.h integrates.
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "reset_uio/core/metrics.h"
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/output_initialization.h"
 #include "reset_uio/core/reset_event.h"
 #include "reset_uio/core/vertex_supervisor.h"
 
@@ -21,7 +24,11 @@ Vector signalAt(const SignalFn& fn, double t, long size, const char* name);
 
 struct SimulationOptions {
   Vector x0;                     // true initial state
-  Vector x_hat0;                 // observer's initial estimate (empty = 0)
+  Vector x_hat0;                 // observer's initial estimate (empty = 0; unused when from_output)
+  // from_output: x̂(0) and the vertices from y(0) (output_initialization.h); the exact path
+  // has no noise, so the vertices lie on the box's face through y(0) = C x(0)
+  InitialEstimate x_hat0_mode = InitialEstimate::kGiven;
+  double slab_k = kDefaultSlabK;  // the sampled path's slab half-width in noise stds
   Vector box_lower, box_upper;   // the known box of x(0) (Assumption 1)
   SupervisorOptions supervisor;
   SettlingOptions settling;
@@ -36,6 +43,8 @@ struct Trajectory {
   std::vector<double> t;
   std::vector<Vector> x, x_hat, x_hat_baseline, e, V, s;  // V, s per vertex
   std::vector<Matrix> vertices;                            // e_vi as columns
+  // simulateSampled() with Kalman baselines only (kalman_baselines.h), else empty:
+  std::vector<Vector> x_hat_kf, x_hat_gdm, v_hat_gdm;      // v̂: d̂_{k-1} of Gillijns-De Moor
 };
 
 struct RunMetrics {
@@ -48,8 +57,14 @@ struct RunMetrics {
 
 struct SimulationResult {
   RunMetrics baseline, reset;
+  // simulateSampled() with SamplingOptions::kalman: the augmented Kalman filter's and the
+  // Gillijns-De Moor filter's indices on the same samples; empty when off.
+  std::optional<RunMetrics> kalman, gdm;
   std::vector<ResetRecord> resets;
+  double v_floor = 0.0;           // V_floor in force (simulateSampled; 0 on the exact path)
   double firstResetTime() const;  // NaN without a reset
+  Vector x_hat0;                  // the x̂(0) the observers started from
+  std::string start_note;         // InitialVertexSet::note of the start (fallback, moved)
   Trajectory trajectory;
 };
 
