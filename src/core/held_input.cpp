@@ -1,6 +1,7 @@
 #include "reset_uio/core/held_input.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace reset_uio {
 
@@ -8,12 +9,13 @@ namespace {
 constexpr double kStampTolerance = 1e-9;  // seconds: equal stamps of u and y match
 }
 
-void HeldInput::push(double t, const Vector& u) {
-  const auto later = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                      [](double s, const Stamped& x) { return s < x.t; });
-  samples_.insert(later, Stamped{t, u});
-  while (samples_.size() > 1 && samples_.front().t < samples_.back().t - history_)
+bool HeldInput::push(double t, const Vector& u) {
+  if (!std::isfinite(t) || (!samples_.empty() && !(t > samples_.back().t))) return false;
+  samples_.push_back(Stamped{t, u});
+  while (samples_.size() > max_samples_ ||
+         (samples_.size() > 1 && samples_.front().t < t - history_))
     samples_.pop_front();
+  return true;
 }
 
 std::optional<Vector> HeldInput::heldOver(double t_start, double t_end) const {

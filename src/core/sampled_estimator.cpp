@@ -38,6 +38,7 @@ const char* toString(RejectReason reason) {
     case RejectReason::kInputSize: return "input_size";
     case RejectReason::kInputNonFinite: return "input_non_finite";
     case RejectReason::kInputMissing: return "input_missing";
+    case RejectReason::kInputStampNotIncreasing: return "input_stamp_not_increasing";
     case RejectReason::kStampNonFinite: return "stamp_non_finite";
     case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
     case RejectReason::kStampInFuture: return "stamp_in_future";

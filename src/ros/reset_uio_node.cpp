@@ -120,7 +120,11 @@ void ResetUioNode::onU(const Signal::ConstPtr& msg) {
   }
   if (bad.reason != RejectReason::kNone) return reject(bad, "u");
   if (stampInFuture(t, "u")) return;
-  held_input_.push(t, toVector(msg->data));
+  if (!held_input_.push(t, toVector(msg->data))) {  // a duplicate or older u stamp
+    bad.reason = RejectReason::kInputStampNotIncreasing;
+    bad.detail = "u stamp " + std::to_string(t) + " s is not after the last u";
+    reject(bad, "u");
+  }
 }
 
 void ResetUioNode::onY(const Signal::ConstPtr& msg) {

@@ -189,7 +189,7 @@ int run(const std::vector<std::string>& args) {
   double t_prev = 0.0;
   int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
   for (const Row& row : rows) {
-    input.push(row.t, row.u);
+    if (!input.push(row.t, row.u)) ++rejected[toString(RejectReason::kInputStampNotIncreasing)];
     Sample sample{row.t, Vector(), row.y};
     if (estimator.initialized()) sample.u = input.heldOver(t_prev, row.t).value_or(Vector());
     const EstimatorStep step = estimator.process(sample);

@@ -91,6 +91,8 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
   send(y_pub_, t + h, {1.0, INFINITY});                  // output_non_finite
   send(u_pub_, t, {INFINITY});                           // input_non_finite
   send(u_pub_, t, {1.0, 2.0});                           // input_size
+  send(u_pub_, t0 + 20 * h, u);                          // input_stamp_not_increasing (duplicate)
+  send(u_pub_, t0, u);                                   // input_stamp_not_increasing (old)
   send(y_pub_, t - 0.5, y);                              // stamp_not_increasing (old)
   send(y_pub_, ros::Time::now().toSec() + 100.0, y);     // stamp_in_future
   send(y_pub_, t + 5.0, y);                              // gap > max_gap: reinitialises
@@ -110,6 +112,7 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
   EXPECT_EQ(count("output_non_finite"), 2);
   EXPECT_EQ(count("input_non_finite"), 1);
   EXPECT_EQ(count("input_size"), 1);
+  EXPECT_EQ(count("input_stamp_not_increasing"), 2);
   EXPECT_EQ(count("stamp_not_increasing"), 1);
   EXPECT_EQ(count("stamp_in_future"), 1);
   EXPECT_EQ(count("gap"), 1);

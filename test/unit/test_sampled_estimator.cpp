@@ -238,15 +238,38 @@ TEST(SampledEstimator, OptionsFromYamlNameTheBadKey) {
 TEST(HeldInput, PicksTheInputInForceAtTheStartOfTheInterval) {
   HeldInput held(1.0);
   EXPECT_FALSE(held.heldOver(0.0, 0.01).has_value());
-  held.push(0.02, Vector::Constant(1, 2.0));
-  held.push(0.0, Vector::Constant(1, 0.0));   // out of order
-  held.push(0.01, Vector::Constant(1, 1.0));
+  EXPECT_TRUE(held.push(0.0, Vector::Constant(1, 0.0)));
+  EXPECT_TRUE(held.push(0.01, Vector::Constant(1, 1.0)));
+  EXPECT_TRUE(held.push(0.02, Vector::Constant(1, 2.0)));
   EXPECT_DOUBLE_EQ(held.heldOver(0.01, 0.02)->coeff(0), 1.0);   // u(t_{k-1}), not u(t_k)
   EXPECT_DOUBLE_EQ(held.heldOver(0.015, 0.02)->coeff(0), 1.0);
   EXPECT_DOUBLE_EQ(held.heldOver(-0.5, 0.005)->coeff(0), 0.0);  // u starts inside the interval
   EXPECT_FALSE(held.heldOver(-0.5, -0.1).has_value());
-  held.push(2.0, Vector::Constant(1, 3.0));                     // drops entries older than 1 s
+  EXPECT_TRUE(held.push(2.0, Vector::Constant(1, 3.0)));        // drops entries older than 1 s
+  EXPECT_EQ(held.size(), 1u);
   EXPECT_DOUBLE_EQ(held.heldOver(1.5, 2.0)->coeff(0), 3.0);
+}
+
+// Issue 14 item 5: u stamps that do not advance were all kept (RSS 18.5 -> 51.9 MB after
+// 600 000 of them); now they are refused (counted by the caller) and the count is bounded.
+TEST(HeldInput, RefusesStampsThatDoNotAdvanceAndBoundsTheCount) {
+  HeldInput held(5.0, 100);
+  ASSERT_TRUE(held.push(1.0, Vector::Constant(1, 7.0)));
+  int refused = 0;
+  for (int k = 0; k < 600000; ++k) refused += !held.push(1.0, Vector::Constant(1, k));  // duplicates
+  EXPECT_EQ(refused, 600000);
+  EXPECT_EQ(held.size(), 1u);
+  EXPECT_DOUBLE_EQ(held.heldOver(1.0, 1.1)->coeff(0), 7.0);  // the first u at t = 1 s stays
+  EXPECT_FALSE(held.push(0.5, Vector::Constant(1, 0.0)));     // older: refused as well
+  EXPECT_FALSE(held.push(std::nan(""), Vector::Constant(1, 0.0)));
+  // Advancing stamps 1 µs apart: all inside the 5 s window, so only the count trims them.
+  for (int k = 1; k <= 1000; ++k) ASSERT_TRUE(held.push(1.0 + 1e-6 * k, Vector::Constant(1, k)));
+  EXPECT_EQ(held.size(), 100u);
+  EXPECT_DOUBLE_EQ(held.heldOver(1.0 + 1e-6 * 950, 2.0)->coeff(0), 950.0);
+  // The oldest kept is k = 901: an interval starting before it gets that u (u began inside).
+  EXPECT_DOUBLE_EQ(held.heldOver(1.0, 2.0)->coeff(0), 901.0);
+  EXPECT_EQ(HeldInput().size(), 0u);
+  EXPECT_EQ(toString(RejectReason::kInputStampNotIncreasing), std::string("input_stamp_not_increasing"));
 }
 
 TEST(SignalGenerator, SineStepAndSeededRandomWalk) {

@@ -60,6 +60,8 @@ enum class RejectReason {
   kInputSize,         // u.size() != q
   kInputNonFinite,    // NaN/Inf in u
   kInputMissing,      // B ≠ 0 and no u held over the interval (the caller's HeldInput)
+  kInputStampNotIncreasing,  // a u stamp not after the newest held one (set by the caller:
+                             // HeldInput::push refused it)
   kStampNonFinite,    // t is NaN/Inf
   kStampNotIncreasing,// t ≤ the last accepted t
   kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)

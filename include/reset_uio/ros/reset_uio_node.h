@@ -8,8 +8,8 @@
 //   ~lyapunov (LyapunovValues), ~design (DesignSummary, latched), ~markers, /diagnostics,
 //   optional tf. Services: ~reinitialize. dynamic_reconfigure: cfg/ResetUIO.cfg.
 // Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s),
-// ROS time jumping backwards (reinitialises, e.g. a looping rosbag); a zero stamp means
-// "now". Time is ROS time (/use_sim_time works).
+// ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
+// advance (input_stamp_not_increasing); a zero stamp means "now". Time is ROS time (/use_sim_time works).
 #include <memory>
 #include <optional>
 
