@@ -1,8 +1,5 @@
 #include "reset_uio/core/config_io.h"
 
-#include <cstdio>
-#include <fstream>
-
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/reset_observer.h"
 #include "reset_uio/core/yaml_fields.h"
@@ -11,27 +8,30 @@ namespace reset_uio {
 
 namespace {
 
-LinearSystem readPlant(const YAML::Node& node, const std::string& path) {
-  LinearSystem sys;
-  sys.A = readMatrix(node, "A", path);
-  const long n = sys.A.rows();
-  if (n < 1 || sys.A.cols() != n)
-    throw Error(ErrorKind::kSize, path.empty() ? "A" : path + "/A",
-                "must be square n x n, got " + std::to_string(sys.A.rows()) + "x" +
-                    std::to_string(sys.A.cols()));
-  sys.B = readMatrix(node, "B", path, n);
-  sys.C = readMatrix(node, "C", path, -1, n);
-  sys.D = readMatrix(node, "D", path, n);
-  sys.validate();
-  return sys;
-}
+// The keys of each section (rejectUnknownKeys): extend the table when a reader learns a key.
+// plant.yaml: the top level also holds the sections other modules read (lmi_design.cpp,
+// monte_carlo.cpp) and the sampling keys (sampled_simulation.cpp).
+const KnownKeys kPlantFileKeys = {"A", "B", "C", "D", "uio", "lmi", "monte_carlo", "sample_rate", "noise_sigma"};
+const KnownKeys kPlantUioKeys = {"Y", "gain"};
+const KnownKeys kGainKeys = {"method", "Q", "R", "K", "weight", "noise_sigma", "initial_state_box",
+                             "x_hat0", "initial_set"};
+const KnownKeys kBoxKeys = {"lower", "upper"};
+// observer.yaml (observerConfigToYaml writes these; notes: is free-form).
+const KnownKeys kObserverFileKeys = {"plant", "uio", "reset", "notes", "sample_rate", "noise_sigma"};
+const KnownKeys kSystemKeys = {"A", "B", "C", "D"};
+const KnownKeys kObserverUioKeys = {"Y", "E", "M", "K", "N", "G", "L"};
+const KnownKeys kResetKeys = {"P", "F", "A_R", "H", "lambda_f", "lambda_j", "tau_j", "margin"};
 
 // declared_sigma: the plant's top-level noise_sigma, the optimal gain's noise unless
 // uio/gain sets its own (one declaration of the sensor noise for the whole design).
-GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma) {
+GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, UnknownKeys unknown) {
   GainSpec gain;
-  const YAML::Node node = uio.IsMap() ? uio["gain"] : YAML::Node();
+  const YAML::Node node = uio["gain"];
   if (!node.IsDefined() || node.IsNull()) return gain;  // LQR with identity weights
+  if (!node.IsMap()) throw Error(ErrorKind::kConfig, "uio/gain", "expected a mapping {method, ...}");
+  checkKeys(node, "uio/gain", kGainKeys, unknown);
+  if (node["initial_state_box"].IsDefined())  // read here for optimal, by cmd_gain for any method
+    checkKeys(node["initial_state_box"], "uio/gain/initial_state_box", kBoxKeys, unknown);
   const std::string method = readString(node, "method", "uio/gain", node["K"] ? "given" : "lqr");
   if (method == "lqr") {
     gain.method = GainSpec::Method::kLqr;
@@ -62,27 +62,55 @@ GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma) {
 
 }  // namespace
 
-PlantConfig parsePlantConfig(const YAML::Node& root) {
+LinearSystem parseLinearSystem(const YAML::Node& node, const std::string& path) {
+  LinearSystem sys;
+  sys.A = readMatrix(node, "A", path);
+  const long n = sys.A.rows();
+  if (n < 1 || sys.A.cols() != n)
+    throw Error(ErrorKind::kSize, path.empty() ? "A" : path + "/A",
+                "must be square n x n, got " + std::to_string(sys.A.rows()) + "x" +
+                    std::to_string(sys.A.cols()));
+  sys.B = readMatrix(node, "B", path, n);
+  sys.C = readMatrix(node, "C", path, -1, n);
+  sys.D = readMatrix(node, "D", path, n);
+  sys.validate();
+  return sys;
+}
+
+PlantConfig parsePlantConfig(const YAML::Node& root, UnknownKeys unknown) {
   if (!root.IsMap()) throw Error(ErrorKind::kConfig, "<root>", "the plant file must be a mapping");
+  checkKeys(root, "", kPlantFileKeys, unknown);
   PlantConfig cfg;
   cfg.root = root;
-  cfg.sys = readPlant(root, "");
+  cfg.sys = parseLinearSystem(root, "");
   const YAML::Node uio = root["uio"];
-  cfg.Y = (uio.IsMap() && uio["Y"]) ? readMatrix(uio, "Y", "uio", cfg.sys.n(), cfg.sys.p())
-                                    : Matrix::Zero(cfg.sys.n(), cfg.sys.p());
+  if (!uio.IsDefined() || uio.IsNull())
+    throw Error(ErrorKind::kConfig, "uio",
+                "missing: the plant file needs a uio: section {Y, gain} (uio: {} for Y = 0 and "
+                "the LQR gain with identity weights)");
+  if (!uio.IsMap()) throw Error(ErrorKind::kConfig, "uio", "expected a mapping {Y, gain}");
+  checkKeys(uio, "uio", kPlantUioKeys, unknown);
+  cfg.Y = uio["Y"] ? readMatrix(uio, "Y", "uio", cfg.sys.n(), cfg.sys.p())
+                   : Matrix::Zero(cfg.sys.n(), cfg.sys.p());
   const double declared_sigma = readDouble(root, "noise_sigma", "", 0.0);
-  cfg.gain = readGain(uio, cfg.sys.n(), cfg.sys.p(), declared_sigma);
+  cfg.gain = readGain(uio, cfg.sys.n(), cfg.sys.p(), declared_sigma, unknown);
   return cfg;
 }
 
-PlantConfig loadPlantConfig(const std::string& path) { return parsePlantConfig(loadYamlFile(path)); }
+PlantConfig loadPlantConfig(const std::string& path) {
+  return parsePlantConfig(loadYamlFile(path), UnknownKeys::kReject);
+}
 
-ObserverConfig parseObserverConfig(const YAML::Node& root) {
+ObserverConfig parseObserverConfig(const YAML::Node& root, UnknownKeys unknown) {
   if (!root.IsMap()) throw Error(ErrorKind::kConfig, "<root>", "the observer file must be a mapping");
+  checkKeys(root, "", kObserverFileKeys, unknown);
   ObserverConfig cfg;
-  cfg.plant = readPlant(requireKey(root, "plant", ""), "plant");
+  const YAML::Node plant = requireKey(root, "plant", "");
+  checkKeys(plant, "plant", kSystemKeys, unknown);
+  cfg.plant = parseLinearSystem(plant, "plant");
   const long n = cfg.plant.n(), p = cfg.plant.p(), q = cfg.plant.q();
   const YAML::Node uio = requireKey(root, "uio", "");
+  checkKeys(uio, "uio", kObserverUioKeys, unknown);
   cfg.cuio.E = readMatrix(uio, "E", "uio", n, p);
   cfg.cuio.M = readMatrix(uio, "M", "uio", n, n);
   cfg.cuio.N = readMatrix(uio, "N", "uio", n, n);
@@ -91,6 +119,7 @@ ObserverConfig parseObserverConfig(const YAML::Node& root) {
   cfg.cuio.K = uio["K"] ? readMatrix(uio, "K", "uio", n, p) : Matrix();
   cfg.cuio.Y = uio["Y"] ? readMatrix(uio, "Y", "uio", n, p) : Matrix();
   const YAML::Node reset = requireKey(root, "reset", "");
+  checkKeys(reset, "reset", kResetKeys, unknown);
   cfg.reset.P = readMatrix(reset, "P", "reset", n, n);
   cfg.reset.F = readMatrix(reset, "F", "reset", n, n);
   cfg.reset.A_R = readMatrix(reset, "A_R", "reset", n, n);
@@ -109,7 +138,7 @@ ObserverConfig parseObserverConfig(const YAML::Node& root) {
 }
 
 ObserverConfig loadObserverConfig(const std::string& path) {
-  return parseObserverConfig(loadYamlFile(path));
+  return parseObserverConfig(loadYamlFile(path), UnknownKeys::kReject);
 }
 
 std::string observerConfigToYaml(const ObserverConfig& cfg) {
@@ -150,24 +179,6 @@ std::string observerConfigToYaml(const ObserverConfig& cfg) {
   }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::trunc);
-    if (!file) throw Error(ErrorKind::kIo, path, "cannot write the file");
-    file << text;
-    file.flush();
-    if (!file) {
-      std::remove(tmp.c_str());
-      throw Error(ErrorKind::kIo, path, "write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(ErrorKind::kIo, path, "cannot replace the file");
-  }
 }
 
 void writeObserverConfig(const ObserverConfig& config, const std::string& path) {

@@ -47,6 +47,12 @@ void LmiOptions::validate() const {
 
 namespace {
 
+// The keys of plant.yaml's lmi: section (rejectUnknownKeys; extend when the reader learns one).
+// Only plant files hold it, so it is always checked.
+const KnownKeys kLmiKeys = {"margin", "sector_samples", "objective", "objective_theta", "grid"};
+const KnownKeys kLmiGridKeys = {"lambda_f", "lambda_j", "tau_j"};
+const KnownKeys kLmiAxisKeys = {"start", "step", "count"};
+
 std::vector<double> readAxis(const YAML::Node& grid, const std::string& key,
                              const std::vector<double>& fallback) {
   const std::string path = "lmi/grid";
@@ -55,6 +61,7 @@ std::vector<double> readAxis(const YAML::Node& grid, const std::string& key,
   std::vector<double> values;
   if (axis.IsMap()) {  // {start, step, count}
     const std::string where = path + "/" + key;
+    rejectUnknownKeys(axis, where, kLmiAxisKeys);
     const double start = readDouble(axis, "start", where);
     const double step = readDouble(axis, "step", where);
     const int count = readInt(axis, "count", where, -1);
@@ -88,6 +95,7 @@ LmiSection parseLmiSection(const YAML::Node& plant_root) {
     return section;
   const YAML::Node lmi = plant_root["lmi"];
   if (!lmi.IsMap()) throw Error(ErrorKind::kConfig, "lmi", "expected a mapping");
+  rejectUnknownKeys(lmi, "lmi", kLmiKeys);
   section.options.margin = readDouble(lmi, "margin", "lmi", section.options.margin);
   section.options.sector_samples = readInt(lmi, "sector_samples", "lmi", section.options.sector_samples);
   section.options.objective =
@@ -97,6 +105,7 @@ LmiSection parseLmiSection(const YAML::Node& plant_root) {
   if (lmi["grid"].IsDefined() && !lmi["grid"].IsNull()) {
     const YAML::Node grid = lmi["grid"];
     if (!grid.IsMap()) throw Error(ErrorKind::kConfig, "lmi/grid", "expected a mapping with lambda_f, lambda_j, tau_j");
+    rejectUnknownKeys(grid, "lmi/grid", kLmiGridKeys);
     section.grid.lambda_f = readAxis(grid, "lambda_f", section.grid.lambda_f);
     section.grid.lambda_j = readAxis(grid, "lambda_j", section.grid.lambda_j);
     section.grid.tau_j = readAxis(grid, "tau_j", section.grid.tau_j);

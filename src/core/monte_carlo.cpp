@@ -55,6 +55,12 @@ std::vector<int> defaultUncertainStates(const Matrix& C) {
   return out;
 }
 
+// The keys of plant.yaml's monte_carlo: section (rejectUnknownKeys; extend when the reader
+// learns one). Only plant files hold it, so it is always checked.
+const KnownKeys kMonteCarloKeys = {"trials", "seed", "initial_state_box", "half_width", "uncertain",
+                                   "t_end", "dt", "epsilon", "law", "x_hat0", "slab_k"};
+const KnownKeys kMonteCarloBoxKeys = {"lower", "upper"};
+
 MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C) {
   MonteCarloOptions o;
   const long n = C.cols();
@@ -65,6 +71,7 @@ MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C
   const YAML::Node mc = root["monte_carlo"];
   const std::string path = "monte_carlo";
   if (!mc.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a mapping");
+  rejectUnknownKeys(mc, path, kMonteCarloKeys);
   o.trials = readInt(mc, "trials", path, o.trials);
   const double seed = readDouble(mc, "seed", path, 1.0);
   if (seed < 0 || seed != std::floor(seed)) throw Error(ErrorKind::kConfig, path + "/seed", "expected an integer >= 0");
@@ -73,6 +80,7 @@ MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C
     const YAML::Node box = mc["initial_state_box"];
     const std::string bp = path + "/initial_state_box";
     if (!box.IsMap()) throw Error(ErrorKind::kConfig, bp, "expected {lower: [...], upper: [...]}");
+    rejectUnknownKeys(box, bp, kMonteCarloBoxKeys);
     o.box_lower = readVector(box, "lower", bp, n);
     o.box_upper = readVector(box, "upper", bp, n);
   }

@@ -1,5 +1,7 @@
 #include "reset_uio/core/yaml_fields.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -32,7 +34,48 @@ std::string shapeText(long rows, long cols) {
          (cols >= 0 ? std::to_string(cols) : std::string("c"));
 }
 
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions, "trails" →
+// "trials" is 1), case-insensitive: the basis of the "did you mean" hint.
+size_t editDistance(const std::string& a, const std::string& b) {
+  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
 }  // namespace
+
+void rejectUnknownKeys(const YAML::Node& node, const std::string& path, const KnownKeys& known) {
+  if (!node.IsMap()) return;
+  for (const auto& item : node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : "<non-scalar key>";
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    // The nearest known key, if it is within a third of the key's length (at least 1 edit).
+    const std::string* nearest = nullptr;
+    size_t best = std::max<size_t>(1, key.size() / 3) + 1;
+    for (const std::string& k : known) {
+      const size_t d = editDistance(key, k);
+      if (d < best) best = d, nearest = &k;
+    }
+    std::string reason = "unknown key '" + key + "'";
+    if (nearest) {
+      reason += "; did you mean '" + *nearest + "'?";
+    } else {
+      reason += " (known keys: ";
+      for (size_t i = 0; i < known.size(); ++i) reason += (i ? ", " : "") + known[i];
+      reason += ")";
+    }
+    throw Error(ErrorKind::kConfig, path, reason);
+  }
+}
 
 YAML::Node requireKey(const YAML::Node& node, const std::string& key, const std::string& path) {
   if (!node.IsMap()) throw Error(ErrorKind::kConfig, path.empty() ? "<root>" : path, "expected a mapping");

@@ -13,15 +13,16 @@ namespace reset_uio::ros_io {
 namespace {
 const char* kRoot = "~";
 
-PlantConfig plantFrom(const YAML::Node& params) {
+// plant.yaml as the tools read it (unknown keys refused), or only A, B, C, D among the params.
+LinearSystem plantFrom(const YAML::Node& params) {
   const std::string file = readString(params, "plant_file", kRoot, "");
-  return file.empty() ? parsePlantConfig(params) : loadPlantConfig(file);
+  return file.empty() ? parseLinearSystem(params, "") : loadPlantConfig(file).sys;
 }
 }  // namespace
 
 PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   const YAML::Node params = paramTree(pnh_);
-  const LinearSystem sys = plantFrom(params).sys;
+  const LinearSystem sys = plantFrom(params);
   rate_ = readPositive(params, "rate", kRoot, rate_);
   const Vector x0 = params["x0"] ? readVector(params, "x0", kRoot, sys.n()) : Vector::Zero(sys.n());
   const double sigma = readDouble(params, "noise_sigma", kRoot, 0.0);

@@ -169,6 +169,9 @@ int run(const std::vector<std::string>& args) {
   const std::string plant_path = cli.positional(0, "PLANT.yaml");
   if (!cli.has("output")) throw UsageError("missing -o OBSERVER.yaml");
   const std::string out_path = cli.get("output", "");
+  // Every output path is checked before the design runs: all files are written or none.
+  requireWritable(out_path);
+  if (cli.has("report")) requireWritable(cli.get("report", ""));
   const bool quiet = cli.has("quiet");
   const PlantConfig plant = loadPlantConfig(plant_path);
   const DesignOptions o = options(cli, plant);

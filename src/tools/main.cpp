@@ -1,5 +1,8 @@
 // ruio_design: the companion design tool. Subcommands live in cmd_*.cpp and register
 // themselves (command.h); this file only dispatches and maps errors to exit codes.
+#include <yaml-cpp/exceptions.h>
+
+#include <csignal>
 #include <iostream>
 
 #include "cli_args.h"
@@ -33,6 +36,9 @@ int main(int argc, char** argv) {
     printHelp(args.empty() ? std::cerr : std::cout);
     return args.empty() ? kBadArguments : kOk;
   }
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which writeFileAtomically
+  // reports (exit 4) after removing its temporary, instead of killing the tool mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::string name = args[0];
   args.erase(args.begin());
   for (const auto& command : commandRegistry()) {
@@ -55,6 +61,12 @@ int main(int argc, char** argv) {
       }
       std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
       return err.kind() == reset_uio::ErrorKind::kIo ? kIoError : kBadModel;
+    } catch (const YAML::BadFile& err) {
+      std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
+      return kIoError;
+    } catch (const YAML::Exception& err) {  // a file's content the readers did not foresee
+      std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
+      return kBadModel;
     } catch (const std::exception& err) {
       std::cerr << "ruio_design " << name << ": error: " << err.what() << "\n";
       return kIoError;

@@ -1,5 +1,6 @@
 #pragma once
 // The paper's simulation example, shared by the unit tests.
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -55,6 +58,15 @@ class TempDir {
   bool empty() const {
     return std::system(("test -z \"$(ls -A '" + path_ + "')\"").c_str()) == 0;
   }
+  std::set<std::string> entries() const {  // the names in it
+    std::set<std::string> names;
+    if (DIR* d = opendir(path_.c_str())) {
+      while (const dirent* e = readdir(d))
+        if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") names.insert(e->d_name);
+      closedir(d);
+    }
+    return names;
+  }
 
  private:
   std::string path_;
@@ -72,14 +84,16 @@ inline std::string smallGridPlant(const TempDir& dir, const std::string& grid,
   return dir.file(name);
 }
 
-// One run of the ruio_design binary: exit code, stdout, and stderr (through a file in dir).
+// One run of the ruio_design binary: exit code, stdout, and stderr
+// (through a file in dir). shell_prefix runs first in the same shell (e.g. "ulimit -f 1; ").
 struct ToolRun {
   int code = -1;
   std::string out, err;
 };
-inline ToolRun runDesignTool(const std::string& args, const std::string& dir) {
+inline ToolRun runDesignTool(const std::string& args, const std::string& dir,
+                             const std::string& shell_prefix = "") {
   const std::string err_file = dir + "/.stderr";
-  const std::string cmd = std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
+  const std::string cmd = shell_prefix + std::string(RUIO_DESIGN_EXE) + " " + args + " 2>'" + err_file + "'";
   ToolRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   char buf[4096];
@@ -92,6 +106,31 @@ inline ToolRun runDesignTool(const std::string& args, const std::string& dir) {
   r.err = ss.str();
   std::remove(err_file.c_str());
   return r;
+}
+
+inline std::string readText(const std::string& path) {
+  std::stringstream ss;
+  ss << std::ifstream(path).rdbuf();
+  return ss.str();
+}
+
+// The kind / the message of the Error fn() throws (a gtest failure / "" if none).
+inline ErrorKind kindOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const Error& err) {
+    return err.kind();
+  }
+  ADD_FAILURE() << "no reset_uio::Error thrown";
+  return ErrorKind::kInput;
+}
+inline std::string messageOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const Error& err) {
+    return err.what();
+  }
+  return "";
 }
 
 // f() throws an Error whose message names `option` (a gtest failure otherwise).

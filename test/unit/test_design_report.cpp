@@ -230,10 +230,11 @@ TEST(DesignReport, FailedPicturesAreAWarning) {
     const ScopedEnv script("RUIO_PLOT_DESIGN", dir.file("fail.py").c_str());
     expectReportKept(ruio(args, dir), "cannot run " + dir.file("no_python3"));
   }
-  // A report in a folder that does not exist is still an I/O error (exit 4), as before.
+  // A report in a folder that does not exist is still an I/O error (exit 4), found before the
+  // design runs: nothing is written (issue 14 item 10, all or nothing).
   const ToolRun r = ruio("design '" + plant + "' -o '" + dir.file("obs2.yaml") + "' --report='" +
                              dir.file("nowhere/design.md") + "' --trials=5 --quiet",
                          dir);
   EXPECT_EQ(r.code, 4) << r.err;
-  EXPECT_TRUE(std::ifstream(dir.file("obs2.yaml")).good());  // the observer came first
+  EXPECT_FALSE(std::ifstream(dir.file("obs2.yaml")).good());
 }

@@ -3,34 +3,16 @@
 
 #include "paper_fixture.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/lmi_design.h"
+#include "reset_uio/core/monte_carlo.h"
 #include "reset_uio/core/riccati.h"
 #include "reset_uio/core/uio_design.h"
 
 using namespace reset_uio;
 using test::rows;
-
-namespace {
-
-ErrorKind kindOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const Error& err) {
-    return err.kind();
-  }
-  ADD_FAILURE() << "no reset_uio::Error thrown";
-  return ErrorKind::kInput;
-}
-
-std::string messageOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const Error& err) {
-    return err.what();
-  }
-  return "";
-}
-
-}  // namespace
+using test::kindOf;
+using test::expectErrorNaming;
+using test::messageOf;
 
 TEST(CuioDesign, ReproducesPaperMatrices) {
   const PlantConfig plant = test::paperPlant();
@@ -118,6 +100,55 @@ TEST(PlantYaml, NamesMissingKeyBadShapeAndNaN) {
     parse("A: [[1]]\nB: [[0]]\nC: [[1]]\nD: [[1]]\nuio: {gain: {method: magic}}\n");
   });
   EXPECT_NE(gain.find("uio/gain/method"), std::string::npos) << gain;
+}
+
+// Issue 14 item 9: the file loaders name an unknown key (a typo was silently ignored); the
+// node's param tree (parse*, kAllow) shares its namespace with node keys and passes.
+TEST(ConfigYaml, UnknownKeysAreNamedByTheLoadersOnly) {
+  const ObserverConfig cfg = test::paperObserver();
+  YAML::Node obs = YAML::Load(observerConfigToYaml(cfg));  // H, K, Y, notes: all known
+  EXPECT_NO_THROW(parseObserverConfig(obs, UnknownKeys::kReject));
+  obs["reset_law"] = 1;  // a node key beside the observer sections
+  EXPECT_NO_THROW(parseObserverConfig(obs));
+  EXPECT_EQ(messageOf([&] { parseObserverConfig(obs, UnknownKeys::kReject); }),
+            "unknown key 'reset_law' (known keys: plant, uio, reset, notes, sample_rate, noise_sigma)");
+  obs = YAML::Load(observerConfigToYaml(cfg));
+  obs["plant"]["d"] = YAML::Load("[[1]]");
+  EXPECT_EQ(messageOf([&] { parseObserverConfig(obs, UnknownKeys::kReject); }),
+            "plant: unknown key 'd'; did you mean 'D'?");
+  obs = YAML::Load(observerConfigToYaml(cfg));
+  obs["uio"]["NN"] = YAML::Load("[[1]]");
+  EXPECT_NE(messageOf([&] { parseObserverConfig(obs, UnknownKeys::kReject); }).find("uio: unknown key 'NN'"),
+            std::string::npos);
+
+  YAML::Node plant = YAML::LoadFile(test::sourcePath("config/paper_example_plant.yaml"));
+  EXPECT_NO_THROW(parsePlantConfig(plant, UnknownKeys::kReject));
+  plant["Uio"] = plant["uio"];
+  EXPECT_NO_THROW(parsePlantConfig(plant));
+  EXPECT_EQ(messageOf([&] { parsePlantConfig(plant, UnknownKeys::kReject); }),
+            "unknown key 'Uio'; did you mean 'uio'?");
+  plant.remove("Uio");
+  plant["uio"]["gain"]["initial_state_box"]["lowr"] = YAML::Load("[0, 0, 0]");
+  EXPECT_EQ(messageOf([&] { parsePlantConfig(plant, UnknownKeys::kReject); }),
+            "uio/gain/initial_state_box: unknown key 'lowr'; did you mean 'lower'?");
+  // The lmi: and monte_carlo: sections exist only in plant files: always checked.
+  expectErrorNaming("unknown key 'sector_sample'; did you mean 'sector_samples'?",
+                    [] { parseLmiSection(YAML::Load("{lmi: {sector_sample: 10}}")); });
+  expectErrorNaming("lmi/grid/tau_j: unknown key 'cnt'",
+                    [] { parseLmiSection(YAML::Load("{lmi: {grid: {tau_j: {start: 1, step: 1, cnt: 2}}}}")); });
+  expectErrorNaming("monte_carlo/initial_state_box: unknown key 'uper'; did you mean 'upper'?",
+                    [] { parseMonteCarloSection(YAML::Load("{monte_carlo: {initial_state_box: {uper: [1]}}}"),
+                                                Matrix::Identity(1, 1)); });
+  // The hint: a transposition is one edit; nothing near lists the known keys; a non-map passes.
+  EXPECT_EQ(messageOf([] { rejectUnknownKeys(YAML::Load("{tirals: 1}"), "mc", {"trials", "seed"}); }),
+            "mc: unknown key 'tirals'; did you mean 'trials'?");
+  EXPECT_EQ(messageOf([] { rejectUnknownKeys(YAML::Load("{zzz: 1}"), "", {"trials", "seed"}); }),
+            "unknown key 'zzz' (known keys: trials, seed)");
+  EXPECT_NO_THROW(rejectUnknownKeys(YAML::Load("[1, 2]"), "", {"a"}));
+  EXPECT_EQ(kindOf([] { rejectUnknownKeys(YAML::Load("{b: 1}"), "", {"a"}); }), ErrorKind::kConfig);
+  // No uio: section: an error naming it, not yaml-cpp's "invalid node".
+  EXPECT_EQ(messageOf([] { parsePlantConfig(YAML::Load("{A: [[1]], B: [[0]], C: [[1]], D: [[1]]}")); })
+                .rfind("uio: missing", 0), 0u);
 }
 
 TEST(ObserverYaml, RoundTripsAndRejectsBadMatrices) {

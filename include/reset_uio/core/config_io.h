@@ -1,15 +1,21 @@
 #pragma once
 // plant.yaml and observer.yaml (doc/design.md §5). Every error names the key and the shape.
-//   plant.yaml:    A, B, C, D (lists of rows); uio: {Y, gain: {method: lqr, Q, R} | {K}};
-//                  optional sections lmi:, monte_carlo: read by their own modules.
+//   plant.yaml:    A, B, C, D (lists of rows); uio: {Y, gain: {method: lqr, Q, R} | {K}}
+//                  (required; uio: {} = the defaults); optional sections lmi:, monte_carlo:
+//                  read by their own modules, and sample_rate, noise_sigma.
 //   observer.yaml: plant: {A, B, C, D}; uio: {Y, E, M, N, G, L, K};
 //                  reset: {P, F, A_R, lambda_f, lambda_j, tau_j, margin}; notes: {...}
+// The file loaders (load*) refuse unknown keys naming them (the tables are in config_io.cpp,
+// lmi_design.cpp, monte_carlo.cpp); parse* allow them unless told (UnknownKeys, yaml_fields.h)
+// because the node reads the observer sections from a param tree shared with its own keys.
 // The observer file is loadable with <rosparam file=...> as the node's private params.
 #include <yaml-cpp/yaml.h>
 
 #include <string>
 
+#include "reset_uio/core/atomic_file.h"
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
 
@@ -20,15 +26,17 @@ struct PlantConfig {
   YAML::Node root;   // the whole file, for the lmi: and monte_carlo: sections
 };
 
-PlantConfig parsePlantConfig(const YAML::Node& root);
-PlantConfig loadPlantConfig(const std::string& path);
+// A, B, C, D of `node` (path "" = the top level), validated: what plant_sim_node needs.
+LinearSystem parseLinearSystem(const YAML::Node& node, const std::string& path);
 
-ObserverConfig parseObserverConfig(const YAML::Node& root);
-ObserverConfig loadObserverConfig(const std::string& path);
+PlantConfig parsePlantConfig(const YAML::Node& root, UnknownKeys unknown = UnknownKeys::kAllow);
+PlantConfig loadPlantConfig(const std::string& path);  // unknown keys rejected
+
+ObserverConfig parseObserverConfig(const YAML::Node& root, UnknownKeys unknown = UnknownKeys::kAllow);
+ObserverConfig loadObserverConfig(const std::string& path);  // unknown keys rejected
 
 std::string observerConfigToYaml(const ObserverConfig& config);
-// Written to path.tmp then renamed: no partial file is ever left behind.
+// Validated, then written atomically (atomic_file.h): no partial file is ever left behind.
 void writeObserverConfig(const ObserverConfig& config, const std::string& path);
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace reset_uio

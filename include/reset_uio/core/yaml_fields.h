@@ -32,6 +32,22 @@ std::string readString(const YAML::Node& node, const std::string& key, const std
 std::vector<double> readDoubleList(const YAML::Node& node, const std::string& key,
                                    const std::string& path);
 
+// The keys a section of a file may hold; each reader keeps its section's table beside it
+// (add the key there when a reader learns one).
+using KnownKeys = std::vector<std::string>;
+// Every key of the mapping `node` (at `path`, "" = the top level) must be in `known`, else
+// Error(kConfig, path, "unknown key 'noise_sigm'; did you mean 'noise_sigma'?"), or the known
+// keys listed when none is near: a typo must not be silently ignored. A non-mapping passes
+// (the readers of its fields say what is wrong with it).
+void rejectUnknownKeys(const YAML::Node& node, const std::string& path, const KnownKeys& known);
+// The file loaders reject unknown keys; a ROS param tree, which shares its namespace with
+// the node's own keys, is parsed with kAllow.
+enum class UnknownKeys { kAllow, kReject };
+inline void checkKeys(const YAML::Node& node, const std::string& path, const KnownKeys& known,
+                      UnknownKeys unknown) {
+  if (unknown == UnknownKeys::kReject) rejectUnknownKeys(node, path, known);
+}
+
 // Writers: list-of-rows matrices and flow-style vectors, full double precision.
 void emitMatrix(YAML::Emitter& out, const std::string& key, const Matrix& M);
 void emitVector(YAML::Emitter& out, const std::string& key, const Vector& v);
