@@ -203,7 +203,7 @@ int run(const std::vector<std::string>& args) {
   int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
   nlohmann::json valid_at;  // null until σ̂ is valid (auto)
   for (const Row& row : rows) {
-    input.push(row.t, row.u);
+    if (!input.push(row.t, row.u)) ++rejected[toString(RejectReason::kInputStampNotIncreasing)];
     Sample sample{row.t, Vector(), row.y};
     if (estimator.initialized()) sample.u = input.heldOver(t_prev, row.t).value_or(Vector());
     const EstimatorStep step = estimator.process(sample);
