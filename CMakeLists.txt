@@ -94,7 +94,8 @@ endforeach()
 file(GLOB RUIO_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
 add_executable(ruio_design ${RUIO_TOOL_SOURCES})
 target_link_libraries(ruio_design reset_uio_core)
-# Where `design --report` finds scripts/plot_design.py: the source tree, then the install.
+# Where `design --report` and `benchmark --report` find their plotting scripts: the source
+# tree, then the install (python_script.h).
 target_compile_definitions(ruio_design PRIVATE RUIO_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   RUIO_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
 
@@ -105,7 +106,7 @@ install(TARGETS reset_uio_core reset_uio_ros ruio_design
 install(DIRECTORY include/reset_uio/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS bench/ros/results_section.py scripts/count_test_results.py
-  scripts/plot_run.py scripts/plot_design.py
+  scripts/plot_run.py scripts/plot_design.py scripts/plot_benchmark.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench/valgrind_node.sh
   scripts/demo.sh scripts/noise_study.sh scripts/ruio scripts/rviz_screenshot.sh

@@ -1,10 +1,10 @@
 #include "reset_uio/core/sampled_simulation.h"
 
 #include <cmath>
-#include <limits>
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sampled_metrics.h"
 #include "reset_uio/core/sampled_plant.h"
 #include "reset_uio/core/yaml_fields.h"
 
@@ -43,71 +43,37 @@ SamplingOptions parseSamplingKeys(const YAML::Node& root) {
   return o;
 }
 
-namespace {
-
-// The indices of one observer over the error samples e_k at t_k = k h.
-class SampledMetrics {
- public:
-  SampledMetrics(double h, double transient, SettlingOptions settling)
-      : h_(h), transient_(transient), settling_(settling) {}
-  void add(long k, const Vector& e) {
-    const double sq = e.squaredNorm(), t = static_cast<double>(k) * h_;
-    if (k == 0) {
-      threshold_ = settling_.relative ? settling_.threshold * std::sqrt(sq) : settling_.threshold;
-    } else {
-      const double area = 0.5 * h_ * (last_sq_ + sq);  // trapezoid over [t_{k-1}, t_k]
-      l2_sq_ += area;
-      if (t <= transient_ + 1e-9 * h_) transient_sq_ += area;
-    }
-    if (t > transient_ + 1e-9 * h_) {
-      steady_sum_ += sq;
-      ++steady_count_;
-    }
-    if (std::sqrt(sq) > threshold_) settling_time_ = t;
-    last_sq_ = sq;
-  }
-  RunMetrics result() const {
-    RunMetrics m;
-    m.l2_norm = std::sqrt(l2_sq_);
-    m.settling_time = settling_time_;
-    m.transient_l2 = std::sqrt(transient_sq_);
-    m.steady_rms = steady_count_ ? std::sqrt(steady_sum_ / static_cast<double>(steady_count_))
-                                 : std::numeric_limits<double>::quiet_NaN();
-    return m;
-  }
-
- private:
-  double h_, transient_;
-  SettlingOptions settling_;
-  double threshold_ = 0.0, last_sq_ = 0.0, l2_sq_ = 0.0, transient_sq_ = 0.0;
-  double steady_sum_ = 0.0, settling_time_ = 0.0;
-  long steady_count_ = 0;
-};
-
-}  // namespace
-
-SimulationResult simulateSampled(const ObserverConfig& config, const SimulationOptions& options,
-                                 const SamplingOptions& sampling) {
-  const long n = config.plant.n(), q = config.plant.q(), m = config.plant.m();
-  options.validate(static_cast<int>(n));
+long sampledSteps(const SimulationOptions& options, const SamplingOptions& sampling, int n) {
+  options.validate(n);
   sampling.validate();
   if (!sampling.sampled()) throw Error(ErrorKind::kConfig, "sample_rate", "must be > 0 for the sampled path");
-  const double h = 1.0 / sampling.sample_rate;
-  const long steps = std::lround(options.t_end / h);
+  const long steps = std::lround(options.t_end / (1.0 / sampling.sample_rate));  // t_end / h
   if (steps < 1) throw Error(ErrorKind::kConfig, "sample_rate", "gives no sample before t_end");
   if (steps > 100000000L) throw Error(ErrorKind::kConfig, "sample_rate", "more than 1e8 samples");
+  return steps;
+}
 
-  SampledPlant plant(config.plant, h, options.x0, sampling.noise_sigma,
-                     static_cast<unsigned long>(sampling.noise_seed));
+EstimatorOptions sampledEstimatorOptions(const SimulationOptions& options, const SamplingOptions& sampling,
+                                         int n) {
   EstimatorOptions eo;
   eo.x_hat0 = options.x_hat0.size() ? options.x_hat0 : Vector::Zero(n);
   eo.box_lower = options.box_lower;
   eo.box_upper = options.box_upper;
   eo.supervisor = options.supervisor;
-  eo.max_gap = std::max(kDefaultMaxGap, 2.0 * h);  // a fixed rate never restarts
+  eo.max_gap = std::max(kDefaultMaxGap, 2.0 * (1.0 / sampling.sample_rate));  // 2 h: never a restart
   eo.noise_sigma = sampling.noise_sigma;           // the auto reset floor applies
   eo.reset_floor = sampling.reset_floor;           // unless a floor is given
-  SampledEstimator estimator(config, eo);
+  return eo;
+}
+
+SimulationResult simulateSampled(const ObserverConfig& config, const SimulationOptions& options,
+                                 const SamplingOptions& sampling) {
+  const long n = config.plant.n(), q = config.plant.q(), m = config.plant.m();
+  const long steps = sampledSteps(options, sampling, static_cast<int>(n));
+  const double h = 1.0 / sampling.sample_rate;
+  SampledPlant plant(config.plant, h, options.x0, sampling.noise_sigma,
+                     static_cast<unsigned long>(sampling.noise_seed));
+  SampledEstimator estimator(config, sampledEstimatorOptions(options, sampling, static_cast<int>(n)));
 
   SimulationResult result;
   result.v_floor = estimator.resetFloor();

@@ -22,9 +22,10 @@ SignalGenerator::Type parseType(const std::string& name, const std::string& path
   if (name == "constant") return SignalGenerator::Type::kConstant;
   if (name == "step") return SignalGenerator::Type::kStep;
   if (name == "sine") return SignalGenerator::Type::kSine;
+  if (name == "square") return SignalGenerator::Type::kSquare;
   if (name == "random_walk") return SignalGenerator::Type::kRandomWalk;
   throw Error(ErrorKind::kConfig, path + "/type",
-              "'" + name + "' is not one of constant, step, sine, random_walk");
+              "'" + name + "' is not one of constant, step, sine, square, random_walk");
 }
 
 }  // namespace
@@ -51,6 +52,7 @@ SignalGenerator SignalGenerator::fromYaml(const YAML::Node& node, const std::str
       s.time_ = readDouble(node, "time", path, 1.0);
       break;
     case Type::kSine:
+    case Type::kSquare:
       s.a_ = readEntries(node, "amplitude", path, size, 1.0);
       s.b_ = readEntries(node, "frequency", path, size, 1.0);
       s.c_ = readEntries(node, "phase", path, size, 0.0);
@@ -72,6 +74,14 @@ Vector SignalGenerator::at(double t) {
     case Type::kSine:
       return d_ + a_.cwiseProduct(
                       (2.0 * M_PI * b_ * t + c_).unaryExpr([](double x) { return std::sin(x); }));
+    case Type::kSquare: {
+      Vector w = d_;
+      for (int i = 0; i < w.size(); ++i) {
+        const double cycles = b_(i) * t + c_(i) / (2.0 * M_PI);  // periods of the sine since its zero
+        w(i) += cycles - std::floor(cycles) < 0.5 ? a_(i) : -a_(i);
+      }
+      return w;
+    }
     case Type::kRandomWalk: {
       const double dt = t - t_last_;
       if (dt > 0.0) {

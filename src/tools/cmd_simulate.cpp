@@ -43,7 +43,8 @@ const char* kUsage =
     "--noise-sigma > 0 without --sample-rate is refused (the exact path has no samples).\n"
     "--u, --v: the known / unknown input (default 0), every entry the same scalar signal:\n"
     "constant:VALUE, step:INITIAL,FINAL,TIME, sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]] (Hz,\n"
-    "rad) or random_walk:SIGMA[,SEED], e.g. --v=sine:0.5,2,0,0.2.\n"
+    "rad), square:(as sine; the sign of that sine) or random_walk:SIGMA[,SEED], e.g.\n"
+    "--v=sine:0.5,2,0,0.2.\n"
     "Exit codes: 0 ok, 2 bad arguments, 3 bad observer file, 4 I/O error.\n";
 
 SimulationOptions options(const CliArgs& cli, int q, int m) {

@@ -10,21 +10,13 @@
 #include <optional>
 #include <sstream>
 
-#include "child_process.h"
 #include "output_format.h"
+#include "python_script.h"
 #include "trajectory_csv.h"
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/number_text.h"
 #include "reset_uio/core/sampled_simulation.h"
-
-// Set by CMakeLists.txt: the source tree's scripts/ and the installed scripts' folder.
-#ifndef RUIO_SCRIPTS_DIR
-#define RUIO_SCRIPTS_DIR ""
-#endif
-#ifndef RUIO_INSTALL_SCRIPTS_DIR
-#define RUIO_INSTALL_SCRIPTS_DIR ""
-#endif
 
 namespace reset_uio::tools {
 namespace {
@@ -288,24 +280,12 @@ std::string drawPictures(const ReportPaths& p) {
   std::string looked;
   const std::string script = findPlotScript(&looked);
   if (script.empty()) return "plot_design.py not found (looked in " + looked + "; set RUIO_PLOT_DESIGN)";
-  const char* env_python = std::getenv("RUIO_PYTHON");
-  const std::string python = env_python && *env_python ? env_python : "python3";
   const std::string log = p.data("plot.log");
   for (const char* kind : kPictureKinds) {  // a stale picture must not pass for a new one
     std::error_code ignored;
     fs::remove(p.png(kind), ignored);
   }
-  const ChildResult c = runChild({python, script, p.data_dir, "--prefix", p.stem}, log);
-  if (!c.started)
-    return "cannot run " + python + " (" + c.error + "): install python3 and python3-matplotlib or set RUIO_PYTHON";
-  if (!c.ok()) {
-    std::string why = lastLine(log);
-    if (why.find("No module named") != std::string::npos)
-      why += "; install python3-matplotlib and python3-numpy, or set RUIO_PYTHON to a python3 that has them";
-    return script + (c.signal ? " killed by signal " + std::to_string(c.signal)
-                              : " failed (exit " + std::to_string(c.exit_code) + ")") +
-           (why.empty() ? "" : ": " + why) + " (log: " + log + ")";
-  }
+  if (std::string why = runPythonScript(script, {p.data_dir, "--prefix", p.stem}, log); !why.empty()) return why;
   for (const char* kind : kPictureKinds)
     if (!fs::exists(p.png(kind))) return script + " did not write " + p.png(kind) + " (log: " + log + ")";
   return "";
@@ -313,22 +293,7 @@ std::string drawPictures(const ReportPaths& p) {
 
 }  // namespace
 
-std::string findPlotScript(std::string* looked) {
-  std::string tried;
-  if (const char* env = std::getenv("RUIO_PLOT_DESIGN"); env && *env) {
-    if (fs::is_regular_file(env)) return env;
-    if (looked) *looked = std::string("RUIO_PLOT_DESIGN=") + env + " (no such file)";
-    return "";
-  }
-  for (const char* dir : {RUIO_SCRIPTS_DIR, RUIO_INSTALL_SCRIPTS_DIR}) {
-    if (!*dir) continue;
-    const std::string path = std::string(dir) + "/plot_design.py";
-    if (fs::is_regular_file(path)) return path;
-    tried += (tried.empty() ? "" : ", ") + path;
-  }
-  if (looked) *looked = tried.empty() ? "no folder configured" : tried;
-  return "";
-}
+std::string findPlotScript(std::string* looked) { return findScript("plot_design.py", "RUIO_PLOT_DESIGN", looked); }
 
 std::vector<std::string> writeDesignReport(const DesignReportRequest& q, const DesignResult& r,
                                            const DesignOptions& o) {

@@ -27,7 +27,7 @@ std::function<SignalFn()> signalFromFlag(const std::string& text, const std::str
   const auto bad = [&](const std::string& why) {
     return UsageError("--" + flag + "=" + text + ": " + why +
                       " (expected constant:VALUE, step:INITIAL,FINAL,TIME, "
-                      "sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]] or random_walk:SIGMA[,SEED])");
+                      "sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]], square:(as sine) or random_walk:SIGMA[,SEED])");
   };
   const size_t colon = text.find(':');
   if (colon == std::string::npos) throw bad("no ':' after the type");
@@ -37,6 +37,7 @@ std::function<SignalFn()> signalFromFlag(const std::string& text, const std::str
   static const std::vector<Form> kForms = {{"constant", {"value"}, 1},
                                            {"step", {"initial", "final", "time"}, 3},
                                            {"sine", {"amplitude", "frequency", "phase", "offset"}, 2},
+                                           {"square", {"amplitude", "frequency", "phase", "offset"}, 2},
                                            {"random_walk", {"sigma", "seed"}, 1}};
   for (const Form& f : kForms) {
     if (type != f.type) continue;

@@ -5,7 +5,8 @@
 // (sampled_simulation.h). --u / --v: a test signal of signal_generator.h on one line,
 // every entry of the vector the same scalar:
 //   constant:VALUE | step:INITIAL,FINAL,TIME | sine:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]]
-//   | random_walk:SIGMA[,SEED]        (seconds, Hz, rad; SEED an integer >= 0, default 1)
+//   | square:AMPLITUDE,FREQUENCY[,PHASE[,OFFSET]] | random_walk:SIGMA[,SEED]
+//   (seconds, Hz, rad; SEED an integer >= 0, default 1)
 // A malformed value throws UsageError naming the flag (exit code 2).
 #include <functional>
 #include <string>

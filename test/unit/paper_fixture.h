@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -61,6 +62,43 @@ class TempDir {
 };
 
 inline void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+inline std::string slurp(const std::string& path) {
+  std::stringstream ss;
+  ss << std::ifstream(path).rdbuf();
+  return ss.str();
+}
+
+// The PNG signature (ISO/IEC 15948 §5.2) and at least min_bytes.
+inline void expectPng(const std::string& path, size_t min_bytes) {
+  const std::string data = slurp(path);
+  EXPECT_GE(data.size(), min_bytes) << path;
+  EXPECT_EQ(data.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
+}
+
+// The interpreter the pictures need: python3 on PATH, else Debian's (a pyenv python3
+// without matplotlib can come first on PATH); "" if neither imports matplotlib.
+inline std::string pythonWithMatplotlib() {
+  for (const char* python : {"python3", "/usr/bin/python3"})
+    if (std::system((std::string(python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) == 0)
+      return python;
+  return "";
+}
+
+// Sets (or, with nullptr, unsets) an environment variable for the scope; ruio_design inherits it.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    value ? setenv(name, value, 1) : unsetenv(name);
+  }
+  ~ScopedEnv() { old_ ? setenv(name_, old_->c_str(), 1) : unsetenv(name_); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
 
 // The paper plant with a small grid around the paper's choice, as dir/name.
 inline std::string smallGridPlant(const TempDir& dir, const std::string& grid,

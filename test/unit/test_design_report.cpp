@@ -17,6 +17,10 @@
 
 namespace {
 
+using reset_uio::test::expectPng;
+using reset_uio::test::pythonWithMatplotlib;
+using reset_uio::test::ScopedEnv;
+using reset_uio::test::slurp;
 using reset_uio::test::smallGridPlant;
 using reset_uio::test::TempDir;
 using reset_uio::test::ToolRun;
@@ -24,12 +28,6 @@ using Table = std::vector<std::vector<std::string>>;
 
 ToolRun ruio(const std::string& args, const TempDir& dir) {
   return reset_uio::test::runDesignTool(args, dir.path());
-}
-
-std::string slurp(const std::string& path) {
-  std::stringstream ss;
-  ss << std::ifstream(path).rdbuf();
-  return ss.str();
 }
 
 // The rows of a CSV file, header first, as text fields.
@@ -54,36 +52,6 @@ size_t column(const Table& t, const std::string& name) {
   ADD_FAILURE() << "no column " << name;
   return 0;
 }
-
-// The PNG signature (ISO/IEC 15948 §5.2) and at least min_bytes.
-void expectPng(const std::string& path, size_t min_bytes) {
-  const std::string data = slurp(path);
-  EXPECT_GE(data.size(), min_bytes) << path;
-  EXPECT_EQ(data.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
-}
-
-// The interpreter the pictures need: python3 on PATH, else Debian's (a pyenv python3
-// without matplotlib can come first on PATH); "" if neither imports matplotlib.
-std::string pythonWithMatplotlib() {
-  for (const char* python : {"python3", "/usr/bin/python3"})
-    if (std::system((std::string(python) + " -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) == 0)
-      return python;
-  return "";
-}
-
-// Sets (or, with nullptr, unsets) an environment variable for the scope; ruio_design inherits it.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    value ? setenv(name, value, 1) : unsetenv(name);
-  }
-  ~ScopedEnv() { old_ ? setenv(name_, old_->c_str(), 1) : unsetenv(name_); }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
 
 // λ_f = 5.1 is infeasible (beyond 2.1 the best margin is ≈ 0, doc/design_tool.md) and
 // (1.1, 0.6, 1) is feasible with F definite: all three kinds of cell on the map.

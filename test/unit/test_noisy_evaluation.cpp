@@ -194,7 +194,8 @@ TEST(SamplingFlags, BadFlagsExitWithCode2NamingTheFlag) {
       {"--sample-rate=nan", "--sample-rate"},
       {"--sample-rate=-5", "--sample-rate"},
       {"--sample-rate=100 --v=sine:1", "--v"},
-      {"--sample-rate=100 --v=square:1,2", "--v"},
+      {"--sample-rate=100 --v=square:1", "--v"},  // square needs AMPLITUDE,FREQUENCY as sine
+      {"--sample-rate=100 --v=triangle:1,2", "--v"},
       {"--v=sine", "--v"},
       {"--sample-rate=100 --transient=-1", "--transient"},
   };

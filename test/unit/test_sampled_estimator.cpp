@@ -263,8 +263,29 @@ TEST(SignalGenerator, SineStepAndSeededRandomWalk) {
     EXPECT_DOUBLE_EQ(last, b.at(0.01 * k)(0));
   }
   EXPECT_NE(last, 0.0);
-  EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: square}"), "u", 1), Error);
+  EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: triangle}"), "u", 1), Error);
   EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: constant, value: [1, 2]}"), "u", 1), Error);
+}
+
+// offset ± amplitude with the sign of the sine of the same keys, + at its upward zeros.
+TEST(SignalGenerator, SquareIsTheSignOfItsSine) {
+  const YAML::Node spec = YAML::Load("{type: square, amplitude: [3, 1], frequency: [0.5, 2], phase: [0, 1], offset: [0.2, -1]}");
+  auto square = SignalGenerator::fromYaml(spec, "v", 2);
+  EXPECT_EQ(square.type(), SignalGenerator::Type::kSquare);
+  for (double t = 0.0; t < 4.0; t += 0.0137) {
+    const Vector w = square.at(t);
+    const double s0 = std::sin(2 * M_PI * 0.5 * t), s1 = std::sin(2 * M_PI * 2 * t + 1);
+    if (std::abs(s0) > 1e-9) EXPECT_DOUBLE_EQ(w(0), 0.2 + (s0 > 0 ? 3.0 : -3.0)) << t;
+    if (std::abs(s1) > 1e-9) EXPECT_DOUBLE_EQ(w(1), -1 + (s1 > 0 ? 1.0 : -1.0)) << t;
+  }
+  EXPECT_DOUBLE_EQ(square.at(0.0)(0), 3.2);   // the upward zero of sin at t = 0
+  EXPECT_DOUBLE_EQ(square.at(1.0)(0), -2.8);  // half a period (1 s at 0.5 Hz): the downward zero
+  EXPECT_DOUBLE_EQ(square.at(2.0)(0), 3.2);   // a full period
+  // Defaults as the sine's: amplitude 1, frequency 1 Hz, phase 0, offset 0.
+  auto unit = SignalGenerator::fromYaml(YAML::Load("{type: square}"), "v", 1);
+  EXPECT_DOUBLE_EQ(unit.at(0.25)(0), 1.0);
+  EXPECT_DOUBLE_EQ(unit.at(0.75)(0), -1.0);
+  EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: square, amplitude: [1, 2, 3]}"), "v", 2), Error);
 }
 
 TEST(SampledPlant, ExactStepMatchesTheMatrixExponential) {

@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/simulator.h"
 
 namespace reset_uio {
@@ -34,6 +35,15 @@ struct SamplingOptions {
 // plant or observer YAML (or, without them, of its notes: design writes them there);
 // absent keys keep the defaults (continuous, no noise). Error naming the key if bad.
 SamplingOptions parseSamplingKeys(const YAML::Node& root);
+
+// The number of steps t_end · rate of a sampled run (samples k = 0 .. steps), the options
+// validated: Error naming the option ("x0", "t_end", "sample_rate", ...).
+long sampledSteps(const SimulationOptions& options, const SamplingOptions& sampling, int n);
+// The SampledEstimator's options of a sampled run: x̂(0) (empty = 0), the box and the
+// supervisor of `options`, σ and the reset floor of `sampling` (the auto floor applies), a
+// max_gap the fixed rate never reaches (a run never restarts).
+EstimatorOptions sampledEstimatorOptions(const SimulationOptions& options, const SamplingOptions& sampling,
+                                         int n);
 
 // Needs sampling.sampled(); Error naming the option otherwise (see validate()).
 SimulationResult simulateSampled(const ObserverConfig& config, const SimulationOptions& options,
