@@ -2,6 +2,8 @@
 
 #include <fstream>
 #include <iomanip>
+#include <utility>
+#include <vector>
 
 #include "reset_uio/core/errors.h"
 
@@ -19,6 +21,12 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& r, cons
     for (long i = 1; i <= nv; ++i) out << "," << name << i;
   for (long j = 1; j <= nv; ++j)
     for (long i = 1; i <= n; ++i) out << ",e_v" << j << "_" << i;  // vertex j, component i
+  // The Kalman baselines of the sampled path, when on (one row per sample).
+  const std::pair<const char*, const std::vector<Vector>*> kalman[] = {
+      {"x_hat_kf_", &tr.x_hat_kf}, {"x_hat_gdm_", &tr.x_hat_gdm}, {"v_hat_gdm_", &tr.v_hat_gdm}};
+  for (const auto& [name, series] : kalman)
+    if (!series->empty())
+      for (long i = 1; i <= (*series)[0].size(); ++i) out << "," << name << i;
   out << "\n" << std::setprecision(12);
   for (size_t k = 0; k < tr.t.size(); ++k) {
     out << tr.t[k];
@@ -27,6 +35,9 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& r, cons
     const Matrix& ev = tr.vertices[k];
     for (long j = 0; j < ev.cols(); ++j)
       for (long i = 0; i < ev.rows(); ++i) out << "," << ev(i, j);
+    for (const auto& [name, series] : kalman)
+      if (!series->empty())
+        for (long i = 0; i < (*series)[k].size(); ++i) out << "," << (*series)[k](i);
     out << "\n";
   }
   if (!out.flush()) throw Error(ErrorKind::kIo, path, "write failed (" + what + ")");
