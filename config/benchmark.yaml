@@ -5,7 +5,7 @@
 # Monte Carlo), the observer design wrote for it, the rate, the run length, the transient
 # window and the unknown inputs v (signal_generator.h; a list is the sum of its signals),
 # in the plant's units of v. Paths are relative to this file.
-trials: 10                       # runs per cell, x(0) drawn from the box (seeded)
+trials: 30                       # runs per cell, x(0) drawn from the box (seeded)
 seed: 1                          # x(0) of trial k, noise seed seed + k, random walks seed + k
 noise_sigmas: [0, 0.01, 0.05, 0.2]   # std of the white noise on every output (units of y)
 plants:

@@ -56,7 +56,7 @@ notes:
   lmi_margins: t = 0.009887, LMI-stab1 0.009887, LMI-stab2 0.009887, min eig P 0.011095 (trace P = 1), lambda_min/lambda_max(P) 0.0112
   lmi_stab3: marginal, tau_w = 0.000000, lambda_min = -0.000000
   monte_carlo: "||e||2 improved > 1 %: 92.0 %, T_s improved > 1 %: 0.0 %, both: 0.0 %, avg ||e||2 67.53 %, avg T_s 0.00 %, worse: 0.0 %"
-  monte_carlo_sampled: transient ||e||2 (0-10 s) 3.34 -> 0.66 (68.4 %), steady RMS 0.0499 -> 0.0499 (ratio 1.000), resets 1 per run (0.05 /s), C-UIO -> R-UIO
+  monte_carlo_sampled: transient ||e||2 (0-5 s) 3.34 -> 0.648 (68.8 %), steady RMS 0.0505 -> 0.0501 (ratio 0.991), resets 1 per run (0.05 /s), C-UIO -> R-UIO
   ranking: criterion steady_rms, law 1, 100 trials, seed 1
   sector_share: 80.6 % of the unit sphere
   source: ruio_design design config/dc_motor_plant.yaml

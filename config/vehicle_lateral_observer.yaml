@@ -85,8 +85,8 @@ notes:
   feasible_points: 304 of 1000 (170 with F indefinite)
   lmi_margins: t = 0.008997, LMI-stab1 0.008997, LMI-stab2 0.008997, min eig P 0.009449 (trace P = 1), lambda_min/lambda_max(P) 0.0138
   lmi_stab3: marginal, tau_w = 0.000000, lambda_min = -0.000000
-  monte_carlo: "||e||2 improved > 1 %: 100.0 %, T_s improved > 1 %: 0.0 %, both: 0.0 %, avg ||e||2 78.42 %, avg T_s 0.00 %, worse: 0.0 %"
-  monte_carlo_sampled: transient ||e||2 (0-10 s) 2.62 -> 0.493 (78.4 %), steady RMS nan -> nan (ratio 1.000), resets 1.87 per run (0.187 /s), C-UIO -> R-UIO
+  monte_carlo: "||e||2 improved > 1 %: 100.0 %, T_s improved > 1 %: 0.0 %, both: 0.0 %, avg ||e||2 75.08 %, avg T_s 0.00 %, worse: 0.0 %"
+  monte_carlo_sampled: transient ||e||2 (0-5 s) 2.61 -> 0.45 (80.5 %), steady RMS 0.0871 -> 0.0871 (ratio 1.000), resets 1.87 per run (0.0935 /s), C-UIO -> R-UIO
   ranking: criterion steady_rms, law 1, 100 trials, seed 1
   sector_share: 77.1 % of the unit sphere
   source: ruio_design design config/vehicle_lateral_plant.yaml

@@ -31,4 +31,4 @@ uio:
 monte_carlo:
   initial_state_box: {lower: [-1, -1, -5, -5], upper: [1, 1, 5, 5]}
   half_width: 1                    # the unmeasured e1' (m/s): its true value +- 1
-  t_end: 10
+  t_end: 20

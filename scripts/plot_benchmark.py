@@ -9,7 +9,9 @@ unknown input v, noise sigma and estimator with the means over the trials of the
 the resets per run and the CPU microseconds per sample. Writes FILE_<plant>.png: one column
 per unknown input; rows transient ||e||2, steady RMS and (when an estimator gives one) the
 v_hat error, against sigma (categorical: sigma = 0 has no place on a log axis), one line
-per estimator, log y. A missing or empty file is an error naming it (exit 2).
+per estimator, log y; a value below 1e-6 of its panel's largest is drawn at that floor
+(a noise-free GDM reaches 1e-15, which would flatten the rest). A missing or empty file
+is an error naming it (exit 2).
 """
 import argparse
 import csv
@@ -22,6 +24,7 @@ from plot_run import plt  # noqa: E402  (matplotlib with the Agg backend)
 
 STYLE = {"C-UIO": ("tab:orange", "s"), "R-UIO": ("tab:blue", "o"),
          "augmented KF": ("tab:green", "^"), "GDM": ("tab:red", "v")}
+FLOOR = 1e-6  # relative to a panel's largest value
 ROWS = [("transient_l2", "transient ‖e‖₂"), ("steady_rms", "steady RMS ‖e‖"), ("v_hat_rms", "v̂ RMS error")]
 
 
@@ -62,6 +65,7 @@ def plot_plant(rows, plant, path):
     for j, signal in enumerate(signals):
         for i, (key, label) in enumerate(used):
             ax = axes[i][j]
+            lines = []
             for est in estimators:
                 color, marker = STYLE.get(est, (None, "x"))
                 ys = []
@@ -71,6 +75,11 @@ def plot_plant(rows, plant, path):
                     ys.append(match[0] if match and math.isfinite(match[0]) and match[0] > 0 else math.nan)
                 if all(math.isnan(y) for y in ys):
                     continue
+                lines.append((est, ys, color, marker))
+            top = max((y for _, ys, _, _ in lines for y in ys if not math.isnan(y)), default=1.0)
+            floor = FLOOR * top
+            for est, ys, color, marker in lines:
+                ys = [max(y, floor) if not math.isnan(y) else y for y in ys]
                 ax.plot(range(len(sigmas)), ys, marker=marker, color=color, label=est)
             ax.set_yscale("log")
             ax.grid(True, which="both", alpha=0.3)
@@ -89,9 +98,10 @@ def plot_plant(rows, plant, path):
                 if l not in labels:
                     handles.append(h)
                     labels.append(l)
-    fig.legend(handles, labels, loc="upper center", ncol=len(labels), frameon=False)
-    fig.suptitle(f"{plant}: means over the trials", y=0.995, fontsize=10, x=0.01, ha="left")
-    fig.tight_layout(rect=(0, 0, 1, 0.94))  # room for the legend above the panels
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.965), ncol=len(labels), frameon=False)
+    fig.suptitle(f"{plant}: means over the trials (values below 1e-6 of a panel's largest at that floor)",
+                 y=0.995, fontsize=10, x=0.01, ha="left")
+    fig.tight_layout(rect=(0, 0, 1, 0.92))  # room for the title and the legend above the panels
     fig.savefig(path, dpi=110)
     plt.close(fig)
 

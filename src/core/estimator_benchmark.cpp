@@ -8,6 +8,7 @@
 
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/reset_observer.h"
 #include "reset_uio/core/sampled_metrics.h"
 #include "reset_uio/core/sampled_plant.h"
@@ -62,6 +63,31 @@ class RuioColumn : public BenchmarkEstimator {
  private:
   SampledEstimator estimator_;
   long resets_ = 0;
+};
+
+// A Kalman baseline (sample_filter.h) from x̂(0) with P0 = the mean square error of x̂(0)
+// over the trial's box (initialCovariance), as KalmanBaselines starts it beside the
+// R-UIO; v̂ is the filter's estimate of v over the last interval.
+template <typename Filter>
+class FilterColumn : public BenchmarkEstimator {
+ public:
+  FilterColumn(std::unique_ptr<Filter> filter, const ObserverConfig& config, const TrialInputs& in)
+      : filter_(std::move(filter)) {
+    const Vector x_hat0 = in.simulation.x_hat0.size() ? in.simulation.x_hat0 : Vector::Zero(config.plant.n());
+    filter_->reset(x_hat0, initialCovariance(x_hat0, in.simulation.box_lower, in.simulation.box_upper));
+  }
+  void process(const Sample& s) override {
+    const FilterStep step = filter_->step(s);
+    if (step.status == SampleStatus::kRejected)
+      throw Error(ErrorKind::kInput, "sample_rate", "sample at t = " + std::to_string(s.t) +
+                                                        " rejected by a Kalman baseline: " + step.detail);
+  }
+  const Vector& estimate() const override { return filter_->estimate(); }
+  bool hasInputEstimate() const override { return true; }
+  Vector inputEstimate() const override { return filter_->unknownInputEstimate(); }
+
+ private:
+  std::unique_ptr<Filter> filter_;
 };
 
 // The v of one trial: a SignalGenerator, or the sum of a list of them; a random walk's
@@ -126,6 +152,16 @@ std::vector<BenchmarkEstimatorKind> defaultBenchmarkEstimators() {
            }},
           {"R-UIO", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
              return std::make_unique<RuioColumn>(c, in);
+           }},
+          {"augmented KF", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
+             AugmentedKalmanOptions o;  // the default q_v and Var v(0) (augmented_kalman.h)
+             o.noise_sigma = in.sampling.noise_sigma;
+             return std::make_unique<FilterColumn<AugmentedKalman>>(std::make_unique<AugmentedKalman>(c.plant, o), c,
+                                                                    in);
+           }},
+          {"GDM", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
+             return std::make_unique<FilterColumn<GillijnsDeMoor>>(
+                 std::make_unique<GillijnsDeMoor>(c.plant, in.sampling.noise_sigma), c, in);
            }}};
 }
 
@@ -297,6 +333,8 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
     if (!node["observer"]) throw Error(ErrorKind::kConfig, where + "/observer", "missing (design's observer YAML)");
     const std::string plant_file = resolve(readString(node, "plant", where, ""));
     const std::string observer_file = resolve(readString(node, "observer", where, ""));
+    p.plant_file = plant_file;
+    p.observer_file = observer_file;
     p.observer = loadObserverConfig(observer_file);
     const PlantConfig plant = loadPlantConfig(plant_file);
     if (plant.sys.A != p.observer.plant.A || plant.sys.C != p.observer.plant.C || plant.sys.D != p.observer.plant.D)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -86,6 +87,15 @@ std::string fullTable(const BenchmarkRun& run, const BenchmarkPlant& plant) {
          << number(e.v_hat_rms) << " | " << (e.estimator == "R-UIO" ? formatShort(e.resets) : "-") << " | "
          << formatFixed(e.cpu_us_per_sample, 2) << " |\n";
   return md.str();
+}
+
+// The comment block a plant file opens with (its model and sources), without the '#'s.
+std::string leadingComments(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, text;
+  while (std::getline(in, line) && line.rfind('#', 0) == 0)
+    text += line.substr(line.rfind("# ", 0) == 0 ? 2 : 1) + "\n";
+  return text;
 }
 
 std::string pictureName(const std::string& stem, const std::string& plant) { return stem + "_" + plant + ".png"; }
@@ -173,6 +183,7 @@ std::vector<std::string> writeBenchmarkReport(const BenchmarkRun& run, const std
       if (missing.empty() && !fs::exists(pictureName(stem, p.name)))
         missing = script + " did not write " + pictureName(stem, p.name);
     if (!missing.empty()) warnings.push_back("benchmark pictures missing: " + missing);
+    else fs::remove(data_dir + "/plot.log", ec);  // kept only to explain a failure
   } else {
     missing = "--no-pictures";
   }
@@ -201,13 +212,15 @@ std::vector<std::string> writeBenchmarkReport(const BenchmarkRun& run, const std
        << " unknown input(s); " << formatShort(p.sample_rate) << " Hz, " << formatShort(p.t_end)
        << " s per run, transient window " << formatShort(p.transient) << " s; R-UIO at λ_f = "
        << formatShort(p.observer.reset.lambda_f) << ", λ_j = " << formatShort(p.observer.reset.lambda_j)
-       << ", τ_j = " << formatShort(p.observer.reset.tau_j) << ". Unknown inputs:";
+       << ", τ_j = " << formatShort(p.observer.reset.tau_j) << " (`" << p.observer_file << "`). Unknown inputs:";
     for (const BenchmarkSignal& s : p.signals) {
       YAML::Emitter e;
       e << YAML::Flow << s.spec;
       md << " `" << s.name << "` = `" << e.c_str() << "`;";
     }
     md << "\n\n";
+    if (const std::string about = leadingComments(p.plant_file); !about.empty())
+      md << "The model, from `" << p.plant_file << "`:\n\n```text\n" << about << "```\n\n";
     if (missing.empty())
       md << "![" << p.name << ": transient ‖e‖₂ and steady RMS per unknown input against σ](" << base << "_"
          << p.name << ".png)\n\n";

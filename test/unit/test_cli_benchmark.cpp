@@ -38,6 +38,11 @@ TEST(CliBenchmark, QuickRunJsonAndSummary) {
     const auto& c = cell["estimators"]["C-UIO"];
     const auto& r = cell["estimators"]["R-UIO"];
     EXPECT_TRUE(c["v_hat_rms"].is_null());  // no v̂ from the UIOs (yet): null, the table's "-"
+    EXPECT_TRUE(r["v_hat_rms"].is_null());
+    for (const char* kalman : {"augmented KF", "GDM"}) {
+      EXPECT_TRUE(cell["estimators"][kalman]["v_hat_rms"].is_number()) << cell.dump();
+      EXPECT_EQ(cell["estimators"][kalman]["resets"], 0.0);
+    }
     EXPECT_GT(c["transient_l2"].get<double>(), 0.0);
     // On every plant the design tool's R-UIO beats its C-UIO's transient (doc/benchmark.md).
     EXPECT_LT(r["transient_l2"].get<double>(), c["transient_l2"].get<double>()) << cell.dump();
@@ -72,6 +77,8 @@ TEST(CliBenchmark, ReportWithDataAndPictures) {
   EXPECT_EQ(md.find("## dc_motor"), std::string::npos);
   EXPECT_NE(md.find("(bench_paper.png)"), std::string::npos);  // relative to the Markdown
   EXPECT_NE(md.find("| slow_sine | 0.2 | R-UIO | "), std::string::npos);
+  EXPECT_NE(md.find("| slow_sine | 0.2 | GDM | "), std::string::npos);
+  EXPECT_NE(md.find("transient ‖e‖₂: C-UIO / R-UIO / augmented KF / GDM"), std::string::npos);
   expectPng(dir.file("bench_paper.png"), 10000);
   expectPng(dir.file("bench_vehicle_lateral.png"), 10000);
   const std::string csv = slurp(dir.file("bench_data/cells.csv"));

@@ -53,10 +53,33 @@ TEST(EstimatorBenchmark, TrialEqualsSimulateSampledOfTheSameSeed) {
     for (int trial = 0; trial < o.trials; ++trial) {
       const std::vector<EstimatorCellMetrics> run =
           runBenchmarkTrial(plant, signal, 0.05, trial, o, defaultBenchmarkEstimators());
-      ASSERT_EQ(run.size(), 2u);
-      const TrialInputs in = benchmarkTrialInputs(plant, signal, 0.05, trial, o);
+      ASSERT_EQ(run.size(), 4u);
+      TrialInputs in = benchmarkTrialInputs(plant, signal, 0.05, trial, o);
+      in.sampling.kalman.mode = KalmanMode::kBoth;  // the node's Kalman baselines, default q_v
+      in.simulation.record = true;
       const SimulationResult direct = simulateSampled(plant.observer, in.simulation, in.sampling);
+      ASSERT_TRUE(direct.kalman && direct.gdm);
       const EstimatorCellMetrics &c = column(run, "C-UIO"), &r = column(run, "R-UIO");
+      const EstimatorCellMetrics &kf = column(run, "augmented KF"), &gdm = column(run, "GDM");
+      EXPECT_NEAR(kf.transient_l2, direct.kalman->transient_l2, 1e-12);
+      EXPECT_NEAR(kf.steady_rms, direct.kalman->steady_rms, 1e-12);
+      EXPECT_NEAR(gdm.transient_l2, direct.gdm->transient_l2, 1e-12);
+      EXPECT_NEAR(gdm.steady_rms, direct.gdm->steady_rms, 1e-12);
+      // GDM's v̂ error from the recorded d̂_{k-1} against v held over [t_{k-1}, t_k].
+      const TrialInputs again = benchmarkTrialInputs(plant, signal, 0.05, trial, o);  // a fresh walk
+      const Trajectory& tr = direct.trajectory;
+      double v_sq = 0.0;
+      long v_count = 0;
+      for (size_t k = 1; k < tr.t.size(); ++k) {
+        const double v_held = again.simulation.v(tr.t[k - 1])(0);
+        if (tr.t[k] > plant.transient + 1e-9) {
+          v_sq += std::pow(tr.v_hat_gdm[k](0) - v_held, 2);
+          ++v_count;
+        }
+      }
+      EXPECT_NEAR(gdm.v_hat_rms, std::sqrt(v_sq / static_cast<double>(v_count)), 1e-12);
+      EXPECT_TRUE(std::isfinite(kf.v_hat_rms));
+      EXPECT_EQ(kf.resets, 0.0);
       EXPECT_NEAR(c.transient_l2, direct.baseline.transient_l2, 1e-12);
       EXPECT_NEAR(c.steady_rms, direct.baseline.steady_rms, 1e-12);
       EXPECT_NEAR(r.transient_l2, direct.reset.transient_l2, 1e-12);
@@ -131,13 +154,14 @@ TEST(EstimatorBenchmark, CellIsTheMeanOfItsTrials) {
     EXPECT_EQ(cell.signal, "slow_sine");
     const auto a = runBenchmarkTrial(plant, plant.signals[0], cell.noise_sigma, 0, o, defaultBenchmarkEstimators());
     const auto b = runBenchmarkTrial(plant, plant.signals[0], cell.noise_sigma, 1, o, defaultBenchmarkEstimators());
-    ASSERT_EQ(cell.estimators.size(), 2u);
-    for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(cell.estimators.size(), 4u);
+    for (size_t i = 0; i < 4; ++i) {
       const EstimatorCellMetrics& e = cell.estimators[i];
       EXPECT_NEAR(e.transient_l2, 0.5 * (a[i].transient_l2 + b[i].transient_l2), 1e-12);
       EXPECT_NEAR(e.steady_rms, 0.5 * (a[i].steady_rms + b[i].steady_rms), 1e-12);
       EXPECT_EQ(e.transient_l2_max, std::max(a[i].transient_l2, b[i].transient_l2));
       EXPECT_NEAR(e.resets, 0.5 * (a[i].resets + b[i].resets), 1e-12);
+      if (i >= 2) EXPECT_NEAR(e.v_hat_rms, 0.5 * (a[i].v_hat_rms + b[i].v_hat_rms), 1e-12);
     }
   }
   EXPECT_NE(cells[0].noise_sigma, cells[1].noise_sigma);

@@ -275,8 +275,12 @@ TEST(SignalGenerator, SquareIsTheSignOfItsSine) {
   for (double t = 0.0; t < 4.0; t += 0.0137) {
     const Vector w = square.at(t);
     const double s0 = std::sin(2 * M_PI * 0.5 * t), s1 = std::sin(2 * M_PI * 2 * t + 1);
-    if (std::abs(s0) > 1e-9) EXPECT_DOUBLE_EQ(w(0), 0.2 + (s0 > 0 ? 3.0 : -3.0)) << t;
-    if (std::abs(s1) > 1e-9) EXPECT_DOUBLE_EQ(w(1), -1 + (s1 > 0 ? 1.0 : -1.0)) << t;
+    if (std::abs(s0) > 1e-9) {
+      EXPECT_DOUBLE_EQ(w(0), 0.2 + (s0 > 0 ? 3.0 : -3.0)) << t;
+    }
+    if (std::abs(s1) > 1e-9) {
+      EXPECT_DOUBLE_EQ(w(1), -1 + (s1 > 0 ? 1.0 : -1.0)) << t;
+    }
   }
   EXPECT_DOUBLE_EQ(square.at(0.0)(0), 3.2);   // the upward zero of sin at t = 0
   EXPECT_DOUBLE_EQ(square.at(1.0)(0), -2.8);  // half a period (1 s at 0.5 Hz): the downward zero

@@ -41,6 +41,7 @@ struct BenchmarkSignal {
 
 struct BenchmarkPlant {
   std::string name;
+  std::string plant_file, observer_file;  // where they came from (loadBenchmarkSuite), for the report
   ObserverConfig observer;        // the R-UIO of design (its C-UIO is the C-UIO column)
   MonteCarloOptions monte_carlo;  // the plant's monte_carlo: section (box, half_width, uncertain)
   double sample_rate = 100.0;     // Hz
@@ -83,9 +84,11 @@ struct BenchmarkEstimatorKind {
   std::function<std::unique_ptr<BenchmarkEstimator>(const ObserverConfig&, const TrialInputs&)> make;
 };
 
-// C-UIO (the R-UIO's ResetObserver without A_R, as SampledEstimator's baseline) and R-UIO
-// (the SampledEstimator the node runs; its step also flows its C-UIO, so its CPU time
-// includes the C-UIO's), in this order.
+// In this order: C-UIO (the R-UIO's ResetObserver without A_R, as SampledEstimator's
+// baseline), R-UIO (the SampledEstimator the node runs; its step also flows its C-UIO, so
+// its CPU time includes the C-UIO's), "augmented KF" (augmented_kalman.h, the default q_v)
+// and "GDM" (gillijns_de_moor.h), both started as KalmanBaselines starts them (x̂(0), P0 =
+// initialCovariance over the trial's box) and giving v̂.
 std::vector<BenchmarkEstimatorKind> defaultBenchmarkEstimators();
 
 struct EstimatorCellMetrics {
