@@ -5,7 +5,7 @@
 #   K = Ke = Kt = 0.01 V s/rad = N m/A, R = 1 Ohm, L = 0.5 H.
 #   J w' = K i - b w - T_L,   L i' = -R i - K w + V.
 # x = (w [rad/s], i [A]), u = V [V], v = T_L [N m] (the unknown load torque), y = w (a
-# tachometer; the current is not measured). Open-loop poles -2 and -10 (the CTMS page's).
+# tachometer; the current is not measured). Open-loop poles -2.0025 and -9.9975 (the CTMS page: -2 and -10).
 # (UIO-Cond): rank(CD) = rank(D) = 1; the invariant zero of (A, D, C) is -R/L = -2, so the
 # C-UIO's error in i decays as e^{-2t} whatever K (p = m leaves no freedom there).
 A: [[-10.0, 1.0], [-0.02, -2.0]]   # [[-b/J, K/J], [-K/L, -R/L]]
