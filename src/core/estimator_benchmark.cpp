@@ -302,10 +302,15 @@ std::vector<BenchmarkCell> runBenchmark(const std::vector<BenchmarkPlant>& plant
   return cells;
 }
 
+// The suite file's keys (a typo must not silently fall back to a default).
+const KnownKeys kSuiteKeys = {"trials", "seed", "noise_sigmas", "plants"};
+const KnownKeys kSuitePlantKeys = {"name", "plant", "observer", "sample_rate", "t_end", "transient", "signals"};
+
 BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
   namespace fs = std::filesystem;
   const YAML::Node root = loadYamlFile(path);
   if (!root.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a mapping with a plants: list");
+  rejectUnknownKeys(root, "", kSuiteKeys);
   BenchmarkSuite suite;
   BenchmarkOptions& o = suite.options;
   o.trials = readInt(root, "trials", "", o.trials);
@@ -324,6 +329,7 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
     const YAML::Node node = plants[i];
     const std::string where = "plants/" + std::to_string(i + 1);
     if (!node.IsMap()) throw Error(ErrorKind::kConfig, where, "expected a mapping");
+    rejectUnknownKeys(node, where, kSuitePlantKeys);
     BenchmarkPlant p;
     p.name = readString(node, "name", where, "");
     if (p.name.empty()) throw Error(ErrorKind::kConfig, where + "/name", "missing");

@@ -293,6 +293,12 @@ TEST(EstimatorBenchmark, TheSuiteFileLoadsAndBadFilesAreNamed) {
     loadBenchmarkSuite(suiteWith("  - {name: a, plant: " + plant + ", observer: " + observer +
                                  ", t_end: 5, transient: 10, signals: {z: {type: constant}}}\n"));
   });
+  expectErrorNaming("'t_ned'; did you mean 't_end'", [&] {  // a typo is refused, not ignored
+    loadBenchmarkSuite(suiteWith("  - {name: a, plant: " + plant + ", observer: " + observer +
+                                 ", t_ned: 5, signals: {z: {type: constant}}}\n"));
+  });
+  write(dir.file("f.yaml"), "trails: 3\nplants: []\n");
+  expectErrorNaming("did you mean 'trials'", [&] { loadBenchmarkSuite(dir.file("f.yaml")); });
   write(dir.file("c.yaml"), "trials: 0\nplants: []\n");
   expectErrorNaming("trials", [&] { loadBenchmarkSuite(dir.file("c.yaml")); });
   write(dir.file("d.yaml"), "seed: -1\nplants: []\n");
