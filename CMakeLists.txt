@@ -9,6 +9,11 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 option(RUIO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# ./scripts/ruio test builds the unit gtests once, sanitized (scripts/sanitize_tests.sh), and
+# turns them off in the Release workspace, which then builds the nodes and rostests only.
+option(RESET_UIO_UNIT_TESTS "Build the unit gtests of test/unit in this workspace" ON)
+# The Google Benchmark binaries and bench nodes (bench/): ./scripts/ruio bench turns them on.
+option(RESET_UIO_BUILD_BENCHMARKS "Build the benchmarks and the bench nodes of bench/" OFF)
 if(RUIO_SANITIZE)
   # UBSan without its vptr, alignment and null checks: they are on every Eigen access and
   # double the compile time (lmi_design.cpp at -O1: 56 s -> 29 s); ASan reports a null
@@ -116,5 +121,7 @@ install(PROGRAMS bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench
 if(CATKIN_ENABLE_TESTING)
   include(cmake/tests.cmake)
 endif()
-include(cmake/bench.cmake)
-include(cmake/bench_ros.cmake)
+if(RESET_UIO_BUILD_BENCHMARKS)
+  include(cmake/bench.cmake)
+  include(cmake/bench_ros.cmake)
+endif()

@@ -11,6 +11,7 @@
 set -eo pipefail
 # shellcheck source=bench/ros/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/ros/common.sh"
+need_bench_nodes relay_node latency_probe signal_publisher
 PORT="${RUIO_NODE_BENCH_PORT:-11611}"
 SPEC="${RUIO_NODE_BENCH_SPEC:-100:1000 1000:5000 5000:5000}"
 OUT="$WS/bench_results/node_bench"

@@ -11,6 +11,7 @@
 set -eo pipefail
 # shellcheck source=bench/ros/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/ros/common.sh"
+need_bench_nodes latency_probe signal_publisher
 DURATION="${1:-600}"
 EPISODE="${RUIO_SOAK_EPISODE:-30}"
 SAMPLE="${RUIO_SOAK_SAMPLE:-5}"

@@ -1,4 +1,4 @@
-# Google Benchmark binaries, one per bench/*.cpp; built but never run by the tests.
+# Google Benchmark binaries, one per bench/*.cpp (RESET_UIO_BUILD_BENCHMARKS); never run by the tests.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   file(GLOB RUIO_BENCHES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)

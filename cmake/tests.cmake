@@ -1,5 +1,8 @@
 # One gtest binary per file in test/unit (core only, no ROS master needed).
-file(GLOB RUIO_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
+set(RUIO_UNIT_TESTS "")
+if(RESET_UIO_UNIT_TESTS)
+  file(GLOB RUIO_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
+endif()
 foreach(test_src ${RUIO_UNIT_TESTS})
   get_filename_component(test_name ${test_src} NAME_WE)
   catkin_add_gtest(${test_name} ${test_src}

@@ -4,6 +4,14 @@ REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 WS="${RUIO_WS:-$REPO/build}"
 BIN="$WS/devel/lib/reset_uio"
 RESULTS="$REPO/bench/RESULTS.md"
+# The bench nodes are built only with -DRESET_UIO_BUILD_BENCHMARKS=ON (./scripts/ruio bench).
+need_bench_nodes() {
+  local n
+  for n in "$@"; do
+    [ -x "$BIN/$n" ] || { echo "$BIN/$n is missing: build with ./scripts/ruio bench" \
+      "(or catkin_make -DRESET_UIO_BUILD_BENCHMARKS=ON)" >&2; exit 1; }
+  done
+}
 rel() { printf '%s' "${1#"$REPO"/}"; }   # a path as printed: from the repository root
 set +u
 # shellcheck disable=SC1091
