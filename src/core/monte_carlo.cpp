@@ -12,6 +12,7 @@
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/initial_box.h"
+#include "reset_uio/core/number_text.h"
 #include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
@@ -39,6 +40,11 @@ void MonteCarloOptions::validate(int n) const {
     throw Error(ErrorKind::kConfig, "monte_carlo/slab_k", "must be a finite number >= 0");
   supervisor.validate();
   sampling.validate();
+  // A sampled run's steady RMS is over (transient, t_end]: empty, it would be NaN.
+  if (sampling.sampled() && !(sampling.transient < t_end))
+    throw Error(ErrorKind::kConfig, "monte_carlo/t_end",
+                "must exceed the transient window (" + formatShort(sampling.transient) +
+                    " s) on a sampled run: the steady RMS is over t > transient");
 }
 
 std::vector<int> defaultUncertainStates(const Matrix& C) {

@@ -36,7 +36,7 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   start_delay_ = readDouble(params, "start_delay", kRoot, 0.0);
   wait_for_subscribers_ = readInt(params, "wait_for_subscribers", kRoot, 0);
   frame_id_ = readString(params, "frame_id", kRoot, frame_id_);
-  if (params["publish_clock"]) publish_clock_ = params["publish_clock"].as<bool>(false);
+  publish_clock_ = readBool(params, "publish_clock", kRoot, publish_clock_);  // a typo is an error, not false
 
   if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   u_pub_ = nh_.advertise<Signal>("u", 100);

@@ -169,6 +169,15 @@ TEST(SamplingOptions, BadValuesNameTheOption) {
   SamplingOptions t = at(100.0);
   t.transient = 0.0;
   expectErrorNaming("transient", [&] { t.validate(); });
+  MonteCarloOptions short_run;  // steady RMS over (transient, t_end] would be empty: NaN
+  short_run.sampling = at(100.0);
+  short_run.t_end = short_run.sampling.transient;
+  expectErrorNaming("monte_carlo/t_end", [&] { short_run.validate(3); });
+  short_run.t_end = short_run.sampling.transient + 0.5;
+  EXPECT_NO_THROW(short_run.validate(3));
+  short_run.sampling = at(0.0);  // continuous: no steady window, any t_end
+  short_run.t_end = 1.0;
+  EXPECT_NO_THROW(short_run.validate(3));
   SamplingOptions floor = at(100.0);
   floor.reset_floor = -1.0;
   expectErrorNaming("reset_floor", [&] { floor.validate(); });
