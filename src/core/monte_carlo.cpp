@@ -288,6 +288,10 @@ constexpr CriterionName kCriteria[] = {
 
 }  // namespace
 
+RankCriterion defaultCriterion(const SamplingOptions& sampling) {
+  return sampling.sampled() && sampling.noise_sigma > 0.0 ? RankCriterion::kSteadyRms : RankCriterion::kBoth;
+}
+
 RankCriterion rankCriterionFromString(const std::string& name) {
   std::string names;
   for (const CriterionName& c : kCriteria) {

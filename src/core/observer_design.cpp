@@ -15,8 +15,7 @@ DesignOptions parseDesignOptions(const PlantConfig& plant) {
   options.lmi = parseLmiSection(plant.root);
   options.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
   options.monte_carlo.sampling = parseSamplingKeys(plant.root);  // absent: the exact path
-  const SamplingOptions& sampling = options.monte_carlo.sampling;
-  if (sampling.sampled() && sampling.noise_sigma > 0.0) options.criterion = RankCriterion::kSteadyRms;
+  options.criterion = defaultCriterion(options.monte_carlo.sampling);
   return options;
 }
 
@@ -80,16 +79,6 @@ void requireUsableGrid(const DesignResult& r) {
 // `ruio_design check` accepts: design never writes an observer that check rejects.
 bool rankable(const LmiSolution& s) { return s.f_indefinite && s.stab3.acceptable(); }
 
-// The shortest text that reads back as the same double.
-std::string roundTrip(double value) {
-  char text[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof(text), "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value) break;
-  }
-  return text;
-}
-
 // Which solution of the LMIs was written (lmi_sdp.h), with the quantity it optimises.
 std::string lmiObjectiveNote(const LmiSolution& s, const LmiOptions& o) {
   const std::string name = toString(o.objective);
@@ -120,7 +109,7 @@ void writeNotes(const DesignResult& r, const DesignOptions& o, ObserverConfig& o
                        ", lambda_min = " + std::to_string(s.stab3.lambda_min);
   notes["sector_share"] = formatFixed(100.0 * s.sector_share, 1) + " % of the unit sphere";
   notes["ranking"] = "criterion " + toString(o.criterion) +
-                     (o.criterion == RankCriterion::kResetRate ? " (reset_penalty " + roundTrip(o.reset_penalty) + ")" : "") +
+                     (o.criterion == RankCriterion::kResetRate ? " (reset_penalty " + formatRoundTrip(o.reset_penalty) + ")" : "") +
                      ", law " +
                      std::to_string(static_cast<int>(o.monte_carlo.supervisor.law)) + ", " +
                      std::to_string(o.monte_carlo.trials) + " trials, seed " +

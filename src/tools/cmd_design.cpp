@@ -75,10 +75,8 @@ nlohmann::json candidateJson(const DesignCandidate& c) {
   j["both_improved_share"] = c.ranked ? nlohmann::json(c.mc.both_improved_share) : nlohmann::json();
   j["avg_l2_improvement"] = c.ranked ? nlohmann::json(c.mc.avg_l2_improvement) : nlohmann::json();
   if (c.ranked && c.mc.sampled) {
-    j["avg_transient_l2_improvement"] = c.mc.avg_transient_l2_improvement;
-    j["steady_rms_ratio"] = c.mc.steadyRmsRatio();
+    j.update(sampledJson(c.mc));
     j["avg_resets"] = c.mc.avg_resets;
-    j["resets_per_second"] = c.mc.resets_per_second;
   }
   return j;
 }
@@ -132,10 +130,9 @@ DesignOptions options(const CliArgs& cli, const PlantConfig& plant) {
   o.monte_carlo.sampling = samplingFromFlags(cli, o.monte_carlo.sampling);
   if (cli.has("u")) o.monte_carlo.make_u = signalFromFlag(cli.get("u", ""), "u", plant.sys.q());
   if (cli.has("v")) o.monte_carlo.make_v = signalFromFlag(cli.get("v", ""), "v", plant.sys.m());
-  // The noisy default criterion follows the flags too (parseDesignOptions saw the file only).
-  const SamplingOptions& sampling = o.monte_carlo.sampling;
-  if (!cli.has("criterion") && sampling.sampled() && sampling.noise_sigma > 0.0) o.criterion = RankCriterion::kSteadyRms;
-  o.criterion = rankCriterionFromString(cli.get("criterion", toString(o.criterion)));
+  // The default criterion follows the flags too (parseDesignOptions saw the file only).
+  o.criterion = cli.has("criterion") ? rankCriterionFromString(cli.get("criterion", ""))
+                                     : defaultCriterion(o.monte_carlo.sampling);
   o.reset_penalty = cli.getDouble("reset-penalty", o.reset_penalty);
   o.lmi.options.objective =
       lmiObjectiveFromString(cli.get("objective", toString(o.lmi.options.objective)), "objective");

@@ -4,6 +4,19 @@
 
 namespace reset_uio::tools {
 
+nlohmann::json sampledJson(const MonteCarloSummary& s) {
+  nlohmann::json j = nlohmann::json::object();
+  if (!s.sampled) return j;
+  j["avg_transient_l2_baseline"] = s.avg_transient_l2_baseline;
+  j["avg_transient_l2_reset"] = s.avg_transient_l2_reset;
+  j["avg_steady_rms_baseline"] = s.avg_steady_rms_baseline;
+  j["avg_steady_rms_reset"] = s.avg_steady_rms_reset;
+  j["avg_transient_l2_improvement"] = s.avg_transient_l2_improvement;
+  j["steady_rms_ratio"] = s.steadyRmsRatio();
+  j["resets_per_second"] = s.resets_per_second;
+  return j;
+}
+
 nlohmann::json toJson(const MonteCarloSummary& s) {
   nlohmann::json j;
   j["law"] = static_cast<int>(s.law);
@@ -23,15 +36,7 @@ nlohmann::json toJson(const MonteCarloSummary& s) {
   j["avg_ts_baseline"] = s.avg_ts_baseline;
   j["avg_ts_reset"] = s.avg_ts_reset;
   j["avg_resets"] = s.avg_resets;
-  if (s.sampled) {  // appended keys; the continuous summary's JSON is unchanged
-    j["avg_transient_l2_baseline"] = s.avg_transient_l2_baseline;
-    j["avg_transient_l2_reset"] = s.avg_transient_l2_reset;
-    j["avg_steady_rms_baseline"] = s.avg_steady_rms_baseline;
-    j["avg_steady_rms_reset"] = s.avg_steady_rms_reset;
-    j["avg_transient_l2_improvement"] = s.avg_transient_l2_improvement;
-    j["steady_rms_ratio"] = s.steadyRmsRatio();
-    j["resets_per_second"] = s.resets_per_second;
-  }
+  j.update(sampledJson(s));  // appended keys; the continuous summary's JSON is unchanged
   if (s.kalman) {
     j["avg_transient_l2_kalman"] = s.avg_transient_l2_kalman;
     j["avg_steady_rms_kalman"] = s.avg_steady_rms_kalman;

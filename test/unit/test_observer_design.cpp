@@ -5,8 +5,11 @@
 // notes written to observer.yaml, and the infeasible-grid errors.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "paper_fixture.h"
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/number_text.h"
 #include "reset_uio/core/observer_design.h"
 #include "reset_uio/core/reset_observer.h"
 
@@ -216,6 +219,17 @@ TEST(ObserverDesign, NoisyCriteriaRankByTheirRules) {
   EXPECT_NEAR(summary(0, 0.102, 0).steadyRmsRatio(), 1.02, 1e-12);
   for (const char* name : {"steady_rms", "reset_rate"})
     EXPECT_EQ(toString(rankCriterionFromString(name)), name);
+  // The default: steady_rms only with samples and declared noise, else the paper's rule.
+  SamplingOptions sampling;
+  EXPECT_EQ(defaultCriterion(sampling), RankCriterion::kBoth);
+  sampling.sample_rate = 100.0;
+  EXPECT_EQ(defaultCriterion(sampling), RankCriterion::kBoth);
+  sampling.noise_sigma = 0.05;
+  EXPECT_EQ(defaultCriterion(sampling), RankCriterion::kSteadyRms);
+  // The reset_penalty note reads back exactly.
+  EXPECT_EQ(formatRoundTrip(0.1), "0.1");
+  EXPECT_EQ(formatRoundTrip(2.5e-300), "2.5e-300");
+  EXPECT_EQ(std::strtod(formatRoundTrip(1.0 / 3.0).c_str(), nullptr), 1.0 / 3.0);
 }
 
 TEST(ObserverDesign, NoisyCriteriaNeedTheSampledMonteCarlo) {

@@ -132,6 +132,9 @@ constexpr double kDefaultResetPenalty = 1.0;   // percent per (reset per second)
 RankCriterion rankCriterionFromString(const std::string& name);  // Error(kConfig, "criterion")
 std::string toString(RankCriterion criterion);
 bool needsSampling(RankCriterion criterion);  // kSteadyRms, kResetRate
+// design's default: kSteadyRms when the Monte Carlo is sampled with noise declared (σ > 0),
+// else the paper's kBoth. One rule for the plant file's keys and the CLI's flags.
+RankCriterion defaultCriterion(const SamplingOptions& sampling);
 // true when a ranks strictly better than b (reset_penalty: kResetRate only).
 bool ranksBetter(const MonteCarloSummary& a, const MonteCarloSummary& b, RankCriterion criterion,
                  double reset_penalty = kDefaultResetPenalty);
