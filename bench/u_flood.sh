@@ -18,27 +18,18 @@ rss() { awk '/VmRSS/ {print $2}' "/proc/$NODE_PID/status"; }
 for _ in $(seq 100); do rostopic list 2>/dev/null | grep -q /reset_uio/design && break; sleep 0.2; done
 sleep 1
 before=$(rss)
-python3 - "$MESSAGES" "$MODE" <<'PY'
-import struct, sys, time, rospy
+python3 - "$MESSAGES" "$MODE" "$HERE/ros" <<'PY'
+import sys, time, rospy
+sys.path.insert(0, sys.argv[3])
+from diagnostic_values import status_values
 from reset_uio.msg import Signal
 n, mode = int(sys.argv[1]), sys.argv[2]
 rospy.init_node("u_flood", anonymous=True)
 pub = rospy.Publisher("/u", Signal, queue_size=100000, tcp_nodelay=True)
 counts = {}
-def on_diag(raw):  # diagnostic_msgs/DiagnosticArray by hand (no python diagnostic_msgs here)
-    b, o = raw._buff, 12
-    def string():
-        nonlocal o
-        size, = struct.unpack_from("<I", b, o); o += 4 + size
-        return b[o - size:o].decode()
-    string()  # header.frame_id
-    count, = struct.unpack_from("<I", b, o); o += 4
-    for _ in range(count):
-        o += 1  # level
-        name = string(); string(); string()  # name, message, hardware_id
-        values, = struct.unpack_from("<I", b, o); o += 4
-        kv = [(string(), string()) for _ in range(values)]
-        if "reset_uio: inputs" in name: counts.update(dict(kv))
+def on_diag(raw):
+    kv = status_values(raw, "reset_uio: inputs")
+    if kv: counts.update(kv)
 rospy.Subscriber("/diagnostics", rospy.AnyMsg, on_diag)
 while pub.get_num_connections() == 0: time.sleep(0.05)
 msg = Signal(data=[0.0])

@@ -1,5 +1,6 @@
 #include "reset_uio/ros/estimator_diagnostics.h"
 
+#include <cmath>
 #include <numeric>
 
 #include "reset_uio/core/reset_law.h"
@@ -20,6 +21,17 @@ EstimatorDiagnostics::EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle&
   updater_.add("reset_uio: design", this, &EstimatorDiagnostics::design);
 }
 
+void EstimatorDiagnostics::update() {
+  const ros::Time now = ros::Time::now();
+  // Updater::update() waits for its next slot in ROS time, which after a jump back lies
+  // up to a whole bag pass ahead: publish now, and the slots restart from the new time.
+  if (now < last_update_)
+    updater_.force_update();
+  else
+    updater_.update();
+  last_update_ = now;
+}
+
 void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const ros::Time now = ros::Time::now();
   const double window = last_report_.isZero() ? 0.0 : (now - last_report_).toSec();
@@ -34,15 +46,21 @@ void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& s
   for (int r = 1; r < kRejectReasonCount; ++r)
     status.add(std::string("rejected ") + toString(static_cast<RejectReason>(r)), rejected_[r]);
   status.add("rejected time_jump_back", time_jumps_back_);
-  if (y_count_ == 0 || (now - last_y_).toSec() > kStaleSeconds)
+  status.add("y dropped", y_gaps_.dropped());
+  const double since_y = (now - last_y_).toSec();  // < 0 after ROS time went back
+  if (y_count_ == 0 || std::abs(since_y) > kStaleSeconds)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no y samples");
   else if (total > rejected_total_prev_)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "rejecting samples (see counts)");
+  else if (y_gaps_.dropped() > y_dropped_prev_)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "y samples lost before the node (header.seq gaps: see y dropped)");
   else
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "receiving samples");
   y_count_prev_ = y_count_;
   u_count_prev_ = u_count_;
   rejected_total_prev_ = total;
+  y_dropped_prev_ = y_gaps_.dropped();
   last_report_ = now;
 }
 
@@ -81,7 +99,13 @@ void EstimatorDiagnostics::design(diagnostic_updater::DiagnosticStatusWrapper& s
   status.add("max Re eig(N)", spectralAbscissa(est_.config().cuio.N));
   status.add("vertices", est_.supervisor().vertices().cols());
   status.add("law proven", isProven(est_.options().supervisor.law));
-  status.summary(diagnostic_msgs::DiagnosticStatus::OK, "R-UIO design loaded");
+  if (!design_check_failures_.empty()) {
+    status.add("check failures", design_check_failures_);
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   "the observer fails ruio_design check (running by allow_unchecked_design)");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "R-UIO design loaded");
+  }
 }
 
 }  // namespace reset_uio::ros_io

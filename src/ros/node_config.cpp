@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/design_check.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/yaml_fields.h"
@@ -80,6 +81,19 @@ MarkerOptions parseMarkers(const YAML::Node& root, int n) {
   return markers;
 }
 
+// The checks of `ruio_design check`: a file it rejects (L = 0, N != MA - KC, F definite,
+// tau_j <= 0, ...) runs only with an explicit allow_unchecked_design: true.
+void checkDesign(const YAML::Node& root, NodeConfig& config) {
+  config.allow_unchecked_design =
+      readBool(root, "allow_unchecked_design", kRoot, config.allow_unchecked_design);
+  config.design_check_failures = failedChecks(checkObserverDesign(config.observer));
+  if (!config.design_check_failures.empty() && !config.allow_unchecked_design)
+    throw Error(ErrorKind::kConfig, std::string(kRoot) + "/allow_unchecked_design",
+                "the observer fails `ruio_design check`: " + config.design_check_failures +
+                    "; fix the file, or set allow_unchecked_design: true to run it anyway "
+                    "(with an ERROR diagnostic)");
+}
+
 }  // namespace
 
 NodeConfig parseNodeConfig(const YAML::Node& root) {
@@ -107,6 +121,7 @@ NodeConfig parseNodeConfig(const YAML::Node& root) {
   config.tf = parseTf(root, n);
   config.markers = parseMarkers(root, n);
   config.markers.jump_F = config.observer.reset.F;
+  checkDesign(root, config);
   return config;
 }
 

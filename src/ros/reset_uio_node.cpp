@@ -5,6 +5,7 @@
 #include "reset_uio/core/reset_law.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
+#include "reset_uio/ros/reconfigure_guard.h"
 
 namespace reset_uio::ros_io {
 
@@ -31,6 +32,11 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       diagnostics_(nh_, pnh_, estimator_),
       tf_(config_.tf),
       markers_(config_.markers, config_.frame_id) {
+  if (!config_.design_check_failures.empty()) {
+    ROS_ERROR_STREAM("reset_uio_node: running an observer that fails `ruio_design check` "
+                     "(allow_unchecked_design: true): " << config_.design_check_failures);
+    diagnostics_.setDesignCheckFailures(config_.design_check_failures);
+  }
   restartViews();
   const int out_queue = config_.output_queue_size, in_queue = config_.input_queue_size;
   estimate_pub_ = pnh_.advertise<StateEstimate>("estimate", out_queue);
@@ -57,10 +63,11 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   publishDesign();
   if (config_.markers.enabled)
     marker_timer_ = nh_.createTimer(ros::Duration(config_.markers.period), &ResetUioNode::onMarkerTimer, this);
-  diagnostics_timer_ = nh_.createTimer(ros::Duration(0.1), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  // wall time: diagnostics go on whatever ROS time does (EstimatorDiagnostics::update)
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
   const auto hints = ros::TransportHints().tcpNoDelay();
   u_sub_ = nh_.subscribe<Signal>("u", in_queue, &ResetUioNode::onU, this, hints);
-  y_sub_ = nh_.subscribe<Signal>("y", in_queue, &ResetUioNode::onY, this, hints);
+  y_sub_ = nh_.subscribe("y", in_queue, &ResetUioNode::onYEvent, this, hints);
   ROS_INFO_STREAM("reset_uio_node: n=" << estimator_.n() << " p=" << estimator_.p() << " q="
                   << estimator_.q() << ", law " << describe(config_.estimator.supervisor.law)
                   << ", epsilon " << config_.estimator.supervisor.epsilon << ", x_hat0 "
@@ -129,6 +136,12 @@ void ResetUioNode::onU(const Signal::ConstPtr& msg) {
   }
 }
 
+void ResetUioNode::onYEvent(const ros::MessageEvent<const Signal>& event) {
+  // roscpp numbers header.seq per publisher: a hole is a y lost before this callback
+  diagnostics_.countSequence(event.getPublisherName(), event.getMessage()->header.seq);
+  onY(event.getMessage());
+}
+
 void ResetUioNode::onY(const Signal::ConstPtr& msg) {
   checkTimeJump();
   diagnostics_.countY(ros::Time::now());
@@ -190,23 +203,10 @@ void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
 }
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
-  SupervisorOptions options = estimator_.options().supervisor;
-  try {
-    options.law = resetLawFromInt(c.reset_law);
-    options.epsilon = c.epsilon;
-    options.enable_reset = c.enable_reset;
-    options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
-    options.min_reset_interval = c.min_reset_interval;
-    estimator_.setSupervisorOptions(options);
-    if (c.noise_sigma_auto != estimator_.options().noise_sigma_auto)
-      estimator_.setNoiseSigmaAuto(c.noise_sigma_auto);  // on: a fresh estimate
-    estimator_.setNoiseOptions(c.noise_sigma,
-                               c.reset_floor_auto ? std::nullopt : std::optional(c.reset_floor),
-                               c.reset_floor_kappa);
-  } catch (const Error& err) {
-    ROS_ERROR_STREAM("reset_uio_node: reconfigure refused: " << err.what());
-    return;
-  }
+  // A refused field keeps its effective value in c, which the server then publishes back.
+  for (const std::string& refusal : applyReconfigure(c, estimator_))
+    ROS_WARN_STREAM("reset_uio_node: reconfigure: " << refusal);
+  const SupervisorOptions& options = estimator_.options().supervisor;
   publish_baseline_ = c.publish_baseline;
   ROS_INFO_STREAM("reset_uio_node: from the next sample: law " << describe(options.law)
                   << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset

@@ -18,19 +18,11 @@
 #include "reset_uio/ResetUIOConfig.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
+#include "spin_until.h"
 
 namespace {
 
-template <typename Predicate>
-bool spinUntil(Predicate done, double wall_seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_seconds);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    if (done()) return true;
-    ros::WallDuration(0.005).sleep();
-  }
-  return false;
-}
+using reset_uio::test::spinUntil;
 
 TEST(ReconfigureReinit, LawChangeReinitializeAndTf) {
   ros::NodeHandle nh;

@@ -2,6 +2,7 @@
 // Defaults, every ROS-only key, and errors that name the key. No ROS master needed.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -135,6 +136,40 @@ TEST(NodeConfig, ReconfigureDefaultsAreTheCoresDefaults) {
   EXPECT_EQ(d.noise_sigma_auto, estimator.noise_sigma_auto);
   EXPECT_EQ(d.reset_floor_auto, !estimator.reset_floor.has_value());
   EXPECT_EQ(d.reset_floor_kappa, estimator.reset_floor_kappa);
-  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMin__().reset_law, reset_uio::kFirstResetLaw);
-  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMax__().reset_law, reset_uio::kLastResetLaw);
+  // no min/max: the server would clamp before the node could refuse (reconfigure_guard.h)
+  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMin__().reset_law, std::numeric_limits<int>::min());
+  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMax__().reset_law, std::numeric_limits<int>::max());
+  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMin__().epsilon, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(reset_uio::ResetUIOConfig::__getMax__().epsilon, std::numeric_limits<double>::infinity());
+}
+
+// Issue 14 item 7: an observer that `ruio_design check` rejects stops the node at start-up
+// (the Error names the opt-out), unless allow_unchecked_design: true, which keeps the
+// failed checks for the ERROR diagnostic.
+TEST(NodeConfig, ObserverFailingTheCheckIsRefused) {
+  const NodeConfig ok = parseNodeConfig(paperParams());
+  EXPECT_FALSE(ok.allow_unchecked_design);
+  EXPECT_EQ(ok.design_check_failures, "");
+  YAML::Node p = paperParams();
+  p["uio"]["L"] = std::vector<std::vector<double>>(3, std::vector<double>(2, 0.0));
+  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  try {
+    parseNodeConfig(p);
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("error_identity"), std::string::npos) << e.what();
+  }
+  p["allow_unchecked_design"] = true;
+  const NodeConfig unchecked = parseNodeConfig(p);
+  EXPECT_TRUE(unchecked.allow_unchecked_design);
+  EXPECT_EQ(unchecked.design_check_failures.rfind("error_identity = ", 0), 0u)
+      << unchecked.design_check_failures;
+  p["allow_unchecked_design"] = "yes please";
+  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  // F definite and tau_j < 0 stop it as well
+  p = paperParams();
+  p["reset"]["F"] = std::vector<std::vector<double>>{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  p = paperParams();
+  p["reset"]["tau_j"] = -1.0;
+  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
 }

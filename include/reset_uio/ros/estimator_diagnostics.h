@@ -1,10 +1,16 @@
 #pragma once
 // /diagnostics of reset_uio_node (diagnostic_updater), three statuses:
 //   "reset_uio: inputs"    y and u rates (Hz, ROS time), rejected samples by reason
-//                          (RejectReason names, plus time_jump_back); WARN while samples
-//                          are being rejected or no y arrived for 2 s, OK otherwise
+//                          (RejectReason names, plus time_jump_back), "y dropped" (holes in
+//                          header.seq: lost before the callback, sequence_gaps.h); WARN
+//                          while samples are being rejected or dropped or no y arrived for
+//                          2 s, OK otherwise
 //   "reset_uio: observer"  initialised, reset count, time since last reset, law, epsilon
-//   "reset_uio: design"    lambda_f, lambda_j, tau_j, margin, max Re eig(N), vertex count
+//   "reset_uio: design"    lambda_f, lambda_j, tau_j, margin, max Re eig(N), vertex count;
+//                          ERROR naming the failed checks when the observer fails
+//                          `ruio_design check` and runs by allow_unchecked_design
+// update() publishes at the updater's period of ROS time and keeps doing so when ROS time
+// goes back (rosbag play --loop): diagnostic_updater alone would wait for the old time.
 #include <array>
 #include <string>
 
@@ -12,6 +18,7 @@
 #include <ros/ros.h>
 
 #include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/ros/sequence_gaps.h"
 
 namespace reset_uio::ros_io {
 
@@ -23,8 +30,11 @@ class EstimatorDiagnostics {
   void countU() { ++u_count_; }
   void countRejected(RejectReason reason) { ++rejected_[static_cast<int>(reason)]; }
   void countTimeJumpBack() { ++time_jumps_back_; }
+  // Holes in y's header.seq, per publishing node (MessageEvent::getPublisherName).
+  void countSequence(const std::string& publisher, uint32_t seq) { y_gaps_.observe(publisher, seq); }
+  void setDesignCheckFailures(const std::string& failures) { design_check_failures_ = failures; }
   int rejected(RejectReason reason) const { return rejected_[static_cast<int>(reason)]; }
-  void update() { updater_.update(); }
+  void update();
   void forceUpdate() { updater_.force_update(); }
 
  private:
@@ -38,7 +48,10 @@ class EstimatorDiagnostics {
   int time_jumps_back_ = 0;
   long y_count_ = 0, u_count_ = 0, y_count_prev_ = 0, u_count_prev_ = 0;
   int rejected_total_prev_ = 0;
-  ros::Time last_y_, last_report_;
+  SequenceGaps y_gaps_;
+  long y_dropped_prev_ = 0;
+  std::string design_check_failures_;
+  ros::Time last_y_, last_report_, last_update_;
 };
 
 }  // namespace reset_uio::ros_io

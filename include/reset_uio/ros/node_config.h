@@ -18,6 +18,9 @@
 //        position_indices: [0, 1, 2]}      x̂ entries used as translation x, y, z
 //   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0,
 //             cone: {enabled: true, radius_factor: 1.5, min_radius: 0.5, segments: 64}}
+//   allow_unchecked_design: false  the observer sections must pass `ruio_design check`
+//                                  (checkObserverDesign, design_check.h) or the node refuses
+//                                  to start; true: it runs, with an ERROR diagnostic
 // Errors are reset_uio::Error naming the key ("~tf/position_indices").
 #include <string>
 #include <vector>
@@ -63,6 +66,8 @@ struct NodeConfig {
   int output_queue_size = 1000;   // per-sample publishers
   TfOptions tf;
   MarkerOptions markers;
+  bool allow_unchecked_design = false;
+  std::string design_check_failures;  // failedChecks() of the observer; empty: all hold
 };
 
 // root: the private param tree (param_tree.h). Throws reset_uio::Error naming the key.

@@ -10,6 +10,9 @@
 // Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s),
 // ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
 // advance (input_stamp_not_increasing); a zero stamp means "now". Time is ROS time (/use_sim_time works).
+// y lost before the callback shows as "y dropped" (header.seq holes); /diagnostics keeps
+// coming when ROS time goes back; a refused dynamic_reconfigure field keeps its effective
+// value (reconfigure_guard.h).
 #include <memory>
 #include <optional>
 
@@ -31,12 +34,14 @@ namespace reset_uio::ros_io {
 
 class ResetUioNode {
  public:
-  // Loads and checks every param first; throws reset_uio::Error naming the key, before
-  // any topic is subscribed or advertised.
+  // Loads and checks every param first, and the observer as `ruio_design check` does
+  // (unless allow_unchecked_design); throws reset_uio::Error naming the key, before any
+  // topic is subscribed or advertised.
   ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
   void onU(const Signal::ConstPtr& msg);
+  void onYEvent(const ros::MessageEvent<const Signal>& event);  // counts seq holes, then onY
   void onY(const Signal::ConstPtr& msg);
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
@@ -64,7 +69,8 @@ class ResetUioNode {
   ros::Publisher kalman_pub_, gdm_pub_;
   ros::Subscriber u_sub_, y_sub_;
   ros::ServiceServer reinit_srv_;
-  ros::Timer marker_timer_, diagnostics_timer_;
+  ros::Timer marker_timer_;
+  ros::WallTimer diagnostics_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<ResetUIOConfig>> reconfigure_;
 };
 
