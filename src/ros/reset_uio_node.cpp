@@ -136,12 +136,6 @@ void ResetUioNode::onU(const Signal::ConstPtr& msg) {
   }
 }
 
-void ResetUioNode::onYEvent(const ros::MessageEvent<const Signal>& event) {
-  // roscpp numbers header.seq per publisher: a hole is a y lost before this callback
-  diagnostics_.countSequence(event.getPublisherName(), event.getMessage()->header.seq);
-  onY(event.getMessage());
-}
-
 void ResetUioNode::onY(const Signal::ConstPtr& msg) {
   checkTimeJump();
   diagnostics_.countY(ros::Time::now());
@@ -241,6 +235,12 @@ void ResetUioNode::publishDesign() {
 
 void ResetUioNode::restartViews() {
   markers_.restart(estimator_.initialSet().edges);
+}
+
+void ResetUioNode::onYEvent(const ros::MessageEvent<const Signal>& event) {
+  // roscpp numbers header.seq per publisher: a hole is a y lost before this callback
+  diagnostics_.countSequence(event.getPublisherName(), event.getMessage()->header.seq);
+  onY(event.getMessage());
 }
 
 }  // namespace reset_uio::ros_io

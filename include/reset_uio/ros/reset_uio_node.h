@@ -41,11 +41,11 @@ class ResetUioNode {
 
  private:
   void onU(const Signal::ConstPtr& msg);
-  void onYEvent(const ros::MessageEvent<const Signal>& event);  // counts seq holes, then onY
   void onY(const Signal::ConstPtr& msg);
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);
+  void onYEvent(const ros::MessageEvent<const Signal>& event);  // counts seq holes, then onY
 
   double stampOf(const Signal& msg) const;       // seconds; zero stamp → now
   bool stampInFuture(double t, const char* topic);
