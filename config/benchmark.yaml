@@ -1,13 +1,15 @@
 # ruio_design benchmark config/benchmark.yaml --report=doc/benchmark.md (issue 18): the
 # C-UIO, the R-UIO (design's pick, the auto reset floor of each sigma) and the Kalman
 # baselines on the same sampled, noisy runs. Per plant: the plant YAML (its monte_carlo:
-# box, half_width, uncertain set x(0), x_hat(0) = 0 and the R-UIO's box as in design's
-# Monte Carlo), the observer design wrote for it, the rate, the run length, the transient
-# window and the unknown inputs v (signal_generator.h; a list is the sum of its signals),
-# in the plant's units of v. Paths are relative to this file.
+# box, the uncertain set and half_width of x_hat0: zero, slab_k), the observer design wrote
+# for it, the rate, the run length, the transient window and the unknown inputs v
+# (signal_generator.h; a list is the sum of its signals), in the plant's units of v. Paths
+# are relative to this file.
 trials: 30                       # runs per cell, x(0) drawn from the box (seeded)
 seed: 1                          # x(0) of trial k, noise seed seed + k, random walks seed + k
 noise_sigmas: [0, 0.01, 0.05, 0.2]   # std of the white noise on every output (units of y)
+x_hat0: from_output              # every estimator starts from y(0), as users run it (default);
+                                 # zero: x_hat(0) = 0, the paper's protocol; a plant may override
 plants:
   - name: paper                  # the paper's example; v enters x1' (D = [-1, 0, 0])
     plant: paper_example_plant.yaml

@@ -9,6 +9,7 @@
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/kalman_baselines.h"
+#include "reset_uio/core/output_initialization.h"
 #include "reset_uio/core/reset_observer.h"
 #include "reset_uio/core/sampled_metrics.h"
 #include "reset_uio/core/sampled_plant.h"
@@ -21,16 +22,24 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// (C-Obs) alone on the samples, as SampledEstimator's baseline runs it: started at x̂(0)
-// with y(0), then flowed with u held and y linear between samples.
+// x̂(0) of every estimator of the trial at its first sample y(0): the given x̂(0) (zero), or
+// from_output's from y(0) (initialVertexSet, as SampledEstimator::start computes it).
+Vector trialStart(const TrialInputs& in, const Matrix& C, const Vector& y0) {
+  const SimulationOptions& sim = in.simulation;
+  return initialVertexSet(sim.x_hat0_mode, sim.x_hat0.size() ? sim.x_hat0 : Vector::Zero(C.cols()),
+                          InitialBox{sim.box_lower, sim.box_upper}, C, y0, sim.slab_k, in.sampling.noise_sigma)
+      .x_hat0;
+}
+
+// (C-Obs) alone on the samples, as SampledEstimator's baseline runs it: started at the
+// trial's x̂(0) (trialStart) with y(0), then flowed with u held and y linear between samples.
 class CuioColumn : public BenchmarkEstimator {
  public:
   CuioColumn(const ObserverConfig& config, const TrialInputs& in)
-      : observer_(config.cuio, config.plant.C),
-        x_hat0_(in.simulation.x_hat0.size() ? in.simulation.x_hat0 : Vector::Zero(config.plant.n())) {}
+      : observer_(config.cuio, config.plant.C), C_(config.plant.C), in_(in) {}
   void process(const Sample& s) override {
     if (started_) observer_.flow(s.t - t_last_, s.u, y_last_, s.y);
-    else observer_.initialize(x_hat0_, s.y);
+    else observer_.initialize(trialStart(in_, C_, s.y), s.y);
     started_ = true;
     t_last_ = s.t;
     y_last_ = s.y;
@@ -40,7 +49,9 @@ class CuioColumn : public BenchmarkEstimator {
 
  private:
   ResetObserver observer_;
-  Vector x_hat0_, y_last_, x_hat_;
+  Matrix C_;
+  TrialInputs in_;
+  Vector y_last_, x_hat_;
   double t_last_ = 0.0;
   bool started_ = false;
 };
@@ -65,18 +76,21 @@ class RuioColumn : public BenchmarkEstimator {
   long resets_ = 0;
 };
 
-// A Kalman baseline (sample_filter.h) from x̂(0) with P0 = the mean square error of x̂(0)
-// over the trial's box (initialCovariance), as KalmanBaselines starts it beside the
-// R-UIO; v̂ is the filter's estimate of v over the last interval.
+// A Kalman baseline (sample_filter.h), started as KalmanBaselines starts it beside the
+// R-UIO: at the first sample, the prior x̂(0) = the trial's (trialStart: 0, or from y(0))
+// with P0 = the mean square error of x̂(0) over the trial's box (initialCovariance); its
+// k = 0 update with y(0) then shrinks P along the measured directions to ≤ σ² (the slab).
+// v̂ is the filter's estimate of v over the last interval.
 template <typename Filter>
 class FilterColumn : public BenchmarkEstimator {
  public:
   FilterColumn(std::unique_ptr<Filter> filter, const ObserverConfig& config, const TrialInputs& in)
-      : filter_(std::move(filter)) {
-    const Vector x_hat0 = in.simulation.x_hat0.size() ? in.simulation.x_hat0 : Vector::Zero(config.plant.n());
-    filter_->reset(x_hat0, initialCovariance(x_hat0, in.simulation.box_lower, in.simulation.box_upper));
-  }
+      : filter_(std::move(filter)), C_(config.plant.C), in_(in) {}
   void process(const Sample& s) override {
+    if (!filter_->initialized()) {
+      const Vector x_hat0 = trialStart(in_, C_, s.y);
+      filter_->reset(x_hat0, initialCovariance(x_hat0, in_.simulation.box_lower, in_.simulation.box_upper));
+    }
     const FilterStep step = filter_->step(s);
     if (step.status == SampleStatus::kRejected)
       throw Error(ErrorKind::kInput, "sample_rate", "sample at t = " + std::to_string(s.t) +
@@ -88,6 +102,8 @@ class FilterColumn : public BenchmarkEstimator {
 
  private:
   std::unique_ptr<Filter> filter_;
+  Matrix C_;
+  TrialInputs in_;
 };
 
 // The v of one trial: a SignalGenerator, or the sum of a list of them; a random walk's
@@ -119,6 +135,16 @@ std::string plantPath(const BenchmarkPlant& plant, const std::string& field) {
 }
 
 }  // namespace
+
+InitialEstimate benchmarkStartFromString(const std::string& text, const std::string& path) {
+  if (text == "zero") return InitialEstimate::kGiven;
+  if (text == "from_output") return InitialEstimate::kFromOutput;
+  throw Error(ErrorKind::kConfig, path, "expected zero or from_output, got '" + text + "'");
+}
+
+const char* benchmarkStartName(InitialEstimate mode) {
+  return mode == InitialEstimate::kFromOutput ? "from_output" : "zero";
+}
 
 void BenchmarkPlant::validate() const {
   if (name.empty()) throw Error(ErrorKind::kConfig, "plants/name", "must not be empty");
@@ -177,6 +203,8 @@ TrialInputs benchmarkTrialInputs(const BenchmarkPlant& plant, const BenchmarkSig
   mc.t_end = plant.t_end;
   mc.make_u = nullptr;  // u = 0: the estimators are linear in the known u, it changes no error
   mc.make_v = nullptr;
+  mc.x_hat0_mode = plant.x_hat0_mode;  // the suite's x_hat0 decides, not the plant file's
+  mc.x_hat0.resize(0);                 // zero: x̂(0) = 0 (the paper)
   const Matrix X0 = monteCarloInitialStates(n, mc);
   TrialInputs in;
   in.simulation = monteCarloTrialOptions(plant.observer, mc, X0.col(trial));
@@ -303,8 +331,9 @@ std::vector<BenchmarkCell> runBenchmark(const std::vector<BenchmarkPlant>& plant
 }
 
 // The suite file's keys (a typo must not silently fall back to a default).
-const KnownKeys kSuiteKeys = {"trials", "seed", "noise_sigmas", "plants"};
-const KnownKeys kSuitePlantKeys = {"name", "plant", "observer", "sample_rate", "t_end", "transient", "signals"};
+const KnownKeys kSuiteKeys = {"trials", "seed", "noise_sigmas", "x_hat0", "plants"};
+const KnownKeys kSuitePlantKeys = {"name",   "plant",     "observer", "sample_rate",
+                                   "t_end",  "transient", "x_hat0",   "signals"};
 
 BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
   namespace fs = std::filesystem;
@@ -320,6 +349,8 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
   o.seed = static_cast<std::uint64_t>(seed);
   if (root["noise_sigmas"].IsDefined()) o.noise_sigmas = readDoubleList(root, "noise_sigmas", "");
   o.validate();
+  const InitialEstimate suite_start =
+      benchmarkStartFromString(readString(root, "x_hat0", "", "from_output"), "x_hat0");
   const YAML::Node plants = requireKey(root, "plants", "");
   if (!plants.IsSequence() || plants.size() == 0)
     throw Error(ErrorKind::kConfig, "plants", "expected a non-empty list of plants");
@@ -351,6 +382,9 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
     p.sample_rate = readPositive(node, "sample_rate", where, declared.sampled() ? declared.sample_rate : 100.0);
     p.t_end = readPositive(node, "t_end", where, p.t_end);
     p.transient = readPositive(node, "transient", where, p.transient);
+    p.x_hat0_mode = node["x_hat0"].IsDefined()
+                        ? benchmarkStartFromString(readString(node, "x_hat0", where, ""), where + "/x_hat0")
+                        : suite_start;
     const YAML::Node signals = requireKey(node, "signals", where);
     if (!signals.IsMap() || signals.size() == 0)
       throw Error(ErrorKind::kConfig, where + "/signals", "expected a mapping NAME: SIGNAL (at least one)");

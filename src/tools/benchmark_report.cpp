@@ -197,9 +197,16 @@ std::vector<std::string> writeBenchmarkReport(const BenchmarkRun& run, const std
      << "`python3 scripts/plot_benchmark.py " << base << "_data/cells.csv " << base << "`.\n\n"
      << "Every cell is the mean over its trials of the node's sampled path (`simulateSampled`'s loop): the plant "
         "sampled exactly at its rate, u = 0, v held over each step, white noise of std σ on every output; "
-        "trial k starts from the k-th x(0) drawn from the plant's `monte_carlo:` box, with x̂(0) = 0 and the "
-        "Monte Carlo trial's box of x(0) (the measured states pinned, the others ± `half_width`), noise "
-        "seed " << o.seed << " + k; the same k gives the same x(0) and noise in every cell of a plant. "
+        "trial k starts from the k-th x(0) drawn from the plant's `monte_carlo:` box, noise seed "
+     << o.seed << " + k; the same k gives the same x(0) and noise in every cell of a plant. "
+        "Start `x_hat0: from_output` (each plant says which it has), as users run the node: every estimator "
+        "from x̂(0) = c + C⁺(y(0) − C c) (c the box centre, C⁺ the pseudo-inverse: y(0) in the measured "
+        "directions, c in the others) on the whole x(0) box; the R-UIO's vertex set = that box cut by the slab "
+        "|C x − y(0)| ≤ `slab_k` σ; the Kalman filters from the same x̂(0) with P0 = the mean square error of "
+        "x̂(0) over the box, whose own first update with y(0) (R = σ² I) shrinks P along the measured "
+        "directions to ≤ σ², the slab's Gaussian form (the node's `KalmanBaselines` start). All four get the "
+        "same box, the same y(0) and the same σ; none knows more than another. Start `zero` (the paper's protocol): x̂(0) = 0 "
+        "for all, the R-UIO's box the Monte Carlo trial's (measured states pinned, the others ± `half_width`). "
         "transient ‖e‖₂ = ‖e‖₂ over [0, transient]; steady RMS = RMS of ‖e‖ after it; v̂ RMS error = RMS of "
         "‖v̂ − v‖ after it (v the value held over the last interval; `-`: the estimator gives no v̂, the "
         "UIOs' v̂ is another issue); resets/run: the R-UIO's; CPU µs/sample: std::chrono::steady_clock around "
@@ -210,7 +217,8 @@ std::vector<std::string> writeBenchmarkReport(const BenchmarkRun& run, const std
     md << "## " << p.name << "\n\n"
        << p.observer.plant.n() << " states, " << p.observer.plant.p() << " outputs, " << p.observer.plant.m()
        << " unknown input(s); " << formatShort(p.sample_rate) << " Hz, " << formatShort(p.t_end)
-       << " s per run, transient window " << formatShort(p.transient) << " s; R-UIO at λ_f = "
+       << " s per run, transient window " << formatShort(p.transient) << " s, start `x_hat0: "
+       << benchmarkStartName(p.x_hat0_mode) << "`; R-UIO at λ_f = "
        << formatShort(p.observer.reset.lambda_f) << ", λ_j = " << formatShort(p.observer.reset.lambda_j)
        << ", τ_j = " << formatShort(p.observer.reset.tau_j) << " (`" << p.observer_file << "`). Unknown inputs:";
     for (const BenchmarkSignal& s : p.signals) {

@@ -20,7 +20,7 @@ const char* kUsage =
     "Runs every estimator (C-UIO, R-UIO of the plant's observer file with the auto reset floor)\n"
     "on the same sampled, noisy runs: per plant of BENCHMARK.yaml (config/benchmark.yaml), per\n"
     "unknown input v of its signals: and per noise sigma of noise_sigmas:, N trials from x(0)\n"
-    "drawn from the plant's monte_carlo: box (x_hat(0) = 0, the Monte Carlo trial's box), noise\n"
+    "drawn from the plant's monte_carlo: box (x_hat0: from_output or zero, see the file), noise\n"
     "seed = seed + trial. Per cell, means over the trials of the transient ||e||2 (over [0,\n"
     "transient]), the steady RMS of ||e|| after it, the RMS error of v_hat (estimators that give\n"
     "one), the resets per run and the CPU time per sample of each estimator's step (indicative).\n"

@@ -20,9 +20,10 @@ using test::sourcePath;
 using test::TempDir;
 using test::write;
 
-BenchmarkPlant tinyPaperPlant() {
+BenchmarkPlant tinyPaperPlant(InitialEstimate start = InitialEstimate::kGiven) {
   BenchmarkPlant p;
   p.name = "paper";
+  p.x_hat0_mode = start;  // kGiven: the suite's x_hat0: zero
   p.observer = paperObserver();
   p.sample_rate = 100.0;
   p.t_end = 3.0;
@@ -47,7 +48,9 @@ const EstimatorCellMetrics& column(const std::vector<EstimatorCellMetrics>& cols
 }
 
 TEST(EstimatorBenchmark, TrialEqualsSimulateSampledOfTheSameSeed) {
-  const BenchmarkPlant plant = tinyPaperPlant();
+  for (const InitialEstimate start : {InitialEstimate::kGiven, InitialEstimate::kFromOutput}) {
+  SCOPED_TRACE(benchmarkStartName(start));
+  const BenchmarkPlant plant = tinyPaperPlant(start);
   const BenchmarkOptions o = tinyOptions();
   for (const BenchmarkSignal& signal : plant.signals) {
     for (int trial = 0; trial < o.trials; ++trial) {
@@ -89,10 +92,52 @@ TEST(EstimatorBenchmark, TrialEqualsSimulateSampledOfTheSameSeed) {
       EXPECT_TRUE(std::isnan(c.v_hat_rms) && std::isnan(r.v_hat_rms));  // the UIOs give no v̂ (yet)
       EXPECT_GE(c.cpu_us_per_sample, 0.0);
       EXPECT_GT(r.cpu_us_per_sample, 0.0);
-      // The R-UIO is at work: it resets and beats its C-UIO's transient here.
-      EXPECT_GT(r.resets, 0.0);
-      EXPECT_LT(r.transient_l2, c.transient_l2);
+      // The R-UIO is at work: it resets and beats its C-UIO's transient here (from y(0) the
+      // paper's design gains nothing: the first measurement already did the first jump's work).
+      if (start == InitialEstimate::kGiven) {
+        EXPECT_GT(r.resets, 0.0);
+        EXPECT_LT(r.transient_l2, c.transient_l2);
+      }
     }
+  }
+  }
+}
+
+// from_output, hand case: the paper's C = [e1ᵀ; e3ᵀ], the box [-20, 20]³ (centre 0), so
+// x̂(0) = c + C⁺(y(0) - C c) = (y1(0), 0, y2(0)) for every estimator at its first sample.
+// The filters' k = 0 update leaves it there (zero innovation) and shrinks P(x1), P(x3) to
+// below σ² while P(x2) keeps the box's 40²/12; zero starts every estimator at 0.
+TEST(EstimatorBenchmark, FromOutputStartsEveryEstimatorFromTheFirstMeasurement) {
+  const BenchmarkOptions o = tinyOptions(1);
+  const double sigma = 0.05;
+  const Vector y0 = (Vector(2) << 3.0, -4.0).finished();
+  const Sample first{0.0, Vector::Zero(1), y0};
+  for (const InitialEstimate start : {InitialEstimate::kGiven, InitialEstimate::kFromOutput}) {
+    const BenchmarkPlant plant = tinyPaperPlant(start);
+    const TrialInputs in = benchmarkTrialInputs(plant, plant.signals[0], sigma, 0, o);
+    EXPECT_EQ(in.simulation.x_hat0_mode, start);
+    const Vector expected = start == InitialEstimate::kFromOutput ? (Vector(3) << 3.0, 0.0, -4.0).finished()
+                                                                  : Vector::Zero(3).eval();
+    if (start == InitialEstimate::kFromOutput) {  // the honest box, not the trial's oracle box
+      EXPECT_EQ(in.simulation.box_lower, Vector::Constant(3, -20.0));
+      EXPECT_EQ(in.simulation.box_upper, Vector::Constant(3, 20.0));
+    }
+    for (const BenchmarkEstimatorKind& kind : defaultBenchmarkEstimators()) {
+      SCOPED_TRACE(kind.name + " " + benchmarkStartName(start));
+      std::unique_ptr<BenchmarkEstimator> e = kind.make(plant.observer, in);
+      e->process(first);
+      if (kind.name == "C-UIO" || kind.name == "R-UIO" || start == InitialEstimate::kFromOutput)
+        EXPECT_LT((e->estimate() - expected).norm(), 1e-9);
+    }
+    if (start != InitialEstimate::kFromOutput) continue;
+    AugmentedKalmanOptions ko;
+    ko.noise_sigma = sigma;
+    AugmentedKalman kf(plant.observer.plant, ko);  // as the column starts it
+    kf.reset(expected, initialCovariance(expected, in.simulation.box_lower, in.simulation.box_upper));
+    kf.step(first);
+    EXPECT_LT(kf.covariance()(0, 0), sigma * sigma);
+    EXPECT_LT(kf.covariance()(2, 2), sigma * sigma);
+    EXPECT_NEAR(kf.covariance()(1, 1), 40.0 * 40.0 / 12.0, 1e-6 * 40.0 * 40.0);
   }
 }
 
@@ -105,6 +150,7 @@ TEST(EstimatorBenchmark, TrialInputsAreTheMonteCarloTrialsWithSeededNoiseAndWalk
   const Matrix X0 = monteCarloInitialStates(3, mc);
   for (int k = 0; k < 3; ++k) {
     const TrialInputs in = benchmarkTrialInputs(plant, plant.signals[1], 0.2, k, o);
+    EXPECT_EQ(in.simulation.x_hat0_mode, InitialEstimate::kGiven);
     EXPECT_EQ((in.simulation.x0 - X0.col(k)).norm(), 0.0);
     EXPECT_EQ(in.simulation.x_hat0.norm(), 0.0);
     // x2 is not measured: x0 ± half_width 5; x1, x3 pinned (monteCarloTrialOptions).
@@ -254,6 +300,7 @@ TEST(EstimatorBenchmark, BadOptionsAreNamed) {
 TEST(EstimatorBenchmark, TheSuiteFileLoadsAndBadFilesAreNamed) {
   const BenchmarkSuite suite = loadBenchmarkSuite(sourcePath("config/benchmark.yaml"));
   ASSERT_EQ(suite.plants.size(), 3u);
+  for (const BenchmarkPlant& p : suite.plants) EXPECT_EQ(p.x_hat0_mode, InitialEstimate::kFromOutput) << p.name;
   EXPECT_EQ(suite.plants[0].name, "paper");
   EXPECT_EQ(suite.plants[1].name, "dc_motor");
   EXPECT_EQ(suite.plants[2].name, "vehicle_lateral");
@@ -296,6 +343,20 @@ TEST(EstimatorBenchmark, TheSuiteFileLoadsAndBadFilesAreNamed) {
   expectErrorNaming("'t_ned'; did you mean 't_end'", [&] {  // a typo is refused, not ignored
     loadBenchmarkSuite(suiteWith("  - {name: a, plant: " + plant + ", observer: " + observer +
                                  ", t_ned: 5, signals: {z: {type: constant}}}\n"));
+  });
+  // x_hat0: from_output by default, zero for the suite, a plant's own key wins; bad values named.
+  EXPECT_EQ(loadBenchmarkSuite(suiteWith(good)).plants[0].x_hat0_mode, InitialEstimate::kFromOutput);
+  write(dir.file("z.yaml"), "trials: 1\nx_hat0: zero\nplants:\n" + good +
+                                "  - {name: b, x_hat0: from_output, plant: " + plant + ", observer: " + observer +
+                                ", t_end: 2, transient: 1, signals: {zero: {type: constant}}}\n");
+  const BenchmarkSuite mixed = loadBenchmarkSuite(dir.file("z.yaml"));
+  EXPECT_EQ(mixed.plants[0].x_hat0_mode, InitialEstimate::kGiven);
+  EXPECT_EQ(mixed.plants[1].x_hat0_mode, InitialEstimate::kFromOutput);
+  write(dir.file("y.yaml"), "trials: 1\nx_hat0: zeros\nplants:\n" + good);
+  expectErrorNaming("x_hat0: expected zero or from_output, got 'zeros'", [&] { loadBenchmarkSuite(dir.file("y.yaml")); });
+  expectErrorNaming("plants/1/x_hat0: expected zero or from_output, got 'given'", [&] {
+    loadBenchmarkSuite(suiteWith("  - {name: a, x_hat0: given, plant: " + plant + ", observer: " + observer +
+                                 ", signals: {z: {type: constant}}}\n"));
   });
   write(dir.file("f.yaml"), "trails: 3\nplants: []\n");
   expectErrorNaming("did you mean 'trials'", [&] { loadBenchmarkSuite(dir.file("f.yaml")); });

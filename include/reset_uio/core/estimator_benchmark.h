@@ -6,7 +6,7 @@
 // held over each step, y + white noise of std σ), every estimator fed the same samples.
 // Trial k (0-based) starts from the k-th x(0) of monteCarloInitialStates (the plant's
 // monte_carlo: box, `seed`) with the Monte Carlo trial's x̂(0) and box of x(0)
-// (monteCarloTrialOptions: the design tool's setting), noise seed `seed + k`, and a random
+// (monteCarloTrialOptions) for the plant's x_hat0 (BenchmarkStart), noise seed `seed + k`, and a random
 // walk v seeded with its own seed + k; the same k gives the same x(0), noise and walk in
 // every cell, so the cells differ only in v and σ.
 // Per estimator and cell, means over the trials of: the transient ‖e‖₂ over [0, transient]
@@ -39,8 +39,24 @@ struct BenchmarkSignal {
   YAML::Node spec;
 };
 
+// How every estimator of a plant starts (the suite's key x_hat0: zero | from_output):
+//   from_output (default; what users run, output_initialization.h): every estimator from
+//     x̂(0) = c + C⁺ (y(0) - C c) (c the box centre) on the whole x(0) box; the R-UIO's vertex
+//     set = that box cut by the slab |C x - y(0)| ≤ slab_k σ (SampledEstimator's from_output);
+//     the Kalman filters from the same x̂(0) with P0 = initialCovariance(x̂(0), box), as
+//     KalmanBaselines starts them beside the node's R-UIO: their k = 0 update with y(0) (R =
+//     σ² I) then shrinks P along the measured directions to ≤ σ², the slab's Gaussian form.
+//     Same box, same y(0), same σ for all four: no estimator knows more than another.
+//   zero (the paper's protocol): x̂(0) = 0 for all, the UIOs' vertex set the Monte Carlo
+//     trial's box (measured states pinned to the truth, the others ± half_width), the
+//     filters P0 = initialCovariance(0, that box) (as above).
+// "zero" | "from_output"; Error(kConfig, path) naming both otherwise.
+InitialEstimate benchmarkStartFromString(const std::string& text, const std::string& path);
+const char* benchmarkStartName(InitialEstimate mode);  // "zero" | "from_output"
+
 struct BenchmarkPlant {
   std::string name;
+  InitialEstimate x_hat0_mode = InitialEstimate::kFromOutput;  // see benchmarkStartFromString
   std::string plant_file, observer_file;  // where they came from (loadBenchmarkSuite), for the report
   ObserverConfig observer;        // the R-UIO of design (its C-UIO is the C-UIO column)
   MonteCarloOptions monte_carlo;  // the plant's monte_carlo: section (box, half_width, uncertain)
@@ -122,9 +138,11 @@ std::vector<BenchmarkCell> runBenchmark(const std::vector<BenchmarkPlant>& plant
                                         const std::vector<BenchmarkEstimatorKind>& kinds,
                                         const BenchmarkProgress& progress = {});
 
-// The benchmark file (config/benchmark.yaml): {trials, seed, noise_sigmas, plants: [{name,
-// plant: PLANT.yaml (its monte_carlo: section), observer: OBSERVER.yaml, sample_rate, t_end,
-// transient, signals: {NAME: SPEC, ...}}]}; file paths relative to the benchmark file.
+// The benchmark file (config/benchmark.yaml): {trials, seed, noise_sigmas, x_hat0, plants:
+// [{name, plant: PLANT.yaml (its monte_carlo: section), observer: OBSERVER.yaml, sample_rate,
+// t_end, transient, x_hat0, signals: {NAME: SPEC, ...}}]}; file paths relative to the
+// benchmark file; a plant's x_hat0 overrides the suite's (default from_output), both override
+// the plant file's monte_carlo: x_hat0.
 // Error(kConfig / kIo) naming the key path ("plants/2/observer") or the file.
 struct BenchmarkSuite {
   BenchmarkOptions options;
