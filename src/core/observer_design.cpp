@@ -193,4 +193,14 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
   return r;
 }
 
+void chooseDesign(const PlantConfig& plant, const DesignOptions& options, size_t chosen, DesignResult* r) {
+  if (chosen >= r->feasible.size() || !r->feasible[chosen].ranked)
+    throw Error(ErrorKind::kConfig, "chosen", "not a ranked point of the design");
+  r->chosen = chosen;
+  r->chosen_runs.clear();
+  r->observer = observerConfigFor(plant.sys, r->cuio, r->best().lmi);
+  r->feasible[chosen].mc = runMonteCarlo(r->observer, options.monte_carlo, {}, &r->chosen_runs);
+  writeNotes(*r, options, r->observer);
+}
+
 }  // namespace reset_uio

@@ -16,6 +16,7 @@
 #include "start_flags.h"
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/number_text.h"
+#include "reset_uio/core/gain_design.h"
 #include "reset_uio/core/observer_design.h"
 
 namespace reset_uio::tools {
@@ -27,7 +28,7 @@ const char* kUsage =
     "                          [--objective=O] [--jobs=J] [--sample-rate=HZ] [--noise-sigma=S]\n"
     "                          [--noise-seed=N] [--transient=T] [--reset-floor=V] [--u=SIGNAL]\n"
     "                          [--v=SIGNAL] [--xhat0=from_output|X] [--slab-k=K]\n"
-    "                          [--json] [--quiet]\n\n"
+    "                          [--gain=declared|lqr|optimal|joint] [--json] [--quiet]\n\n"
     "1. C-UIO of (UIO-Cond) from the plant's uio: section.\n"
     "2. Theorem 1 (tau_f = 1) on CSDP at every grid point (plant.yaml lmi: grid:, default\n"
     "   lambda_f = 0.1 + i, lambda_j = 0.1 + 0.1 i, tau_j = 1..10): margin t maximised with\n"
@@ -50,6 +51,14 @@ const char* kUsage =
     "   steady_rms (default when noise is declared: the best transient ||e||2 improvement among\n"
     "   the points whose steady RMS is <= 1.02 x the C-UIO's, ties fewer resets/s) and\n"
     "   reset_rate (transient improvement % - W x resets per second, --reset-penalty=W, default 1).\n"
+    "   --gain=G picks the C-UIO gain K with the reset design (doc/design_tool.md 'Gain and\n"
+    "   reset design together'): declared (default, the plant's uio: gain), lqr, optimal (the\n"
+    "   Ceres gain of 'ruio_design gain' at the declared noise_sigma, W0 of the trials' start)\n"
+    "   or joint: the LQR gain and the Ceres gains at w = 1, 10, 100, 1000 x uio/gain weight,\n"
+    "   each with its grid and Monte Carlo; all (gain, point) pairs ranked together: among the\n"
+    "   R-UIOs whose steady RMS is <= 1.02 x both the declared gain's C-UIO's (the one you would\n"
+    "   otherwise run) and their own C-UIO's, the lowest transient ||e||2; the notes say which\n"
+    "   gain won. optimal and joint need the noisy Monte Carlo (sample_rate, noise_sigma > 0).\n"
     "4. The best is written to OBSERVER.yaml (atomically) with its lambda's, margins, LMI-stab3\n"
     "   verdict and Monte Carlo summary; the feasible-point table goes to stdout (--json: the\n"
     "   JSON of README), the Markdown report to --report. Progress on stderr (--quiet: none).\n"
@@ -163,7 +172,7 @@ void printJson(const DesignResult& r, const std::string& out_path) {
 
 int run(const std::vector<std::string>& args) {
   std::set<std::string> value_flags = {"output", "report", "trials", "seed", "law", "criterion",
-                                       "reset-penalty", "objective", "jobs", "xhat0", "slab-k"};
+                                       "reset-penalty", "objective", "jobs", "xhat0", "slab-k", "gain"};
   value_flags.insert(std::begin(kSamplingFlags), std::end(kSamplingFlags));
   const CliArgs cli(args, value_flags, {"json", "quiet", "no-pictures"});
   const std::string plant_path = cli.positional(0, "PLANT.yaml");
@@ -175,6 +184,7 @@ int run(const std::vector<std::string>& args) {
   const bool quiet = cli.has("quiet");
   const PlantConfig plant = loadPlantConfig(plant_path);
   const DesignOptions o = options(cli, plant);
+  const GainChoice gain = gainChoiceFromString(cli.get("gain", "declared"));  // an error names --gain
 
   ProgressBar grid_bar("LMI grid (" + std::to_string(o.lmi.grid.size()) + " points)", quiet);
   std::optional<ProgressBar> mc_bar;
@@ -190,8 +200,9 @@ int run(const std::vector<std::string>& args) {
                          std::to_string(o.monte_carlo.trials) + " trials)", quiet);
   };
   progress.ranking = [&](size_t done, size_t total) { mc_bar->update(done, total); };
-  DesignResult r = designObserver(plant, o, progress);
+  GainDesignResult joint = designObserverWithGain(plant, o, gain, progress);
   if (mc_bar) mc_bar->finish();
+  DesignResult& r = joint.designs[joint.chosen];
   r.observer.notes["source"] = "ruio_design design " + plant_path;
   writeObserverConfig(r.observer, out_path);
   if (cli.has("report")) {
@@ -209,7 +220,12 @@ int run(const std::vector<std::string>& args) {
     const DesignCandidate& best = r.best();
     std::cout << "chosen (*): lambda_f = " << best.lmi.point.lambda_f << ", lambda_j = "
               << best.lmi.point.lambda_j << ", tau_j = " << best.lmi.point.tau_j << "; "
-              << r.observer.notes.at("monte_carlo") << "\nwritten: " << out_path << "\n";
+              << r.observer.notes.at("monte_carlo") << "\n";
+    if (gain == GainChoice::kJoint)
+      for (size_t g = 0; g < joint.candidates.size(); ++g)
+        std::cout << "gain " << (g == joint.chosen ? "*" : " ") << r.observer.notes.at("gain_candidate_" + std::to_string(g + 1))
+                  << "\n";
+    std::cout << "gain: " << r.observer.notes.at("gain") << "\nwritten: " << out_path << "\n";
   }
   return kOk;
 }
@@ -220,7 +236,7 @@ const RegisterCommand kRegister({"design", "grid of Theorem 1 LMIs + Monte Carlo
                                   {"sample_rate", "--sample-rate"}, {"noise_sigma", "--noise-sigma"},
                                   {"transient", "--transient"}, {"reset_floor", "--reset-floor"},
                                   {"objective", "--objective"}, {"monte_carlo/x_hat0", "--xhat0"},
-                                  {"monte_carlo/slab_k", "--slab-k"}}});
+                                  {"monte_carlo/slab_k", "--slab-k"}, {"gain", "--gain"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

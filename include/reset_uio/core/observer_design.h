@@ -78,6 +78,11 @@ struct DesignProgress {
 DesignResult designObserver(const PlantConfig& plant, const DesignOptions& options,
                             const DesignProgress& progress = {});
 
+// Makes feasible[chosen] the design (a caller that ranks designs itself, gain_design.h):
+// its Monte Carlo runs again for chosen_runs (same trials and seeds, so the same summary),
+// then the observer and its notes. Error(kConfig, "chosen") unless it is a ranked point.
+void chooseDesign(const PlantConfig& plant, const DesignOptions& options, size_t chosen, DesignResult* result);
+
 // The R-UIO of one grid solution on the plant: (P, F, A_R, λ's, t) and H from the solution.
 ObserverConfig observerConfigFor(const LinearSystem& plant, const CuioDesign& cuio,
                                  const LmiSolution& solution);
