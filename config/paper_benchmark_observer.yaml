@@ -68,10 +68,17 @@ sample_rate: 100
 noise_sigma: 0.050000000000000003
 notes:
   feasible_points: 225 of 1000 (79 with F indefinite)
+  gain: "joint: lqr (declared) of 5 gains; reference C-UIO (lqr (declared)) steady RMS 0.0997, this R-UIO 0.0997 (ratio 1.000 <= 1.02 of both the reference and its own C-UIO), transient ||e||2 3.95 (reference C-UIO 8.45)"
+  gain_candidate_1: "lqr (declared): C-UIO transient ||e||2 8.45, steady RMS 0.0997; best R-UIO transient 3.95, steady RMS ratio 1.000"
+  gain_candidate_2: "optimal w=1: C-UIO transient ||e||2 2.73, steady RMS 0.194; best R-UIO transient 2.74, steady RMS ratio 1.942"
+  gain_candidate_3: "optimal w=10: C-UIO transient ||e||2 3.46, steady RMS 0.123; best R-UIO transient 3.46, steady RMS ratio 1.233"
+  gain_candidate_4: "optimal w=100: C-UIO transient ||e||2 4.52, steady RMS 0.105; best R-UIO transient 4.51, steady RMS ratio 1.050"
+  gain_candidate_5: "optimal w=1e+03: C-UIO transient ||e||2 6.1, steady RMS 0.101; best R-UIO transient 6.1, steady RMS ratio 1.012"
   lmi_margins: t = 0.003070, LMI-stab1 0.003070, LMI-stab2 0.003070, min eig P 0.026052 (trace P = 1), lambda_min/lambda_max(P) 0.041
+  lmi_objective: max_margin
   lmi_stab3: marginal, tau_w = 0.000000, lambda_min = -0.000000
-  monte_carlo: "||e||2 improved > 1 %: 99.0 %, T_s improved > 1 %: 0.0 %, both: 0.0 %, avg ||e||2 50.80 %, avg T_s 0.00 %, worse: 0.0 %"
-  monte_carlo_sampled: transient ||e||2 (0-10 s) 12.2 -> 5.37 (50.9 %), steady RMS 0.0997 -> 0.0997 (ratio 1.000), resets 324 per run (16.2 /s), C-UIO -> R-UIO
-  ranking: criterion steady_rms, law 1, 100 trials, seed 1
+  monte_carlo: "||e||2 improved > 1 %: 96.0 %, T_s improved > 1 %: 0.0 %, both: 0.0 %, avg ||e||2 48.46 %, avg T_s 0.00 %, worse: 4.0 %"
+  monte_carlo_sampled: transient ||e||2 (0-10 s) 8.45 -> 3.95 (48.8 %), steady RMS 0.0997 -> 0.0997 (ratio 1.000), resets 371 per run (18.6 /s), C-UIO -> R-UIO
+  ranking: criterion steady_rms, law 1, 50 trials, seed 1
   sector_share: 53.3 % of the unit sphere
   source: ruio_design design config/paper_example_plant.yaml

@@ -43,10 +43,21 @@ TEST(CliBenchmark, QuickRunJsonAndSummary) {
       EXPECT_TRUE(cell["estimators"][kalman]["v_hat_rms"].is_number()) << cell.dump();
       EXPECT_EQ(cell["estimators"][kalman]["resets"], 0.0);
     }
-    EXPECT_GT(c["transient_l2"].get<double>(), 0.0);
-    // On every plant the design tool's R-UIO beats its C-UIO's transient (doc/benchmark.md).
-    EXPECT_LT(r["transient_l2"].get<double>(), c["transient_l2"].get<double>()) << cell.dump();
-    EXPECT_GE(r["resets"].get<double>(), 1.0);
+    const double rt = r["transient_l2"].get<double>(), ct = c["transient_l2"].get<double>();
+    EXPECT_GT(ct, 0.0);
+    // From y(0) (x_hat0: from_output, doc/benchmark.md): the paper's R-UIO beats its C-UIO;
+    // the motor's cannot (y(0) leaves only the current unknown, an interval centred on x̂(0):
+    // no jump helps, no reset, the same error); the vehicle's wins without noise and is within
+    // 5 % of its C-UIO at σ = 0.2.
+    if (cell["plant"] == "paper" || (cell["plant"] == "vehicle_lateral" && cell["noise_sigma"] == 0.0)) {
+      EXPECT_LT(rt, ct) << cell.dump();
+      EXPECT_GE(r["resets"].get<double>(), 1.0);
+    } else if (cell["plant"] == "dc_motor") {
+      EXPECT_NEAR(rt, ct, 1e-9 * ct) << cell.dump();
+      EXPECT_EQ(r["resets"].get<double>(), 0.0);
+    } else {
+      EXPECT_NEAR(rt, ct, 0.05 * ct) << cell.dump();
+    }
   }
   EXPECT_EQ(json["cells"][0]["plant"], "paper");
   EXPECT_EQ(json["cells"][0]["signal"], "slow_sine");
@@ -55,7 +66,8 @@ TEST(CliBenchmark, QuickRunJsonAndSummary) {
   ASSERT_EQ(s.code, 0) << s.err;
   EXPECT_NE(s.out.find("| dc_motor | 0 | "), std::string::npos) << s.out;
   EXPECT_EQ(s.out.find("| paper |"), std::string::npos) << s.out;
-  EXPECT_NE(s.out.find("dc_motor: R-UIO transient ‖e‖₂ below the C-UIO's in 4/4 cells"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("dc_motor: R-UIO transient ‖e‖₂ below the C-UIO's in 0/4 cells"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("within 2× of the better Kalman filter's in 4/4"), std::string::npos) << s.out;
   EXPECT_NE(s.err.find("benchmark (4 cells x 1 trials)"), std::string::npos) << s.err;  // progress on stderr
 }
 

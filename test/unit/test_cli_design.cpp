@@ -176,6 +176,14 @@ TEST(CliDesign, BadInputLeavesNoFile) {
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("lmi/objective"), std::string::npos) << r.err;
   noOutput();
+  // An unknown --gain; joint without the noisy Monte Carlo (the paper plant declares no noise).
+  r = ruio("design '" + kPaperPlant + "' -o '" + obs + "' --gain=jiont --quiet", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--gain: must be declared, lqr, optimal or joint (got 'jiont')"), std::string::npos) << r.err;
+  r = ruio("design '" + kPaperPlant + "' -o '" + obs + "' --gain=joint --quiet", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--gain: joint needs the sampled Monte Carlo with noise_sigma > 0"), std::string::npos) << r.err;
+  noOutput();
   // Missing -o, bad --jobs.
   EXPECT_EQ(ruio("design '" + kPaperPlant + "'", dir).code, 2);
   EXPECT_EQ(ruio("design '" + kPaperPlant + "' -o '" + obs + "' --jobs=0", dir).code, 2);
