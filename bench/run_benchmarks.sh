@@ -119,7 +119,7 @@ if not core and not parts:
 PY
 done
 # Keep the sections bench/soak.sh and bench/valgrind_node.sh wrote into the previous file.
-/usr/bin/python3 "$REPO/bench/ros/results_section.py" --carry "$RESULTS" "$RESULTS.tmp" "Soak" "valgrind"
+/usr/bin/python3 "$REPO/bench/ros/results_section.py" --carry "$RESULTS" "$RESULTS.tmp" "Soak" "valgrind" "Reliability"
 mv "$RESULTS.tmp" "$RESULTS"
 echo "wrote $(rel "$RESULTS")"
 cat "$RESULTS"

@@ -6,6 +6,7 @@
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/initial_box.h"
+#include "reset_uio/core/value_bound.h"
 
 namespace reset_uio {
 
@@ -35,8 +36,10 @@ const char* toString(RejectReason reason) {
     case RejectReason::kNone: return "none";
     case RejectReason::kOutputSize: return "output_size";
     case RejectReason::kOutputNonFinite: return "output_non_finite";
+    case RejectReason::kOutputTooLarge: return "output_too_large";
     case RejectReason::kInputSize: return "input_size";
     case RejectReason::kInputNonFinite: return "input_non_finite";
+    case RejectReason::kInputTooLarge: return "input_too_large";
     case RejectReason::kInputMissing: return "input_missing";
     case RejectReason::kInputStampNotIncreasing: return "input_stamp_not_increasing";
     case RejectReason::kStampNonFinite: return "stamp_non_finite";
@@ -66,6 +69,8 @@ void EstimatorOptions::validate(int n) const {
     throw Error(ErrorKind::kConfig, "reset_floor", "must be auto or a finite V >= 0 (0 = off)");
   if (!(std::isfinite(reset_floor_kappa) && reset_floor_kappa > 0.0))
     throw Error(ErrorKind::kConfig, "reset_floor_kappa", "must be a finite number > 0");
+  if (max_abs_value && !(*max_abs_value > 0.0))  // .inf allowed: the bound off
+    throw Error(ErrorKind::kConfig, "max_abs_value", "must be auto or a number > 0");
 }
 
 SampledEstimator::SampledEstimator(const ObserverConfig& config, const EstimatorOptions& options)
@@ -77,6 +82,7 @@ SampledEstimator::SampledEstimator(const ObserverConfig& config, const Estimator
       t_last_reset_(std::numeric_limits<double>::quiet_NaN()) {
   if (options_.x_hat0.size() == 0) options_.x_hat0 = Vector::Zero(n());
   options_.validate(n());
+  max_abs_value_ = checkMagnitudes(options_);
   setNoiseSigmaAuto(options_.noise_sigma_auto);
   setNoiseOptions(options_.noise_sigma, options_.reset_floor, options_.reset_floor_kappa);
   x_hat_ = options_.x_hat0;
@@ -97,8 +103,10 @@ void SampledEstimator::reinitialize(const Vector& x_hat0, const Vector& box_lowe
   if (box_lower.size() != 0) next.box_lower = box_lower;
   if (box_upper.size() != 0) next.box_upper = box_upper;
   next.validate(n());  // throws before anything changes
+  const double M = checkMagnitudes(next);
   checkStart(next);
   options_ = next;
+  max_abs_value_ = M;
   restart_pending_ = true;
 }
 
@@ -170,12 +178,27 @@ std::optional<EstimatorStep> SampledEstimator::validate(const Sample& sample) co
   if (sample.y.size() != p())
     return rejected(RejectReason::kOutputSize, sizeDetail("y", sample.y.size(), p()));
   if (!allFinite(sample.y)) return rejected(RejectReason::kOutputNonFinite, "y has NaN/Inf");
+  if (auto big = beyondBound(sample.y, "y", RejectReason::kOutputTooLarge,
+                             initialized_ && !restart_pending_ ? y_last_ : Vector()))
+    return big;
   if (initialized_ && !restart_pending_ && sample.t <= t_last_) {
     std::ostringstream out;
     out << "stamp " << sample.t << " s is not after the last accepted " << t_last_ << " s";
     return rejected(RejectReason::kStampNotIncreasing, out.str());
   }
   return std::nullopt;
+}
+
+std::optional<EstimatorStep> SampledEstimator::beyondBound(const Vector& v, const char* what,
+                                                          RejectReason reason, const Vector& last) const {
+  const bool automatic = !options_.max_abs_value.has_value();
+  const double bound = runTimeBound(max_abs_value_, automatic, last);
+  const long i = firstBeyond(v, bound);
+  if (i < 0) return std::nullopt;
+  std::ostringstream out;
+  out << what << "[" << i << "] = " << v(i) << " is beyond max_abs_value = " << bound
+      << (automatic ? " (auto: 1e6 x the box's scale or the last accepted sample's)" : "");
+  return rejected(reason, out.str());
 }
 
 EstimatorStep SampledEstimator::process(const Sample& sample) {
@@ -195,6 +218,7 @@ EstimatorStep SampledEstimator::process(const Sample& sample) {
     return rejected(RejectReason::kInputMissing, "no u held over the interval (B != 0)");
   if (u.size() != q()) return rejected(RejectReason::kInputSize, sizeDetail("u", u.size(), q()));
   if (!allFinite(u)) return rejected(RejectReason::kInputNonFinite, "u has NaN/Inf");
+  if (auto big = beyondBound(u, "u", RejectReason::kInputTooLarge, u_last_)) return *big;
   return advance(sample, u);
 }
 
@@ -206,23 +230,45 @@ void SampledEstimator::checkStart(const EstimatorOptions& options) const {
                    Vector::Constant(p(), options.slab_k * sigma));                     // "x_hat0") over the limit
 }
 
+double SampledEstimator::checkMagnitudes(const EstimatorOptions& options) const {
+  const double M = resolveMaxAbsValue(options.max_abs_value, config_.plant.C, options.box_lower,
+                                      options.box_upper);  // Error(kConfig, "initial_state_box")
+  requireWithinBound(options.box_lower, M, "initial_state_box/lower");
+  requireWithinBound(options.box_upper, M, "initial_state_box/upper");
+  if (options.x_hat0_mode == InitialEstimate::kGiven) requireWithinBound(options.x_hat0, M, "x_hat0");
+  return M;
+}
+
 EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
   const InitialBox box{options_.box_lower, options_.box_upper};
+  InitialVertexSet set;
   try {  // x̂(0) given, or from y(0): box ∩ {|C x - y(0)| ≤ slab_k σ} (output_initialization.h)
     if (options_.x_hat0_mode == InitialEstimate::kFromOutput && options_.noise_sigma_auto &&
         !noiseSigmaEstimateValid())  // σ unknown (not 0): the slab cuts nothing, the box corners
-      initial_set_ = initialFromOutputUnknownNoise(config_.plant.C, box, sample.y);
+      set = initialFromOutputUnknownNoise(config_.plant.C, box, sample.y);
     else
-      initial_set_ = initialVertexSet(options_.x_hat0_mode, options_.x_hat0, box, config_.plant.C, sample.y,
-                                      options_.slab_k, noiseSigmaInUse());
+      set = initialVertexSet(options_.x_hat0_mode, options_.x_hat0, box, config_.plant.C, sample.y,
+                             options_.slab_k, noiseSigmaInUse());
   } catch (const Error& err) {  // only the work limit (checked by checkStart): never a throw here
-    initial_set_ = initialFromEstimate(0.5 * (box.lower + box.upper), box);
-    initial_set_.fallback = true;
-    initial_set_.note = std::string("x_hat0 from_output refused (") + err.what() +
-                        "): the box corners, x_hat(0) = the box centre";
+    set = initialFromEstimate(0.5 * (box.lower + box.upper), box);
+    set.fallback = true;
+    set.note = std::string("x_hat0 from_output refused (") + err.what() +
+               "): the box corners, x_hat(0) = the box centre";
   }
-  observer_.initialize(initial_set_.x_hat0, sample.y);   // Z(0) = x̂(0) + E y(0)
-  baseline_.initialize(initial_set_.x_hat0, sample.y);
+  // Every path that sets x̂ checks it (issue 14, item 3): Z(0) = x̂(0) - E y(0) overflows for
+  // y(0) = [1e308, -1e308] and x̂ = Z + E y is then NaN. The restart stays pending; x̂ and
+  // the vertex set keep their values (the observers are initialised again at the next start).
+  const Matrix errors = set.vertexErrors();
+  const Vector V = (errors.transpose() * config_.reset.P * errors).diagonal();  // V_i = e_viᵀ P e_vi
+  observer_.initialize(set.x_hat0, sample.y);   // Z(0) = x̂(0) + E y(0)
+  baseline_.initialize(set.x_hat0, sample.y);
+  const Vector x_hat = observer_.estimate(sample.y), x_hat_baseline = baseline_.estimate(sample.y);
+  if (!set.x_hat0.allFinite() || !errors.allFinite() || !V.allFinite() || !x_hat.allFinite() ||
+      !x_hat_baseline.allFinite()) {
+    restart_pending_ = true;
+    return rejected(RejectReason::kNumerical, "the restart's estimate would be non-finite; restarting at the next y");
+  }
+  initial_set_ = std::move(set);
   supervisor_.setOptions(options_.supervisor);
   supervisor_.initialize(initial_set_.vertexErrors(), 0.0);
   if (noise_) noise_->restart(supervisor_.vertices());  // the C-UIO's transient starts again
@@ -231,8 +277,9 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
   t_last_ = t_start_ = sample.t;
   t_last_reset_ = std::numeric_limits<double>::quiet_NaN();
   y_last_ = sample.y;
-  x_hat_ = observer_.estimate(sample.y);
-  x_hat_baseline_ = baseline_.estimate(sample.y);
+  u_last_ = Vector();
+  x_hat_ = x_hat;
+  x_hat_baseline_ = x_hat_baseline;
   decision_ = supervisor_.decide();   // τ_1 = t_0 if the law holds at the start
   EstimatorStep step;
   step.status = SampleStatus::kInitialized;
@@ -269,7 +316,8 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
     }
   }
   const Vector x_hat = observer_.estimate(sample.y), x_hat_baseline = baseline_.estimate(sample.y);
-  if (!x_hat.allFinite() || !x_hat_baseline.allFinite() || !supervisor_.vertices().allFinite()) {
+  if (!x_hat.allFinite() || !x_hat_baseline.allFinite() || !supervisor_.vertices().allFinite() ||
+      !supervisor_.lyapunov().allFinite()) {  // finite e with V = eᵀPe overflowing: Inf on ~lyapunov
     restart_pending_ = true;  // the state is lost; the estimates keep their last values
     return rejected(RejectReason::kNumerical, "estimate turned non-finite; restarting");
   }
@@ -277,6 +325,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   if (!step.resets.empty()) t_last_reset_ = t_start_ + step.resets.back().t;
   t_last_ = sample.t;
   y_last_ = sample.y;
+  u_last_ = u;
   x_hat_ = x_hat;
   x_hat_baseline_ = x_hat_baseline;
   decision_ = step.decision;

@@ -15,6 +15,10 @@ int main(int argc, char** argv) {
     ROS_FATAL_STREAM("plant_sim_node: bad parameters: " << err.what());
     std::cerr << "plant_sim_node: bad parameters: " << err.what() << std::endl;  // also without rosout
     return 1;
+  } catch (const std::exception& err) {  // e.g. a ros::Time out of range: an error, not an abort
+    ROS_FATAL_STREAM("plant_sim_node: " << err.what());
+    std::cerr << "plant_sim_node: " << err.what() << std::endl;
+    return 1;
   }
   return 0;
 }

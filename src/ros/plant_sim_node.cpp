@@ -4,6 +4,8 @@
 
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/stamp_check.h"
 #include "reset_uio/core/yaml_fields.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
@@ -32,6 +34,9 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   v_ = SignalGenerator::fromYaml(params["v"], "~/v", sys.m());
   duration_ = readDouble(params, "duration", kRoot, 0.0);
   start_time_ = readPositive(params, "start_time", kRoot, start_time_);
+  if (!(start_time_ + std::max(0.0, duration_) <= kMaxStampSeconds))  // every stamp fits ros::Time
+    throw Error(ErrorKind::kConfig, "~start_time",
+                "start_time + duration must be at most " + std::to_string(kMaxStampSeconds) + " s (ros::Time)");
   time_scale_ = readPositive(params, "time_scale", kRoot, time_scale_);
   start_delay_ = readDouble(params, "start_delay", kRoot, 0.0);
   wait_for_subscribers_ = readInt(params, "wait_for_subscribers", kRoot, 0);
@@ -92,6 +97,10 @@ void PlantSimNode::run() {
   for (long k = 0; ros::ok(); ++k) {
     const double t = k * h;                          // seconds since t0
     if (duration_ > 0.0 && t > duration_ + 1e-9) break;
+    if (!(t0 + t <= kMaxStampSeconds)) {  // ros::Time(double) would throw beyond
+      ROS_ERROR("plant_sim_node: t = %.0f s is beyond what ros::Time holds: stopping", t0 + t);
+      break;
+    }
     const ros::Time stamp(t0 + t);
     if (publish_clock_) {
       publishClock(stamp);

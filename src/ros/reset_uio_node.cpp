@@ -1,8 +1,11 @@
 #include "reset_uio/ros/reset_uio_node.h"
 
+#include <algorithm>
+
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/reset_law.h"
+#include "reset_uio/core/stamp_check.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
 
@@ -14,6 +17,22 @@ constexpr double kLogPeriod = 2.0;           // s between throttled warnings
 
 Vector toVector(const std::vector<double>& data) {
   return Eigen::Map<const Vector>(data.data(), static_cast<long>(data.size()));
+}
+
+// ros::Time(double) throws outside [0, 2^32 - 1] s; accepted stamps are inside (checkStamp),
+// the clamp keeps derived times (t_0 + t_j) from ever throwing on rounding.
+ros::Time rosTime(double t) { return ros::Time(std::clamp(t, 0.0, kMaxStampSeconds)); }
+
+// No exception may leave a callback (issue 14, item 1): roscpp would end the node, and
+// observer.launch marks it required. Everything the callbacks call reports by value;
+// this is the last line, logged, the node carries on.
+template <class Body>
+void guarded(const char* what, Body body) {
+  try {
+    body();
+  } catch (const std::exception& err) {
+    ROS_ERROR_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << what << " failed: " << err.what());
+  }
 }
 }  // namespace
 
@@ -77,14 +96,10 @@ double ResetUioNode::stampOf(const Signal& msg) const {
 }
 
 bool ResetUioNode::stampInFuture(double t, const char* topic) {
-  const ros::Time now = ros::Time::now();
-  if (now.isZero() || t <= now.toSec() + config_.max_future) return false;
-  EstimatorStep step;
-  step.reason = RejectReason::kStampInFuture;
-  step.detail = "stamp " + std::to_string(t) + " s is more than max_future = " +
-                std::to_string(config_.max_future) + " s ahead of ROS time " + std::to_string(now.toSec());
-  reject(step, topic);
-  return true;
+  // ROS time 0 (no /clock yet) is checked too: a stamp no clock has reached is not trusted
+  const std::optional<EstimatorStep> bad = checkStamp(t, ros::Time::now().toSec(), config_.max_future);
+  if (bad) reject(*bad, topic);
+  return bad.has_value();
 }
 
 void ResetUioNode::checkTimeJump() {
@@ -107,7 +122,10 @@ void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
                            << " [counts in /diagnostics]");
 }
 
-void ResetUioNode::onU(const Signal::ConstPtr& msg) {
+void ResetUioNode::onU(const Signal::ConstPtr& msg) { guarded("u callback", [&] { handleU(msg); }); }
+void ResetUioNode::onY(const Signal::ConstPtr& msg) { guarded("y callback", [&] { handleY(msg); }); }
+
+void ResetUioNode::handleU(const Signal::ConstPtr& msg) {
   checkTimeJump();
   diagnostics_.countU();
   const double t = stampOf(*msg);
@@ -129,7 +147,7 @@ void ResetUioNode::onU(const Signal::ConstPtr& msg) {
   }
 }
 
-void ResetUioNode::onY(const Signal::ConstPtr& msg) {
+void ResetUioNode::handleY(const Signal::ConstPtr& msg) {
   checkTimeJump();
   diagnostics_.countY(ros::Time::now());
   Sample sample;
@@ -149,7 +167,7 @@ void ResetUioNode::onY(const Signal::ConstPtr& msg) {
     diagnostics_.countRejected(step.reason);
     ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << step.detail << ": reinitialised");
   }
-  publish(step, ros::Time(sample.t));
+  publish(step, rosTime(sample.t));
 }
 
 void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
@@ -167,7 +185,7 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
   for (size_t j = 0; j < step.resets.size(); ++j) {
     const ResetRecord& r = step.resets[j];
     std_msgs::Header at_reset = header;
-    at_reset.stamp = ros::Time(estimator_.startTime() + r.t);  // located inside the interval
+    at_reset.stamp = rosTime(estimator_.startTime() + r.t);  // located inside the interval
     reset_pub_.publish(toResetEventMsg(r, estimator_.options().supervisor, at_reset));
     markers_.addReset(step.vertices_before[j]);
     ROS_INFO_STREAM("reset_uio_node: reset k = " << r.index << " at t = " << r.t
@@ -186,7 +204,7 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
 
 void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
   if (marker_pub_.getNumSubscribers() == 0) return;
-  marker_pub_.publish(markers_.build(ros::Time::now()));
+  guarded("markers", [&] { marker_pub_.publish(markers_.build(ros::Time::now())); });
 }
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
@@ -220,7 +238,7 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
 bool ResetUioNode::onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res) {
   try {
     estimator_.reinitialize(toVector(req.x_hat0), toVector(req.box_lower), toVector(req.box_upper));
-  } catch (const Error& err) {
+  } catch (const std::exception& err) {  // Error naming the field; nothing may leave a callback
     res.success = false;
     res.message = err.what();
     return true;

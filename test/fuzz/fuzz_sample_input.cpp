@@ -2,7 +2,12 @@
 // huge/denormal values and wrong sizes included → SampledEstimator::process (the one
 // per-sample path of the node and `ruio_design replay`: ResetObserver + VertexSupervisor).
 // Checked: process() never throws; an accepted sample (not kRejected) leaves finite
-// estimate(), baselineEstimate() and vertex errors; a rejected one leaves them untouched.
+// estimate(), baselineEstimate(), vertex errors and V_i, and (bound on) no y entry beyond
+// kMaxAutoValue; a rejected one leaves them untouched. With the clock option (the node's
+// path, issue 14 items 1-2) each sample also carries a ROS time that only moves forward
+// (0 until the first step, as before /clock) and goes through checkStamp first: an accepted
+// stamp fits ros::Time, and the estimator is never ahead of that clock by more than
+// max_future (one far-future stamp would wedge it). Seeds: test/fuzz/seeds/fuzz_sample_input/issue14_*.
 // At exit it prints "[fuzz_sample_input] messages M (accepted A, rejected R)": the count of
 // samples (one u, y message pair each) that went through process() in the whole run.
 #include <cmath>
@@ -14,6 +19,8 @@
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/stamp_check.h"
+#include "reset_uio/core/value_bound.h"
 
 using reset_uio::Matrix;
 using reset_uio::Vector;
@@ -93,6 +100,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Bytes in{data, size};
 
   reset_uio::EstimatorOptions opt;
+  bool clocked = false;
+  constexpr double kMaxFuture = 0.5;  // the node's default
+  double now = 0.0;
   const uint8_t mode = in.byte();
   opt.supervisor.law = static_cast<reset_uio::ResetLaw>(1 + mode % 4);
   opt.supervisor.rearm = (mode & 4) ? reset_uio::TauRearm::kFreshEntry : reset_uio::TauRearm::kImmediate;
@@ -111,6 +121,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       opt.noise_sigma = 0.05;
     }
     opt.noise_sigma_auto = (start & 1) != 0;  // the online σ̂ (noise_estimate.h), its floor and slab
+    clocked = (start & 4) != 0;                // a ROS time per sample, checkStamp before process()
+    if (start & 8) opt.max_abs_value = INFINITY;  // the bound off: the finiteness checks alone
   }
 
   reset_uio::SampledEstimator est(cfg, opt);  // valid options: must not throw
@@ -128,12 +140,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     const double dt = in.number();
     s.t = t + dt;
+    if (clocked) now += 0.5 * in.byte();  // ROS time: 0 until the first step, then forward
     const long ys = (shape & 0x10) ? (shape >> 5) % 4 : p;
     const long us = (shape & 0x20) ? (shape >> 6) % 3 : q;
     s.u = in.vector(us);
     s.y = in.vector(ys);
     const Vector before = est.estimate();
     reset_uio::EstimatorStep step;
+    if (clocked) {
+      if (auto bad = reset_uio::checkStamp(s.t, now, kMaxFuture)) {
+        ++counts.rejected;
+        continue;
+      }
+    }
     try {
       step = est.process(s);
     } catch (const std::exception& e) {
@@ -152,6 +171,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!est.estimate().allFinite()) fail("non-finite R-UIO estimate after an accepted sample", k);
     if (!est.baselineEstimate().allFinite()) fail("non-finite C-UIO estimate after an accepted sample", k);
     if (!est.supervisor().vertices().allFinite()) fail("non-finite vertex errors after an accepted sample", k);
+    if (!est.supervisor().lyapunov().allFinite()) fail("non-finite V_i after an accepted sample", k);
+    if (!opt.max_abs_value && reset_uio::firstBeyond(s.y, reset_uio::kMaxAutoValue) >= 0)
+      fail("an accepted y beyond max_abs_value's ceiling", k);
+    if (clocked) {
+      if (!(s.t <= reset_uio::kMaxStampSeconds)) fail("an accepted stamp ros::Time cannot hold", k);
+      if (est.lastTime() > now + kMaxFuture) fail("the estimator is ahead of the clock (wedged)", k);
+      for (const auto& r : step.resets)
+        if (!(est.startTime() + r.t <= reset_uio::kMaxStampSeconds)) fail("a reset stamp ros::Time cannot hold", k);
+    }
     if (!(std::isfinite(est.noiseSigmaEstimate()) && est.noiseSigmaEstimate() >= 0.0))
       fail("non-finite or negative noise sigma estimate", k);
     if (!(std::isfinite(est.resetFloor()) && est.resetFloor() >= 0.0)) fail("non-finite reset floor", k);

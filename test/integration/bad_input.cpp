@@ -1,5 +1,6 @@
 // #3: a publisher sends every kind of bad sample; the node survives, never publishes a
-// non-finite number, and /diagnostics counts each rejection reason.
+// non-finite number (~estimate, ~baseline_estimate, ~lyapunov), and /diagnostics counts each
+// rejection reason; huge finite values (issue 14, item 4) are refused and counted too.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <map>
 
+#include "reset_uio/LyapunovValues.h"
+#include "reset_uio/Reinitialize.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
 
@@ -26,6 +29,11 @@ class BadInput : public testing::Test {
     base_sub_ = nh_.subscribe<reset_uio::StateEstimate>("/reset_uio/baseline_estimate", 1000,
         [this](const reset_uio::StateEstimate::ConstPtr& m) {
           for (double v : m->x_hat) non_finite_ |= !std::isfinite(v);
+        });
+    lyap_sub_ = nh_.subscribe<reset_uio::LyapunovValues>("/reset_uio/lyapunov", 1000,
+        [this](const reset_uio::LyapunovValues::ConstPtr& m) {
+          for (double v : m->V) non_finite_ |= !std::isfinite(v);
+          non_finite_ |= !std::isfinite(m->max);
         });
     diag_sub_ = nh_.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10,
         [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
@@ -67,7 +75,7 @@ class BadInput : public testing::Test {
 
   ros::NodeHandle nh_;
   ros::Publisher u_pub_, y_pub_;
-  ros::Subscriber est_sub_, base_sub_, diag_sub_;
+  ros::Subscriber est_sub_, base_sub_, lyap_sub_, diag_sub_;
   std::map<std::string, std::string> counts_;
   int estimates_ = 0;
   bool non_finite_ = false;
@@ -120,6 +128,38 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
 }
 
 }  // namespace
+
+// Issue 14, item 4: |v| ~ 1e160 through ~reinitialize is refused naming the field, and three
+// y of [1e300, 1e300] (which corrupted both estimates for minutes) are counted output_too_large.
+TEST_F(BadInput, HugeFiniteValuesAreRefusedAndCounted) {
+  reset_uio::Reinitialize srv;
+  srv.request.x_hat0 = {1e160, 1e160, 1e160};
+  ASSERT_TRUE(ros::service::call("/reset_uio/reinitialize", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("x_hat0"), std::string::npos) << srv.response.message;
+  srv.request.x_hat0.clear();
+  srv.request.box_lower = {-5.0, -5.0, 10.0};
+  srv.request.box_upper = {-5.0, 1e160, 10.0};
+  ASSERT_TRUE(ros::service::call("/reset_uio/reinitialize", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("initial_state_box/upper"), std::string::npos) << srv.response.message;
+
+  const double t0 = ros::Time::now().toSec() - 10.0, h = 0.01;
+  const std::vector<double> y{-5.0, 10.0}, u{0.0};
+  const int before = estimates_;
+  send(y_pub_, t0, y);                                   // a start (or a gap restart)
+  for (int k = 1; k <= 3; ++k) {
+    send(u_pub_, t0 + (k - 1) * h, u);
+    if (k == 1) waitFor([this] { return received("u") >= 1; });
+    send(y_pub_, t0 + k * h, {1e300, 1e300});            // output_too_large
+  }
+  send(y_pub_, t0 + 4 * h, y);                           // taken again
+  waitFor([&] { return count("output_too_large") >= 3 && estimates_ >= before + 2; });
+  EXPECT_EQ(estimates_, before + 2);                     // the start and the last y only
+  EXPECT_EQ(count("output_too_large"), 3);
+  EXPECT_FALSE(non_finite_);
+  EXPECT_TRUE(ros::service::exists("/reset_uio/reinitialize", false)) << "the node must still be up";
+}
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);

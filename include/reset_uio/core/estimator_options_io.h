@@ -12,6 +12,7 @@
 //   noise_sigma_window: 30    seconds, the time constant of the estimate (auto only)
 //   reset_floor: auto   V_floor: auto = reset_floor_kappa · trace(P Σ) (noise_floor.h), or V >= 0
 //   reset_floor_kappa: 1.0   min_reset_interval: 0   seconds between resets (0 = the paper)
+//   max_abs_value: auto   |y|, |u|, |x̂(0)|, |box| beyond it are refused (value_bound.h), or a number > 0
 // Every error names the key (Error kConfig/kSize/kNonFinite).
 #include <yaml-cpp/yaml.h>
 

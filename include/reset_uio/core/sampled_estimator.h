@@ -14,7 +14,8 @@
 // y (output_initialization.h: the box cut by |C x - y| ≤ slab_k · noise_sigma; with
 // noise_sigma_auto slab_k · σ̂, and the whole box while σ̂ is not yet valid: σ unknown is no σ = 0).
 // Bad samples are rejected with a reason and leave the state untouched: never a throw,
-// never a non-finite estimate.
+// never a non-finite estimate (every path that sets x̂ checks it, the restart too), never
+// an entry beyond the plausibility bound max_abs_value (value_bound.h).
 // With noise_sigma_auto, σ of the auto floor is estimated online from the C-UIO's residual
 // y - C x̂ once the transient is over (noise_estimate.h); the floor is 0 until the estimate
 // is valid and then follows it (re-resolved at most every kNoiseFloorUpdatePeriod).
@@ -48,6 +49,7 @@ struct EstimatorOptions {
   double noise_sigma_window = kDefaultNoiseSigmaWindow;  // s, T_w of the estimate (auto only)
   std::optional<double> reset_floor;  // V_floor; empty = auto: κ trace(P Σ) (noise_floor.h); 0 = off
   double reset_floor_kappa = kDefaultResetFloorKappa;  // κ of the auto floor
+  std::optional<double> max_abs_value;  // |y|, |u|, |x̂(0)|, |box| ≤ it; empty = auto (value_bound.h)
   void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
 };
 
@@ -65,8 +67,10 @@ enum class RejectReason {
   kNone,
   kOutputSize,        // y.size() != p
   kOutputNonFinite,   // NaN/Inf in y
+  kOutputTooLarge,    // an entry of y beyond max_abs_value (value_bound.h)
   kInputSize,         // u.size() != q
   kInputNonFinite,    // NaN/Inf in u
+  kInputTooLarge,     // an entry of u beyond max_abs_value (value_bound.h)
   kInputMissing,      // B ≠ 0 and no u held over the interval (the caller's HeldInput)
   kInputStampNotIncreasing,  // a u stamp not after the newest held one (set by the caller:
                              // HeldInput::push refused it)
@@ -96,7 +100,8 @@ class SampledEstimator {
 
   EstimatorStep process(const Sample& sample);
   // The next accepted sample restarts the observers and the vertex set (reset count 0),
-  // with a new x̂(0) and/or box where given (non-empty); validated, Error(kConfig) if bad.
+  // with a new x̂(0) and/or box where given (non-empty); validated, Error(kConfig) if bad
+  // (naming x_hat0 or initial_state_box/lower, /upper beyond max_abs_value too).
   // A given x̂(0) also sets x_hat0_mode to given; without one the mode is kept.
   void reinitialize(const Vector& x_hat0 = Vector(), const Vector& box_lower = Vector(),
                     const Vector& box_upper = Vector());
@@ -109,6 +114,7 @@ class SampledEstimator {
   // noise_sigma). Error(kConfig, "noise_sigma") if the design's residual has no direct noise.
   void setNoiseSigmaAuto(bool on);
   double resetFloor() const { return options_.supervisor.v_floor; }  // V_floor in force
+  double maxAbsValue() const { return max_abs_value_; }  // M of value_bound.h (resolved)
   // The online σ̂ (auto): 0 until valid and whenever auto is off.
   double noiseSigmaEstimate() const { return noise_ ? noise_->sigma() : 0.0; }
   bool noiseSigmaEstimateValid() const { return noise_ && noise_->valid(); }
@@ -138,8 +144,12 @@ class SampledEstimator {
 
  private:
   std::optional<EstimatorStep> validate(const Sample& sample) const;
+  // `reason` naming the entry of v (y or u) beyond runTimeBound(M, auto, last), or nothing.
+  std::optional<EstimatorStep> beyondBound(const Vector& v, const char* what, RejectReason reason,
+                                           const Vector& last) const;
   EstimatorStep start(const Sample& sample, RejectReason why);  // detail: initial_set_.note
   void checkStart(const EstimatorOptions& options) const;        // from_output's work limit
+  double checkMagnitudes(const EstimatorOptions& options) const; // M; x̂(0), box within it
   EstimatorStep advance(const Sample& sample, const Vector& u);
   double resolveFloor(const EstimatorOptions& options) const;  // V_floor the options ask for
   void updateNoiseEstimate(double dt, const Vector& y);        // after an accepted flow
@@ -152,7 +162,8 @@ class SampledEstimator {
   InitialVertexSet initial_set_;
   bool initialized_ = false, restart_pending_ = true;
   double t_last_ = 0.0, t_start_ = 0.0, t_last_reset_;
-  Vector y_last_, x_hat_, x_hat_baseline_;
+  Vector y_last_, u_last_, x_hat_, x_hat_baseline_;
+  double max_abs_value_ = 0.0;            // M (value_bound.h) for the options in force
   std::optional<NoiseEstimator> noise_;   // with noise_sigma_auto
   double unit_floor_ = 0.0;               // trace(P Σ) at σ = 1: V_floor = κ σ̂² unit_floor_
   double t_floor_update_ = 0.0;

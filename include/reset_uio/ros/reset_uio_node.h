@@ -7,7 +7,8 @@
 //   baselines of kalman_baselines.h on the samples the estimator accepted),
 //   ~lyapunov (LyapunovValues), ~design (DesignSummary, latched), ~markers, /diagnostics,
 //   optional tf. Services: ~reinitialize. dynamic_reconfigure: cfg/ResetUIO.cfg.
-// Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s),
+// Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s,
+// also while ROS time is 0: stamp_check.h),
 // ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
 // advance (input_stamp_not_increasing); a zero stamp means "now". Time is ROS time (/use_sim_time works).
 #include <memory>
@@ -36,8 +37,10 @@ class ResetUioNode {
   ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  void onU(const Signal::ConstPtr& msg);
-  void onY(const Signal::ConstPtr& msg);
+  void onU(const Signal::ConstPtr& msg);      // handleU/handleY inside a catch-all (no
+  void onY(const Signal::ConstPtr& msg);      // exception leaves a callback)
+  void handleU(const Signal::ConstPtr& msg);
+  void handleY(const Signal::ConstPtr& msg);
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);
