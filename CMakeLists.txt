@@ -1,3 +1,4 @@
+# 3.16: Ubuntu 20.04's (Noetic). Nothing newer is used: README, "Supported platforms".
 cmake_minimum_required(VERSION 3.13)
 project(reset_uio)
 
@@ -32,6 +33,8 @@ find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(Boost REQUIRED)  # header-only: boost::math::tools::toms748_solve (event_location.cpp)
 find_package(Threads REQUIRED)
+# Ceres 1.14 (Ubuntu 20.04) names its target `ceres`, 2.x `Ceres::ceres`: ${CERES_LIBRARIES}
+# is the right one in both.
 find_package(Ceres REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
@@ -59,13 +62,13 @@ add_library(reset_uio_core ${RUIO_CORE_SOURCES})
 # ROS headers, and the workspace's other packages) on every target of this folder: not here.
 set_property(TARGET reset_uio_core PROPERTY INCLUDE_DIRECTORIES "")
 target_include_directories(reset_uio_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_CSDP_INCLUDE_DIRS})
+target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_CSDP_INCLUDE_DIRS} ${CERES_INCLUDE_DIRS})
 include(cmake/ros_free_core.cmake)
 ruio_forbid_ros_headers(reset_uio_core ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS}
                         ${Boost_INCLUDE_DIRS} ${RUIO_CSDP_INCLUDE_DIRS})
 target_link_libraries(reset_uio_core
-  PUBLIC Eigen3::Eigen Boost::boost PkgConfig::YAMLCPP Ceres::ceres Threads::Threads
-  PRIVATE ${RUIO_CSDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})
+  PUBLIC Eigen3::Eigen Boost::boost PkgConfig::YAMLCPP Threads::Threads
+  PRIVATE ${CERES_LIBRARIES} ${RUIO_CSDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})  # Ceres: gain_optimizer.cpp only
 
 # --- ROS wrapper library and nodes ---------------------------------------------------
 # A target of the ROS layer (the library, nodes, ROS tests and benches): catkin's headers and

@@ -13,15 +13,31 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- Linked at run time, or in public headers: both build and run (and export). -->
   <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <!-- Header-only, and in the public headers (include/reset_uio/core). -->
   <build_depend>eigen</build_depend>
-  <build_depend>yaml-cpp</build_depend>
-  <build_depend>boost</build_depend>
-  <build_depend>libceres-dev</build_depend>
-  <build_depend>libsdp-dev</build_depend>
-  <build_depend>libslicot-dev</build_depend>
-  <build_depend>nlohmann-json3-dev</build_depend>
   <build_export_depend>eigen</build_export_depend>
+  <!-- Linked by reset_uio_core, and included by its public headers (config_io.h, ...). -->
+  <depend>yaml-cpp</depend>
+  <!-- Header-only Boost.Math, in src/core only. -->
+  <build_depend>boost</build_depend>
+  <!-- Linked by reset_uio_core: Ceres (gain optimiser) with glog (Ceres's logging, linked
+       through it), CSDP (Theorem 1 LMIs), SLICOT (CARE/Lyapunov), BLAS/LAPACK under both.
+       libsdp-dev and libslicot-dev: rosdep/reset_uio.yaml (no upstream rule). -->
+  <depend>libceres-dev</depend>
+  <depend>libgoogle-glog-dev</depend>
+  <depend>libsdp-dev</depend>
+  <depend>libslicot-dev</depend>
+  <depend>liblapack-dev</depend>
+  <depend>libblas-dev</depend>
+  <!-- libgfortran.so for the link line (SLICOT is Fortran); libslicot's own package pulls
+       the run-time libgfortran in. -->
+  <build_depend>gfortran</build_depend>
+  <!-- Header-only JSON output of ruio_design (src/tools). -->
+  <build_depend>nlohmann-json-dev</build_depend>
 
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
@@ -33,8 +49,9 @@
   <depend>dynamic_reconfigure</depend>
   <depend>tf2_ros</depend>
 
-  <exec_depend>message_runtime</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <!-- rviz:=true of paper_example.launch. -->
+  <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -21,15 +21,16 @@ JOBS="${RUIO_JOBS:-2}"
 log() { printf '[sanitize] %s\n' "$*" >&2; }
 
 if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.bash; fi
-# Source space `.src`: a dot directory, so roslaunch/rostest's recursive search never follows
-# the link back into the repo when this workspace lies inside it (build/.san).
-mkdir -p "$WS/.src"
-ln -sfn "$REPO" "$WS/.src/reset_uio"
+# The source space $WS/.src (scripts/source_space.sh): this workspace lies in the repo
+# (build/.san), so the package there links the repo's entries but build/ (no loop).
+# shellcheck source=scripts/source_space.sh
+source "$REPO/scripts/source_space.sh"
+SRC="$(ruio_source_space "$WS" "$REPO")"
 mapfile -t TESTS < <(cd "$REPO/test/unit" && ls -1 *.cpp | sed 's/\.cpp$//')
 start=$SECONDS
 log "building reset_uio_core, ruio_design and ${#TESTS[@]} unit tests in $WS (log: $WS/build.log)"
 # catkin_make configures the workspace, then makes only the named targets.
-(cd "$WS" && catkin_make --source "$WS/.src" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+(cd "$WS" && catkin_make --source "$SRC" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
   tail -n 40 "$WS/build.log" >&2; log "build failed"; exit 2; }
 log "build: $((SECONDS - start)) s"
