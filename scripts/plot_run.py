@@ -20,7 +20,9 @@ them: the CSV columns x_hat_kf_1.. and x_hat_gdm_1.. (`simulate --sample-rate`),
 node's ~kalman_estimate and ~gdm_estimate topics in the bag.
 
 The CSV columns are those of README "CSV files": t, x_1.., x_hat_1.., x_hat_baseline_1..,
-e_1.., V_1.., s_1.., e_v<j>_<i> (the older names x1, xhat1, ev1_1 are read too).
+e_1.., V_1.., s_1.., e_v<j>_<i> (the older names x1, xhat1, ev1_1 are read too), and the
+certified intervals x_lower_*, x_upper_* (R-UIO), x_lower_baseline_*, x_upper_baseline_*
+(C-UIO) when present (exact path), shaded behind the states.
 """
 import argparse
 import csv
@@ -55,6 +57,7 @@ class RunData:
         self.x = self.x_hat = self.x_base = None   # (T, n)
         self.kalman = {}                           # "kalman"/"gdm" -> (T, n), when the run has them
         self.vertices = None                       # (T, Nv, n) or None
+        self.bounds = {}                           # "reset"/"baseline" -> (lower, upper), (T, n) each
         self.V = None                              # (T_V, Nv)
         self.t_V = None
         self.resets = []                           # dicts: t, law, V_before, V_after
@@ -108,6 +111,9 @@ def read_csv(path):
     for key, prefix in KALMAN_COLUMNS.items():
         if f"{prefix}1" in col:
             run.kalman[key] = block(prefix)
+    for key, suffix in (("reset", ""), ("baseline", "baseline_")):  # the certified intervals (exact path)
+        if f"x_lower_{suffix}1" in col:
+            run.bounds[key] = (block(f"x_lower_{suffix}"), block(f"x_upper_{suffix}"))
     if "e_v1_1" in col:
         run.vertices = np.stack([block(f"e_v{j}_") for j in range(1, nv + 1)], axis=1)
     for k in range(1, len(run.t)):  # a reset is written as two rows with the same t
@@ -248,12 +254,20 @@ def plot_states(run, path):
     fig, axes = plt.subplots(n, 2, figsize=(11, 2.6 * n), sharex=True, squeeze=False)
     for i in range(n):
         ax = axes[i][0]
+        for key, color, label in (("baseline", "tab:orange", "C-UIO interval"), ("reset", "tab:blue", "R-UIO interval")):
+            if key in run.bounds:  # x ∈ x̂ − conv{e_vi}: certified on the exact path
+                lower, upper = run.bounds[key]
+                ax.fill_between(run.t, lower[:, i], upper[:, i], color=color, alpha=0.15, lw=0, label=label)
         ax.plot(run.t, run.x[:, i], "k", lw=1.6, label="plant $x$")
         ax.plot(run.t, run.x_hat[:, i], "tab:blue", lw=1.2, label="R-UIO $\\hat x$")
         ax.plot(run.t, run.x_base[:, i], "tab:orange", lw=1.2, ls="--", label="C-UIO $\\hat x$")
         for key, x_hat in run.kalman.items():
             label, color = KALMAN_LABELS[key]
             ax.plot(run.t, x_hat[:, i], color=color, lw=1.0, ls=":", label=f"{label} $\\hat x$")
+        if run.bounds:  # the intervals start as wide as the box: scale to the signals
+            lines = np.concatenate([run.x[:, i], run.x_hat[:, i], run.x_base[:, i]])
+            pad = 0.1 * (lines.max() - lines.min()) + 1e-9
+            ax.set_ylim(lines.min() - pad, lines.max() + pad)
         mark_resets(ax, run)
         ax.set_ylabel(f"$x_{i + 1}$")
         ax = axes[i][1]

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/hull_interval.h"
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/reset_observer.h"
 
@@ -68,6 +69,11 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
   baseline.initialize(start.x_hat0, C * options.x0);
   VertexSupervisor supervisor(config.cuio.N, config.reset.P, config.reset.F, config.H, options.supervisor);
   supervisor.initialize(start.vertexErrors());
+  // The C-UIO's vertices: the same e_vi(0), flowed without jumps (its certified interval).
+  SupervisorOptions no_reset = options.supervisor;
+  no_reset.enable_reset = false;
+  VertexSupervisor baseline_vertices(config.cuio.N, config.reset.P, config.reset.F, config.H, no_reset);
+  baseline_vertices.initialize(start.vertexErrors());
   ErrorMetrics reset_metrics(config.cuio.N, options.settling), base_metrics(config.cuio.N, options.settling);
   CachedDiscretizer joint = jointFlow(config);
 
@@ -88,6 +94,12 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
     tr.V.push_back(supervisor.lyapunov());
     tr.s.push_back(supervisor.sector());
     tr.vertices.push_back(supervisor.vertices());
+    const StateInterval r = hullInterval(tr.x_hat.back(), supervisor.vertices());
+    const StateInterval b = hullInterval(tr.x_hat_baseline.back(), baseline_vertices.vertices());
+    tr.x_lower.push_back(r.lower);
+    tr.x_upper.push_back(r.upper);
+    tr.x_lower_baseline.push_back(b.lower);
+    tr.x_upper_baseline.push_back(b.upper);
   };
   record(0.0);
   supervisor.decide();
@@ -95,6 +107,7 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
   while (t < options.t_end - 1e-12) {
     const double h = std::min(options.dt, options.t_end - t);
     const double s = options.supervisor.enable_reset ? supervisor.flowToEvent(h) : (supervisor.flow(h), h);
+    if (options.record) baseline_vertices.flow(s);
     w << signalAt(options.u, t, q, "u"), signalAt(options.v, t, m, "v");
     const Vector x = xi.head(n);
     reset_metrics.addFlow(t, observer.Z() - config.cuio.M * x, s);  // e = Z - M x

@@ -27,6 +27,13 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& r, cons
   for (const auto& [name, series] : kalman)
     if (!series->empty())
       for (long i = 1; i <= (*series)[0].size(); ++i) out << "," << name << i;
+  // The certified intervals of the exact path (hull_interval.h), when recorded.
+  const std::pair<const char*, const std::vector<Vector>*> bounds[] = {
+      {"x_lower_", &tr.x_lower}, {"x_upper_", &tr.x_upper},
+      {"x_lower_baseline_", &tr.x_lower_baseline}, {"x_upper_baseline_", &tr.x_upper_baseline}};
+  for (const auto& [name, series] : bounds)
+    if (!series->empty())
+      for (long i = 1; i <= n; ++i) out << "," << name << i;
   out << "\n" << std::setprecision(12);
   for (size_t k = 0; k < tr.t.size(); ++k) {
     out << tr.t[k];
@@ -35,9 +42,13 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& r, cons
     const Matrix& ev = tr.vertices[k];
     for (long j = 0; j < ev.cols(); ++j)
       for (long i = 0; i < ev.rows(); ++i) out << "," << ev(i, j);
-    for (const auto& [name, series] : kalman)
-      if (!series->empty())
-        for (long i = 0; i < (*series)[k].size(); ++i) out << "," << (*series)[k](i);
+    const auto values = [&](const auto& group) {
+      for (const auto& [name, series] : group)
+        if (!series->empty())
+          for (long i = 0; i < (*series)[k].size(); ++i) out << "," << (*series)[k](i);
+    };
+    values(kalman);
+    values(bounds);
     out << "\n";
   }
   if (!out.flush()) throw Error(ErrorKind::kIo, path, "write failed (" + what + ")");

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "paper_fixture.h"
@@ -53,7 +56,28 @@ TEST_F(PlotRun, WritesFiguresAndSummaryFromSimulateCsv) {
   std::getline(std::ifstream(csv), header);  // the CSV convention (README "CSV files"), 1-based
   EXPECT_EQ(header.rfind("t,x_1,x_2,x_3,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,", 0), 0u) << header;
   EXPECT_NE(header.find(",e_3,V_1,V_2,s_1,s_2,e_v1_1,"), std::string::npos) << header;
-  EXPECT_EQ(header.substr(header.size() - 7), ",e_v2_3") << header;
+  EXPECT_NE(header.find(",e_v2_3,x_lower_1,"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - 19), ",x_upper_baseline_3") << header;
+  {  // the certified intervals hold the plant's x in every row (exact path, x(0) in the box)
+    std::ifstream rows(csv);
+    std::string line;
+    std::getline(rows, line);
+    int checked = 0;
+    while (std::getline(rows, line)) {
+      std::vector<double> v;
+      std::stringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+      ASSERT_EQ(v.size(), 35u);
+      for (int i = 0; i < 3; ++i) {  // x_i at 1 + i; x_lower_i at 23 + i, x_upper_i 26 + i, baseline 29, 32
+        EXPECT_LE(v[23 + i], v[1 + i] + 1e-9);
+        EXPECT_GE(v[26 + i], v[1 + i] - 1e-9);
+        EXPECT_LE(v[29 + i], v[1 + i] + 1e-9);
+        EXPECT_GE(v[32 + i], v[1 + i] - 1e-9);
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 2000);
+  }
   const Output out = run(kPlot + " " + csv.string() + " -o " + (dir_ / "fig").string() +
                          " --observer " + observer + " --summary-json " + json.string());
   ASSERT_EQ(out.code, 0) << out.text;

@@ -43,6 +43,9 @@ struct Trajectory {
   std::vector<double> t;
   std::vector<Vector> x, x_hat, x_hat_baseline, e, V, s;  // V, s per vertex
   std::vector<Matrix> vertices;                            // e_vi as columns
+  // simulate() only (the exact path, hull_interval.h): the certified intervals of the R-UIO
+  // (its jumping vertices) and of the C-UIO (the vertices flowed without jumps); else empty.
+  std::vector<Vector> x_lower, x_upper, x_lower_baseline, x_upper_baseline;
   // simulateSampled() with Kalman baselines only (kalman_baselines.h), else empty:
   std::vector<Vector> x_hat_kf, x_hat_gdm, v_hat_gdm;      // v̂: d̂_{k-1} of Gillijns-De Moor
 };
