@@ -116,7 +116,7 @@ install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 catkin_install_python(PROGRAMS bench/ros/results_section.py scripts/count_test_results.py
   scripts/plot_run.py scripts/plot_design.py scripts/plot_benchmark.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS bench/diagnostics_loop.sh bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench/u_flood.sh bench/valgrind_node.sh
+install(PROGRAMS bench/diagnostics_loop.sh bench/hostile_node.sh bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench/u_flood.sh bench/valgrind_node.sh
   scripts/demo.sh scripts/noise_study.sh scripts/ruio scripts/rviz_screenshot.sh scripts/sigma_study.sh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
