@@ -67,7 +67,7 @@ LinearSystem parseLinearSystem(const YAML::Node& node, const std::string& path) 
   sys.A = readMatrix(node, "A", path);
   const long n = sys.A.rows();
   if (n < 1 || sys.A.cols() != n)
-    throw Error(ErrorKind::kSize, path.empty() ? "A" : path + "/A",
+    throw Error(ErrorKind::kSize, joinPath(path, "A"),
                 "must be square n x n, got " + std::to_string(sys.A.rows()) + "x" +
                     std::to_string(sys.A.cols()));
   sys.B = readMatrix(node, "B", path, n);

@@ -16,7 +16,7 @@ std::optional<double> readResetFloor(const YAML::Node& root, const std::string& 
   const bool given = field && !field.IsNull() && !(field.IsScalar() && field.Scalar() == "auto");
   if (readBool(root, "reset_floor_auto", path, !given)) return std::nullopt;  // auto
   if (!given)
-    throw Error(ErrorKind::kConfig, path + "/reset_floor", "a number is needed when reset_floor_auto is false");
+    throw Error(ErrorKind::kConfig, joinPath(path, "reset_floor"), "a number is needed when reset_floor_auto is false");
   return readDouble(root, "reset_floor", path);
 }
 
@@ -30,7 +30,7 @@ void readNoiseSigma(const YAML::Node& root, const std::string& path, EstimatorOp
   options.noise_sigma_auto = readBool(root, "noise_sigma_auto", path, written_auto);
   if (written_auto) {
     if (!options.noise_sigma_auto)
-      throw Error(ErrorKind::kConfig, path + "/noise_sigma",
+      throw Error(ErrorKind::kConfig, joinPath(path, "noise_sigma"),
                   "a number is needed when noise_sigma_auto is false");
     options.noise_sigma = 0.0;  // none declared: the estimate replaces it
   } else {
@@ -46,7 +46,7 @@ InitialEstimate readInitialEstimate(const YAML::Node& node, const std::string& k
   if (!field || field.IsNull()) return fallback;
   if (field.IsScalar()) {
     if (field.Scalar() == toString(InitialEstimate::kFromOutput)) return InitialEstimate::kFromOutput;
-    throw Error(ErrorKind::kConfig, path.empty() ? key : path + "/" + key,
+    throw Error(ErrorKind::kConfig, joinPath(path, key),
                 "expected from_output or a list of " + std::to_string(n) + " numbers, got '" + field.Scalar() + "'");
   }
   *x_hat0 = readVector(node, key, path, n);
@@ -59,11 +59,11 @@ EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std:
   options.x_hat0_mode = readInitialEstimate(root, "x_hat0", path, n, &options.x_hat0, InitialEstimate::kFromOutput);
   options.slab_k = readDouble(root, "slab_k", path, options.slab_k);
   const YAML::Node box = requireKey(root, "initial_state_box", path);
-  options.box_lower = readVector(box, "lower", path + "/initial_state_box", n);
-  options.box_upper = readVector(box, "upper", path + "/initial_state_box", n);
+  options.box_lower = readVector(box, "lower", joinPath(path, "initial_state_box"), n);
+  options.box_upper = readVector(box, "upper", joinPath(path, "initial_state_box"), n);
   // Every default is the one of EstimatorOptions / SupervisorOptions.
   SupervisorOptions& s = options.supervisor;
-  s.law = resetLawFromInt(readInt(root, "reset_law", path, static_cast<int>(s.law)), path + "/reset_law");
+  s.law = resetLawFromInt(readInt(root, "reset_law", path, static_cast<int>(s.law)), joinPath(path, "reset_law"));
   s.epsilon = readDouble(root, "epsilon", path, s.epsilon);
   s.enable_reset = readBool(root, "enable_reset", path, s.enable_reset);
   s.rearm = readBool(root, "rearm_on_fresh_entry", path, s.rearm == TauRearm::kFreshEntry)

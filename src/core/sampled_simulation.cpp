@@ -42,7 +42,7 @@ SamplingOptions parseSamplingKeys(const YAML::Node& root) {
     if (!(o.sample_rate > 0.0)) throw Error(ErrorKind::kConfig, "sample_rate", "must be a finite rate > 0 (Hz)");
   }
   if (const YAML::Node sigma = node["noise_sigma"]; sigma && sigma.IsScalar() && sigma.Scalar() == "auto")
-    throw Error(ErrorKind::kConfig, path.empty() ? "noise_sigma" : path + "/noise_sigma",
+    throw Error(ErrorKind::kConfig, joinPath(path, "noise_sigma"),
                 "auto is the estimator's (node params, replay --noise-sigma=auto); here noise_sigma is "
                 "the std of the simulated noise and needs a number");
   o.noise_sigma = readDouble(node, "noise_sigma", path, 0.0);

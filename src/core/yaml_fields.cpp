@@ -10,11 +10,12 @@
 
 namespace reset_uio {
 
-namespace {
-
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "/" + key;
+std::string joinPath(const std::string& path, const std::string& key) {
+  if (path.empty()) return key;
+  return path == "~" ? path + key : path + "/" + key;  // "~k", as ROS writes private params
 }
+
+namespace {
 
 double toDouble(const YAML::Node& node, const std::string& where) {
   if (!node.IsScalar()) throw Error(ErrorKind::kConfig, where, "expected a number");
@@ -81,13 +82,13 @@ YAML::Node requireKey(const YAML::Node& node, const std::string& key, const std:
   if (!node.IsMap()) throw Error(ErrorKind::kConfig, path.empty() ? "<root>" : path, "expected a mapping");
   const YAML::Node child = node[key];
   if (!child.IsDefined() || child.IsNull())
-    throw Error(ErrorKind::kConfig, join(path, key), "missing");
+    throw Error(ErrorKind::kConfig, joinPath(path, key), "missing");
   return child;
 }
 
 Matrix readMatrix(const YAML::Node& node, const std::string& key, const std::string& path,
                   long rows, long cols) {
-  const std::string where = join(path, key);
+  const std::string where = joinPath(path, key);
   const YAML::Node value = requireKey(node, key, path);
   const std::string expected = " (expected a " + shapeText(rows, cols) + " matrix as a list of rows)";
   if (!value.IsSequence()) throw Error(ErrorKind::kConfig, where, "not a list" + expected);
@@ -124,16 +125,16 @@ Matrix readMatrix(const YAML::Node& node, const std::string& key, const std::str
 Vector readVector(const YAML::Node& node, const std::string& key, const std::string& path, long size) {
   const Matrix M = readMatrix(node, key, path);
   if (M.cols() != 1 && M.rows() != 1)
-    throw Error(ErrorKind::kSize, join(path, key), "expected a flat list of numbers");
+    throw Error(ErrorKind::kSize, joinPath(path, key), "expected a flat list of numbers");
   Vector v = M.cols() == 1 ? Vector(M.col(0)) : Vector(M.row(0).transpose());
   if (size >= 0 && v.size() != size)
-    throw Error(ErrorKind::kSize, join(path, key),
+    throw Error(ErrorKind::kSize, joinPath(path, key),
                 "has " + std::to_string(v.size()) + " entries, expected " + std::to_string(size));
   return v;
 }
 
 double readDouble(const YAML::Node& node, const std::string& key, const std::string& path) {
-  return toDouble(requireKey(node, key, path), join(path, key));
+  return toDouble(requireKey(node, key, path), joinPath(path, key));
 }
 
 double readDouble(const YAML::Node& node, const std::string& key, const std::string& path,
@@ -146,7 +147,7 @@ int readInt(const YAML::Node& node, const std::string& key, const std::string& p
   if (!node.IsMap() || !node[key].IsDefined() || node[key].IsNull()) return fallback;
   const double value = readDouble(node, key, path);
   if (value != std::floor(value) || std::abs(value) > 2e9)
-    throw Error(ErrorKind::kConfig, join(path, key), "expected an integer");
+    throw Error(ErrorKind::kConfig, joinPath(path, key), "expected an integer");
   return static_cast<int>(value);
 }
 
@@ -156,7 +157,7 @@ bool readBool(const YAML::Node& node, const std::string& key, const std::string&
   try {
     return field.as<bool>();
   } catch (const YAML::Exception&) {
-    throw Error(ErrorKind::kConfig, join(path, key), "expected true or false");
+    throw Error(ErrorKind::kConfig, joinPath(path, key), "expected true or false");
   }
 }
 
@@ -164,14 +165,14 @@ double readPositive(const YAML::Node& node, const std::string& key, const std::s
                     double fallback) {
   const double value = readDouble(node, key, path, fallback);
   if (!(std::isfinite(value) && value > 0.0))
-    throw Error(ErrorKind::kConfig, join(path, key), "must be a positive number");
+    throw Error(ErrorKind::kConfig, joinPath(path, key), "must be a positive number");
   return value;
 }
 
 std::string readString(const YAML::Node& node, const std::string& key, const std::string& path,
                        const std::string& fallback) {
   if (!node.IsMap() || !node[key].IsDefined() || node[key].IsNull()) return fallback;
-  if (!node[key].IsScalar()) throw Error(ErrorKind::kConfig, join(path, key), "expected a string");
+  if (!node[key].IsScalar()) throw Error(ErrorKind::kConfig, joinPath(path, key), "expected a string");
   return node[key].Scalar();
 }
 

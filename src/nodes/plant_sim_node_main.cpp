@@ -1,12 +1,15 @@
 // plant_sim_node: the plant simulator (include/reset_uio/ros/plant_sim_node.h).
 #include <ros/ros.h>
 
+#include <cstdio>
 #include <iostream>
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/ros/plant_sim_node.h"
 
 int main(int argc, char** argv) {
+  // Line-buffered: under roslaunch stdout is a pipe, and block buffering held the log back.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   ros::init(argc, argv, "plant_sim");
   try {
     reset_uio::ros_io::PlantSimNode node{ros::NodeHandle(), ros::NodeHandle("~")};

@@ -16,9 +16,10 @@ EstimatorDiagnostics::EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle&
                                            const SampledEstimator& est)
     : est_(est), updater_(nh, pnh) {
   updater_.setHardwareID("none");
-  updater_.add("reset_uio: inputs", this, &EstimatorDiagnostics::inputs);
-  updater_.add("reset_uio: observer", this, &EstimatorDiagnostics::observer);
-  updater_.add("reset_uio: design", this, &EstimatorDiagnostics::design);
+  // diagnostic_updater prefixes the node's name ("reset_uio: inputs" for the node reset_uio).
+  updater_.add("inputs", this, &EstimatorDiagnostics::inputs);
+  updater_.add("observer", this, &EstimatorDiagnostics::observer);
+  updater_.add("design", this, &EstimatorDiagnostics::design);
 }
 
 void EstimatorDiagnostics::update() {

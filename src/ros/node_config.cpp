@@ -7,6 +7,7 @@
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/ros/param_tree.h"
 
 namespace reset_uio::ros_io {
 
@@ -50,7 +51,7 @@ TfOptions parseTf(const YAML::Node& root, int n) {
   TfOptions tf;
   const YAML::Node node = root["tf"];
   if (!node) return tf;
-  const std::string path = std::string(kRoot) + "/tf";
+  const std::string path = std::string(kRoot) + "tf";
   tf.enabled = readBool(node, "enabled", path, tf.enabled);
   tf.parent_frame = readString(node, "parent_frame", path, tf.parent_frame);
   tf.child_frame = readString(node, "child_frame", path, tf.child_frame);
@@ -63,7 +64,7 @@ MarkerOptions parseMarkers(const YAML::Node& root, int n) {
   if (n < 3) markers.indices.resize(n);
   const YAML::Node node = root["markers"];
   if (!node) return markers;
-  const std::string path = std::string(kRoot) + "/markers";
+  const std::string path = std::string(kRoot) + "markers";
   markers.enabled = readBool(node, "enabled", path, markers.enabled);
   markers.indices = readIndices(node, "indices", path, n, markers.indices);
   markers.history = readPositive(node, "history", path, markers.history);
@@ -88,7 +89,7 @@ void checkDesign(const YAML::Node& root, NodeConfig& config) {
       readBool(root, "allow_unchecked_design", kRoot, config.allow_unchecked_design);
   config.design_check_failures = failedChecks(checkObserverDesign(config.observer));
   if (!config.design_check_failures.empty() && !config.allow_unchecked_design)
-    throw Error(ErrorKind::kConfig, std::string(kRoot) + "/allow_unchecked_design",
+    throw Error(ErrorKind::kConfig, std::string(kRoot) + "allow_unchecked_design",
                 "the observer fails `ruio_design check`: " + config.design_check_failures +
                     "; fix the file, or set allow_unchecked_design: true to run it anyway "
                     "(with an ERROR diagnostic)");
@@ -96,13 +97,15 @@ void checkDesign(const YAML::Node& root, NodeConfig& config) {
 
 }  // namespace
 
-NodeConfig parseNodeConfig(const YAML::Node& root) {
+NodeConfig parseNodeConfig(const YAML::Node& params) {
   NodeConfig config;
+  const YAML::Node root = withParamFiles(params, {"params_file", "observer_file"});
   for (const char* key : {"plant", "uio", "reset"})
     if (!root[key])
-      throw Error(ErrorKind::kConfig, std::string(kRoot) + "/" + key,
-                  "missing: load the observer YAML of `ruio_design design` as private params "
-                  "(<rosparam file=\"observer.yaml\"/> inside the node tag)");
+      throw Error(ErrorKind::kConfig, std::string(kRoot) + key,
+                  "missing: give the observer YAML of `ruio_design design` (launch: <rosparam "
+                  "file=\"observer.yaml\"/> inside the node tag; rosrun: rosrun reset_uio "
+                  "reset_uio_node _observer_file:=observer.yaml)");
   config.observer = parseObserverConfig(observerSections(root));
   const int n = config.observer.plant.n();
   config.estimator = parseEstimatorOptions(root, n, kRoot);
@@ -113,7 +116,7 @@ NodeConfig parseNodeConfig(const YAML::Node& root) {
   config.kalman.mode = readBool(root, "kalman", kRoot, false) ? KalmanMode::kBoth : KalmanMode::kNone;
   config.kalman.q_v = readPositive(root, "kalman_q_v", kRoot, config.kalman.q_v);
   if (const YAML::Node queues = root["queue_size"]) {
-    const std::string path = std::string(kRoot) + "/queue_size";
+    const std::string path = std::string(kRoot) + "queue_size";
     if (!queues.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a map {input: N, output: N}");
     config.input_queue_size = readQueueSize(queues, "input", path, config.input_queue_size);
     config.output_queue_size = readQueueSize(queues, "output", path, config.output_queue_size);

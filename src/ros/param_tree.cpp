@@ -2,6 +2,10 @@
 
 #include <iomanip>
 #include <sstream>
+#include <string>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio::ros_io {
 
@@ -38,6 +42,22 @@ YAML::Node paramTree(const ros::NodeHandle& nh) {
   XmlRpc::XmlRpcValue tree;
   if (!nh.getParam(nh.getNamespace(), tree)) return YAML::Node(YAML::NodeType::Map);
   return toYaml(tree);
+}
+
+YAML::Node withParamFiles(const YAML::Node& params, std::initializer_list<const char*> file_keys) {
+  YAML::Node root = params.IsMap() ? YAML::Clone(params) : YAML::Node(YAML::NodeType::Map);
+  for (const char* key : file_keys) {
+    const std::string file = readString(params, key, "~", "");
+    if (file.empty()) continue;
+    const YAML::Node loaded = loadYamlFile(file);  // Error(kIo/kConfig, file) if unreadable
+    if (!loaded.IsMap())
+      throw Error(ErrorKind::kConfig, std::string("~") + key, "'" + file + "' is not a YAML mapping");
+    for (const auto& kv : loaded) {
+      const std::string name = kv.first.as<std::string>();
+      if (!root[name]) root[name] = kv.second;
+    }
+  }
+  return root;
 }
 
 }  // namespace reset_uio::ros_io

@@ -23,15 +23,17 @@ LinearSystem plantFrom(const YAML::Node& params) {
 }  // namespace
 
 PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  const YAML::Node params = paramTree(pnh_);
+  // _params_file:= (rosrun): the simulation params (u, v, x0, ...) from a file, as a launch file's
+  // <rosparam> loads them; params on the server win
+  const YAML::Node params = withParamFiles(paramTree(pnh_), {"params_file"});
   const LinearSystem sys = plantFrom(params);
   rate_ = readPositive(params, "rate", kRoot, rate_);
   const Vector x0 = params["x0"] ? readVector(params, "x0", kRoot, sys.n()) : Vector::Zero(sys.n());
   const double sigma = readDouble(params, "noise_sigma", kRoot, 0.0);
   const int seed = readInt(params, "seed", kRoot, 1);
   plant_.emplace(sys, 1.0 / rate_, x0, sigma, static_cast<unsigned long>(seed));
-  u_ = SignalGenerator::fromYaml(params["u"], "~/u", sys.q());
-  v_ = SignalGenerator::fromYaml(params["v"], "~/v", sys.m());
+  u_ = SignalGenerator::fromYaml(params["u"], "~u", sys.q());
+  v_ = SignalGenerator::fromYaml(params["v"], "~v", sys.m());
   duration_ = readDouble(params, "duration", kRoot, 0.0);
   start_time_ = readPositive(params, "start_time", kRoot, start_time_);
   if (!(start_time_ + std::max(0.0, duration_) <= kMaxStampSeconds))  // every stamp fits ros::Time

@@ -1,9 +1,11 @@
 #include "reset_uio/ros/reset_uio_node.h"
 
 #include <algorithm>
+#include <iomanip>
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/initial_box.h"
+#include "reset_uio/core/number_text.h"
 #include "reset_uio/core/reset_law.h"
 #include "reset_uio/core/stamp_check.h"
 #include "reset_uio/ros/msg_conversions.h"
@@ -15,6 +17,9 @@ namespace reset_uio::ros_io {
 namespace {
 constexpr double kTimeJumpTolerance = 1e-3;  // s of ROS time going back before we restart
 constexpr double kLogPeriod = 2.0;           // s between throttled warnings
+// Resets are DEBUG (law 3 resets hundreds of times a second: one INFO line each flooded
+// /rosout); an INFO summary at most every kResetSummaryPeriod wall seconds, the first at once.
+constexpr double kResetSummaryPeriod = 10.0;
 
 Vector toVector(const std::vector<double>& data) {
   return Eigen::Map<const Vector>(data.data(), static_cast<long>(data.size()));
@@ -112,8 +117,8 @@ bool ResetUioNode::stampInFuture(double t, const char* topic) {
 void ResetUioNode::checkTimeJump() {
   const ros::Time now = ros::Time::now();
   if (!last_now_.isZero() && now.toSec() < last_now_.toSec() - kTimeJumpTolerance) {
-    ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << last_now_.toSec() << " to "
-                    << now.toSec() << " s: reinitialising at the next y");
+    ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
+                    << last_now_.toSec() << " to " << now.toSec() << " s: reinitialising at the next y");
     diagnostics_.countTimeJumpBack();
     estimator_.reinitialize();
     held_input_.clear();
@@ -177,6 +182,19 @@ void ResetUioNode::handleY(const Signal::ConstPtr& msg) {
   publish(step, rosTime(sample.t));
 }
 
+void ResetUioNode::logResetSummary(const ResetRecord& last, int new_resets) {
+  resets_since_summary_ += new_resets;
+  const ros::WallTime now = ros::WallTime::now();
+  if (!last_reset_summary_.isZero() && (now - last_reset_summary_).toSec() < kResetSummaryPeriod) return;
+  ROS_INFO_STREAM("reset_uio_node: " << resets_since_summary_ << " reset(s)"
+                  << (last_reset_summary_.isZero() ? "" : " in the last " + formatShort((now - last_reset_summary_).toSec()) + " s")
+                  << "; the last, k = " << last.index << " since the (re)start, at t = " << last.t
+                  << " s since it, max V " << last.V_before.maxCoeff() << " -> "
+                  << last.V_after.maxCoeff() << " (each reset: DEBUG)");
+  resets_since_summary_ = 0;
+  last_reset_summary_ = now;
+}
+
 void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
   std_msgs::Header header;
   header.stamp = stamp;
@@ -184,7 +202,8 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
   if (step.status == SampleStatus::kInitialized) {
     restartViews();
     const InitialVertexSet& start = estimator_.initialSet();
-    ROS_INFO_STREAM("reset_uio_node: observer (re)started at t = " << stamp.toSec() << " s, x_hat(0) = "
+    ROS_INFO_STREAM("reset_uio_node: observer (re)started at t = " << std::fixed << std::setprecision(6)
+                    << stamp.toSec() << std::defaultfloat << " s, x_hat(0) = "
                     << start.x_hat0.transpose() << " (" << toString(estimator_.options().x_hat0_mode) << "), "
                     << start.vertices.cols() << " vertices");
     if (!start.note.empty()) ROS_WARN_STREAM("reset_uio_node: " << start.note);
@@ -195,9 +214,10 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
     at_reset.stamp = rosTime(estimator_.startTime() + r.t);  // located inside the interval
     reset_pub_.publish(toResetEventMsg(r, estimator_.options().supervisor, at_reset));
     markers_.addReset(step.vertices_before[j]);
-    ROS_INFO_STREAM("reset_uio_node: reset k = " << r.index << " at t = " << r.t
-                    << " s since start, max V " << r.V_before.maxCoeff() << " -> " << r.V_after.maxCoeff());
+    ROS_DEBUG_STREAM("reset_uio_node: reset k = " << r.index << " at t = " << r.t
+                     << " s since start, max V " << r.V_before.maxCoeff() << " -> " << r.V_after.maxCoeff());
   }
+  if (!step.resets.empty()) logResetSummary(step.resets.back(), static_cast<int>(step.resets.size()));
   estimate_pub_.publish(toEstimateMsg(estimator_, header));
   if (publish_baseline_) baseline_pub_.publish(toBaselineMsg(estimator_, header));
   if (kalman_ && kalman_->augmented())

@@ -20,7 +20,7 @@ TEST(UncheckedDesign, RefusedWithoutOptOutErrorDiagnosticWithIt) {
   auto sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 100,
       [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         for (const auto& s : m->status) {
-          if (s.name == "lenient: reset_uio: design") { lenient_design = s; lenient_seen = true; }
+          if (s.name == "lenient: design") { lenient_design = s; lenient_seen = true; }
           if (s.name.rfind("strict:", 0) == 0) strict_seen = true;
         }
       });

@@ -404,7 +404,7 @@ TEST(NoiseEstimate, LoadersTakeAutoWhereItMeansSomethingAndRefuseItElsewhere) {
   EXPECT_EQ(b.noise_sigma, 0.05);
   EXPECT_EQ(b.noise_sigma_window, 12.0);
   EXPECT_FALSE(parseEstimatorOptions(YAML::Load("{" + box + "}"), 3, "~").noise_sigma_auto);
-  expectErrorNaming("~/noise_sigma", [&] { parse("noise_sigma: auto, noise_sigma_auto: false"); });
+  expectErrorNaming("~noise_sigma", [&] { parse("noise_sigma: auto, noise_sigma_auto: false"); });
   expectErrorNaming("noise_sigma", [&] { parse("noise_sigma: automatic"); });
   expectErrorNaming("noise_sigma_auto", [&] { parse("noise_sigma_auto: maybe"); });
   expectErrorNaming("noise_sigma_window", [&] { parse("noise_sigma: auto, noise_sigma_window: 0"); });

@@ -205,8 +205,8 @@ TEST(OutputInitialization, YamlAndOptions) {
   const EstimatorOptions given = parse(", x_hat0: [1, 2, 3]");
   EXPECT_EQ(given.x_hat0_mode, InitialEstimate::kGiven);
   EXPECT_EQ(given.x_hat0, vec({1, 2, 3}));
-  expectErrorNaming("~/x_hat0", [&] { parse(", x_hat0: from_ouput"); });
-  expectErrorNaming("~/x_hat0", [&] { parse(", x_hat0: [1, 2]"); });
+  expectErrorNaming("~x_hat0", [&] { parse(", x_hat0: from_ouput"); });
+  expectErrorNaming("~x_hat0", [&] { parse(", x_hat0: [1, 2]"); });
   expectErrorNaming("slab_k", [&] { parse(", slab_k: -1"); });
   const Matrix C = kPaperC;
   const MonteCarloOptions mc = parseMonteCarloSection(YAML::Load("{monte_carlo: {x_hat0: from_output, slab_k: 1}}"), C);

@@ -12,6 +12,7 @@
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/vertex_supervisor.h"
 #include "reset_uio/ros/node_config.h"
+#include "reset_uio/ros/param_tree.h"
 
 using reset_uio::Error;
 using reset_uio::ros_io::NodeConfig;
@@ -74,10 +75,10 @@ TEST(NodeConfig, KalmanParamsAreRead) {
   EXPECT_EQ(c.kalman.mode, reset_uio::KalmanMode::kBoth);
   EXPECT_EQ(c.kalman.q_v, 2.5);
   p["kalman_q_v"] = 0.0;
-  EXPECT_EQ(errorKey(p), "~/kalman_q_v");
+  EXPECT_EQ(errorKey(p), "~kalman_q_v");
   p = paperParams();
   p["kalman"] = "maybe";
-  EXPECT_EQ(errorKey(p), "~/kalman");
+  EXPECT_EQ(errorKey(p), "~kalman");
 }
 
 TEST(NodeConfig, QueueSizesAreRead) {
@@ -93,32 +94,32 @@ TEST(NodeConfig, BadQueueSizesNameTheKey) {
   for (const char* bad : {"0", "-3", "2.5", "many", "2000000"}) {
     YAML::Node p = paperParams();
     p["queue_size"]["input"] = YAML::Load(bad);
-    EXPECT_EQ(errorKey(p), "~/queue_size/input") << bad;
+    EXPECT_EQ(errorKey(p), "~queue_size/input") << bad;
   }
   YAML::Node p = paperParams();
   p["queue_size"]["output"] = 0;
-  EXPECT_EQ(errorKey(p), "~/queue_size/output");
+  EXPECT_EQ(errorKey(p), "~queue_size/output");
   p = paperParams();
   p["queue_size"] = 100;
-  EXPECT_EQ(errorKey(p), "~/queue_size");
+  EXPECT_EQ(errorKey(p), "~queue_size");
 }
 
 TEST(NodeConfig, OtherBadKeysNameTheKey) {
   YAML::Node p = paperParams();
   p["tf"]["position_indices"] = std::vector<int>{0, 7};
-  EXPECT_EQ(errorKey(p), "~/tf/position_indices");
+  EXPECT_EQ(errorKey(p), "~tf/position_indices");
   p = paperParams();
   p["markers"]["period"] = -1.0;
-  EXPECT_EQ(errorKey(p), "~/markers/period");
+  EXPECT_EQ(errorKey(p), "~markers/period");
   p = paperParams();
   p["max_future"] = ".nan";
-  EXPECT_EQ(errorKey(p), "~/max_future");
+  EXPECT_EQ(errorKey(p), "~max_future");
   p = paperParams();
   p["publish_baseline"] = "sometimes";
-  EXPECT_EQ(errorKey(p), "~/publish_baseline");
+  EXPECT_EQ(errorKey(p), "~publish_baseline");
   p = paperParams();
   p.remove("uio");
-  EXPECT_EQ(errorKey(p), "~/uio");
+  EXPECT_EQ(errorKey(p), "~uio");
 }
 
 // cfg/ResetUIO.cfg is Python and cannot include the core's defaults: it repeats them, and
@@ -152,7 +153,7 @@ TEST(NodeConfig, ObserverFailingTheCheckIsRefused) {
   EXPECT_EQ(ok.design_check_failures, "");
   YAML::Node p = paperParams();
   p["uio"]["L"] = std::vector<std::vector<double>>(3, std::vector<double>(2, 0.0));
-  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  EXPECT_EQ(errorKey(p), "~allow_unchecked_design");
   try {
     parseNodeConfig(p);
   } catch (const Error& e) {
@@ -164,12 +165,50 @@ TEST(NodeConfig, ObserverFailingTheCheckIsRefused) {
   EXPECT_EQ(unchecked.design_check_failures.rfind("error_identity = ", 0), 0u)
       << unchecked.design_check_failures;
   p["allow_unchecked_design"] = "yes please";
-  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  EXPECT_EQ(errorKey(p), "~allow_unchecked_design");
   // F definite and tau_j < 0 stop it as well
   p = paperParams();
   p["reset"]["F"] = std::vector<std::vector<double>>{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  EXPECT_EQ(errorKey(p), "~allow_unchecked_design");
   p = paperParams();
   p["reset"]["tau_j"] = -1.0;
-  EXPECT_EQ(errorKey(p), "~/allow_unchecked_design");
+  EXPECT_EQ(errorKey(p), "~allow_unchecked_design");
+}
+
+// Issue 16 item 7: rosrun without a launch file: _observer_file:= and _params_file:= give the
+// node the files' keys; params on the server win over both, params_file over observer_file.
+TEST(NodeConfig, ObserverAndParamsFilesFillWhatTheServerLacks) {
+  YAML::Node p(YAML::NodeType::Map);
+  p["observer_file"] = RUIO_SOURCE_DIR "/config/paper_example_observer.yaml";
+  p["params_file"] = RUIO_SOURCE_DIR "/config/paper_example_node.yaml";
+  const NodeConfig from_files = parseNodeConfig(p);
+  const NodeConfig loaded = parseNodeConfig(paperParams());  // as <rosparam> loads them
+  EXPECT_TRUE(from_files.observer.cuio.N.isApprox(loaded.observer.cuio.N, 0.0));
+  EXPECT_EQ(from_files.frame_id, loaded.frame_id);
+  EXPECT_EQ(from_files.estimator.supervisor.law, loaded.estimator.supervisor.law);
+  p["frame_id"] = "mine";  // the server's value wins
+  EXPECT_EQ(parseNodeConfig(p).frame_id, "mine");
+  const YAML::Node merged = reset_uio::ros_io::withParamFiles(p, {"params_file", "observer_file"});
+  EXPECT_EQ(merged["frame_id"].as<std::string>(), "mine");
+  EXPECT_TRUE(merged["reset"].IsMap());
+  // Missing observer: the message shows the launch way and the rosrun way.
+  try {
+    parseNodeConfig(YAML::Node(YAML::NodeType::Map));
+    ADD_FAILURE() << "an empty tree was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "~plant");
+    EXPECT_NE(std::string(e.what()).find("_observer_file:="), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("<rosparam"), std::string::npos) << e.what();
+  }
+  YAML::Node bad(YAML::NodeType::Map);
+  bad["observer_file"] = "/nonexistent/observer.yaml";
+  try {
+    parseNodeConfig(bad);
+    ADD_FAILURE() << "a missing observer_file was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), reset_uio::ErrorKind::kIo);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/observer.yaml"), std::string::npos) << e.what();
+  }
+  bad["observer_file"] = RUIO_SOURCE_DIR "/README.md";  // YAML, but not a mapping
+  EXPECT_NE(errorKey(bad), "");
 }

@@ -32,6 +32,10 @@ std::string readString(const YAML::Node& node, const std::string& key, const std
 std::vector<double> readDoubleList(const YAML::Node& node, const std::string& key,
                                    const std::string& path);
 
+// The field path of `key` under `path`: "" + k = "k", the node's private namespace "~" + k =
+// "~k" (as ROS writes private params), else "path/k". Every message names fields this way.
+std::string joinPath(const std::string& path, const std::string& key);
+
 // The keys a section of a file may hold; each reader keeps its section's table beside it
 // (add the key there when a reader learns one).
 using KnownKeys = std::vector<std::string>;

@@ -1,5 +1,7 @@
 #pragma once
-// /diagnostics of reset_uio_node (diagnostic_updater), three statuses:
+// /diagnostics of reset_uio_node (diagnostic_updater), three statuses, named "NODE: inputs",
+// "NODE: observer", "NODE: design" (the updater prefixes the node's name; "reset_uio: ..."
+// for the default name):
 //   "reset_uio: inputs"    y and u rates (Hz, ROS time), rejected samples by reason
 //                          (RejectReason names, plus time_jump_back), "y dropped" (holes in
 //                          header.seq: lost before the callback, sequence_gaps.h); WARN

@@ -70,7 +70,9 @@ struct NodeConfig {
   std::string design_check_failures;  // failedChecks() of the observer; empty: all hold
 };
 
-// root: the private param tree (param_tree.h). Throws reset_uio::Error naming the key.
-NodeConfig parseNodeConfig(const YAML::Node& root);
+// params: the private param tree (param_tree.h) with the keys of the files named by
+// `params_file` (node params) and `observer_file` (ruio_design design's observer YAML)
+// where the tree has none (withParamFiles). Throws reset_uio::Error naming the key.
+NodeConfig parseNodeConfig(const YAML::Node& params);
 
 }  // namespace reset_uio::ros_io

@@ -55,6 +55,7 @@ class ResetUioNode {
   void checkTimeJump();
   void reject(const EstimatorStep& step, const char* topic);
   void publish(const EstimatorStep& step, const ros::Time& stamp);
+  void logResetSummary(const ResetRecord& last, int new_resets);  // throttled INFO
   void publishDesign();
   void restartViews();
 
@@ -65,6 +66,8 @@ class ResetUioNode {
   HeldInput held_input_;
   bool publish_baseline_;
   ros::Time last_now_;
+  int resets_since_summary_ = 0;     // resets since the last INFO summary
+  ros::WallTime last_reset_summary_;  // zero: none yet
   EstimatorDiagnostics diagnostics_;
   StateTransformPublisher tf_;
   VertexMarkers markers_;
