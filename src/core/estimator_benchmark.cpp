@@ -374,7 +374,13 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
     p.observer_file = observer_file;
     p.observer = loadObserverConfig(observer_file);
     const PlantConfig plant = loadPlantConfig(plant_file);
-    if (plant.sys.A != p.observer.plant.A || plant.sys.C != p.observer.plant.C || plant.sys.D != p.observer.plant.D)
+    // Sizes first: Eigen's == on matrices of different sizes is an assertion (and reads past
+    // the smaller one without NDEBUG's check).
+    const auto same = [](const Matrix& a, const Matrix& b) {
+      return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+    };
+    if (!same(plant.sys.A, p.observer.plant.A) || !same(plant.sys.C, p.observer.plant.C) ||
+        !same(plant.sys.D, p.observer.plant.D))
       throw Error(ErrorKind::kConfig, where + "/observer",
                   observer_file + " was not designed for " + plant_file + " (A, C or D differ)");
     p.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
