@@ -3,7 +3,10 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer (CMake option RUIO_SANITIZE) in a workspace
 # of their own and runs every unit gtest, one JUnit XML per binary in OUT_DIR.
 #   scripts/sanitize_tests.sh OUT_DIR            (workspace: $RUIO_SAN_WS, default /tmp/ruio_ws_san)
-# Built -O1 -g1 (line tables for the reports; -O2 -g took 4x as long to compile, 37 min here).
+# Built -O1 without debug info: -g1's line tables cost 22 % of the compile (test_sampled_estimator.cpp:
+# 23.0 s against 18.0 s), and this build is half of a test command that must stay under 30 min;
+# a report still names the functions (the symbol table). RUIO_SAN_DEBUG=1 builds -O1 -g1 for
+# file:line in the reports (-O2 -g took 4x as long to compile, 37 min here).
 # `./scripts/ruio test` runs it with OUT_DIR in its test_results, so every sanitized gtest
 # case is counted in the final `N passed, N failed` beside the normal runs.
 # Exit code: 0 all pass, 1 a test failed or a sanitizer reported, 2 bad usage / build failure.
@@ -27,11 +30,13 @@ if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.
 source "$REPO/scripts/source_space.sh"
 SRC="$(ruio_source_space "$WS" "$REPO")"
 mapfile -t TESTS < <(cd "$REPO/test/unit" && ls -1 *.cpp | sed 's/\.cpp$//')
+SAN_FLAGS="-O1"
+if [ "${RUIO_SAN_DEBUG:-0}" = 1 ]; then SAN_FLAGS="-O1 -g1"; fi
 start=$SECONDS
 log "building reset_uio_core, ruio_design and ${#TESTS[@]} unit tests in $WS (log: $WS/build.log)"
 # catkin_make configures the workspace, then makes only the named targets.
 (cd "$WS" && catkin_make --source "$SRC" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
+   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$SAN_FLAGS" -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
   tail -n 40 "$WS/build.log" >&2; log "build failed"; exit 2; }
 log "build: $((SECONDS - start)) s"
 
