@@ -134,6 +134,12 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
                                           gdm_sub.getNumPublishers() == 0))
     ros::WallDuration(0.05).sleep();
   ASSERT_GT(y_pub.getNumSubscribers(), 0u);
+  // The clock first, as rosbag play --clock does: until the node has a /clock, ROS time is 0
+  // and stamps beyond max_future are refused (issue 14 item 2), so a u_0 that overtook the
+  // first /clock was dropped and the first flow took u_1 (x_hat off by 2.5e-4, seen once).
+  rosgraph_msgs::Clock start;
+  start.clock = ros::Time(stream.t[0]);
+  clock_pub.publish(start);
   ros::WallDuration(0.3).sleep();
 
   for (size_t k = 0; k < stream.t.size(); ++k) {  // lockstep: one y, then wait for its x̂
