@@ -92,6 +92,17 @@ class TempDir {
 };
 
 inline void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// The YAML file `source` changed by `change`, written to dir/name (a bad-input case of a file).
+inline std::string changedYaml(const TempDir& dir, const std::string& source, const std::string& name,
+                               const std::function<void(YAML::Node&)>& change) {
+  YAML::Node root = YAML::LoadFile(source);
+  change(root);
+  YAML::Emitter e;
+  e << root;
+  write(dir.file(name), e.c_str());
+  return dir.file(name);
+}
 inline std::string slurp(const std::string& path) {
   std::stringstream ss;
   ss << std::ifstream(path).rdbuf();

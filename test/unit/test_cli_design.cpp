@@ -25,16 +25,7 @@ ToolRun ruio(const std::string& args, const TempDir& dir) {
 
 const std::string kPaperObserver = std::string(RUIO_SOURCE_DIR) + "/config/paper_example_observer.yaml";
 const std::string kPaperPlant = std::string(RUIO_SOURCE_DIR) + "/config/paper_example_plant.yaml";
-
-std::string perturbedObserver(const TempDir& dir, const std::string& name,
-                              const std::function<void(YAML::Node&)>& change) {
-  YAML::Node root = YAML::LoadFile(kPaperObserver);
-  change(root);
-  YAML::Emitter e;
-  e << root;
-  write(dir.file(name), e.c_str());
-  return dir.file(name);
-}
+using reset_uio::test::changedYaml;
 }  // namespace
 
 TEST(CliCheck, PaperObserverPasses) {
@@ -52,7 +43,7 @@ TEST(CliCheck, PaperObserverPasses) {
 
 TEST(CliCheck, PerturbedObserversFailWithTheReason) {
   TempDir dir;
-  const std::string negF = perturbedObserver(dir, "negF.yaml", [](YAML::Node& r) {
+  const std::string negF = changedYaml(dir, kPaperObserver, "negF.yaml", [](YAML::Node& r) {
     for (auto row : r["reset"]["F"])
       for (size_t j = 0; j < row.size(); ++j) row[j] = -row[j].as<double>();
   });
@@ -61,20 +52,20 @@ TEST(CliCheck, PerturbedObserversFailWithTheReason) {
   EXPECT_NE(r.err.find("LMI-stab2 fails"), std::string::npos) << r.err;  // -F: LMI-stab1 still holds
   EXPECT_NE(r.err.find("LMI-stab3 fails"), std::string::npos) << r.err;
 
-  const std::string badAR = perturbedObserver(dir, "badAR.yaml", [](YAML::Node& r) {
+  const std::string badAR = changedYaml(dir, kPaperObserver, "badAR.yaml", [](YAML::Node& r) {
     r["reset"]["A_R"][1][1] = 1.5;  // paper: 0.3264
   });
   r = ruio("check '" + badAR + "'", dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("LMI-stab2 fails"), std::string::npos) << r.err;
 
-  const std::string badTau = perturbedObserver(dir, "tau.yaml", [](YAML::Node& r) { r["reset"]["tau_j"] = 2; });
+  const std::string badTau = changedYaml(dir, kPaperObserver, "tau.yaml", [](YAML::Node& r) { r["reset"]["tau_j"] = 2; });
   r = ruio("check '" + badTau + "' --json", dir);
   EXPECT_EQ(r.code, 1);
   const auto json = nlohmann::json::parse(r.out);
   EXPECT_FALSE(json["ok"].get<bool>());
 
-  const std::string nanP = perturbedObserver(dir, "nan.yaml", [](YAML::Node& r) { r["reset"]["P"][0][0] = ".nan"; });
+  const std::string nanP = changedYaml(dir, kPaperObserver, "nan.yaml", [](YAML::Node& r) { r["reset"]["P"][0][0] = ".nan"; });
   r = ruio("check '" + nanP + "'", dir);
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("reset/P"), std::string::npos) << r.err;

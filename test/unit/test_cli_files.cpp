@@ -16,6 +16,7 @@ namespace {
 
 using reset_uio::test::readText;
 using reset_uio::test::TempDir;
+using reset_uio::test::changedYaml;
 using reset_uio::test::ToolRun;
 using reset_uio::test::write;
 
@@ -28,16 +29,6 @@ ToolRun ruio(const std::string& args, const TempDir& dir, const std::string& pre
 }
 
 
-// A file of `source` changed by `change`, written to dir/name.
-std::string changed(const TempDir& dir, const std::string& source, const std::string& name,
-                    const std::function<void(YAML::Node&)>& change) {
-  YAML::Node root = YAML::LoadFile(source);
-  change(root);
-  YAML::Emitter e;
-  e << root;
-  write(dir.file(name), e.c_str());
-  return dir.file(name);
-}
 
 // The paper plant with one grid point (about 0.3 s to design with 10 trials).
 std::string onePointPlant(const TempDir& dir) {
@@ -86,26 +77,26 @@ TEST(CliExitCodes, AsDocumented) {
 // Item 9: an unknown key in a plant or observer file is an error naming it (it was ignored).
 TEST(CliUnknownKeys, NamedWithTheNearestKnownKey) {
   TempDir dir;
-  std::string plant = changed(dir, kPaperPlant, "p1.yaml", [](YAML::Node& r) { r["noise_sigm"] = 0.1; });
+  std::string plant = changedYaml(dir, kPaperPlant, "p1.yaml", [](YAML::Node& r) { r["noise_sigm"] = 0.1; });
   expectError(ruio("cuio '" + plant + "'", dir), 3, "unknown key 'noise_sigm'; did you mean 'noise_sigma'?");
-  plant = changed(dir, kPaperPlant, "p2.yaml", [](YAML::Node& r) { r["monte_carlo"]["trails"] = 5; });
+  plant = changedYaml(dir, kPaperPlant, "p2.yaml", [](YAML::Node& r) { r["monte_carlo"]["trails"] = 5; });
   expectError(ruio("design '" + plant + "' -o '" + dir.file("o.yaml") + "' --quiet", dir), 3,
               "monte_carlo: unknown key 'trails'; did you mean 'trials'?");
-  plant = changed(dir, kPaperPlant, "p3.yaml", [](YAML::Node& r) { r["lmi"]["grid"]["lamda_f"] = YAML::Load("[1.1]"); });
+  plant = changedYaml(dir, kPaperPlant, "p3.yaml", [](YAML::Node& r) { r["lmi"]["grid"]["lamda_f"] = YAML::Load("[1.1]"); });
   expectError(ruio("design '" + plant + "' -o '" + dir.file("o.yaml") + "' --quiet", dir), 3,
               "lmi/grid: unknown key 'lamda_f'; did you mean 'lambda_f'?");
-  plant = changed(dir, kPaperPlant, "p4.yaml", [](YAML::Node& r) { r["uio"]["gain"]["wieght"] = 1; });
+  plant = changedYaml(dir, kPaperPlant, "p4.yaml", [](YAML::Node& r) { r["uio"]["gain"]["wieght"] = 1; });
   expectError(ruio("cuio '" + plant + "'", dir), 3, "uio/gain: unknown key 'wieght'; did you mean 'weight'?");
-  plant = changed(dir, kPaperPlant, "p5.yaml", [](YAML::Node& r) { r["solver"] = "csdp"; });
+  plant = changedYaml(dir, kPaperPlant, "p5.yaml", [](YAML::Node& r) { r["solver"] = "csdp"; });
   expectError(ruio("cuio '" + plant + "'", dir), 3, "unknown key 'solver' (known keys: A, B, C, D, uio,");
   EXPECT_FALSE(std::ifstream(dir.file("o.yaml")).good());
 
-  std::string obs = changed(dir, kPaperObserver, "o1.yaml", [](YAML::Node& r) { r["reset"]["lamda_j"] = 0.5; });
+  std::string obs = changedYaml(dir, kPaperObserver, "o1.yaml", [](YAML::Node& r) { r["reset"]["lamda_j"] = 0.5; });
   expectError(ruio("check '" + obs + "'", dir), 3, "reset: unknown key 'lamda_j'; did you mean 'lambda_j'?");
-  obs = changed(dir, kPaperObserver, "o2.yaml", [](YAML::Node& r) { r["samplerate"] = 100; });
+  obs = changedYaml(dir, kPaperObserver, "o2.yaml", [](YAML::Node& r) { r["samplerate"] = 100; });
   expectError(ruio("simulate '" + obs + "'" + kSimulate, dir), 3, "unknown key 'samplerate'; did you mean 'sample_rate'?");
   // The keys that are read pass: top-level sample_rate, noise_sigma; free-form notes.
-  obs = changed(dir, kPaperObserver, "o3.yaml", [](YAML::Node& r) {
+  obs = changedYaml(dir, kPaperObserver, "o3.yaml", [](YAML::Node& r) {
     r["sample_rate"] = 100;
     r["noise_sigma"] = 0.0;
     r["notes"]["anything"] = "goes";
