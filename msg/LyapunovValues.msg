@@ -13,3 +13,5 @@ float64 floor            # V_floor: a reset needs max > floor (0 = off, the pape
 uint32 suppressed_by_floor  # resets due but blocked by the floor since the (re)start
 float64 noise_sigma      # sigma the auto floor uses: declared, or the online estimate (auto; 0 until valid)
 bool noise_sigma_estimated  # noise_sigma_auto and the estimate is valid (the transient is over)
+uint32 vertex_count      # N_v
+float64[] e_v            # the vertex errors e_vi, n entries per vertex, vertex after vertex (N_v * n)

@@ -8,11 +8,14 @@
 Writes into DIR (the paper's figures, from the real run):
   states_errors.png  states and estimates (truth, R-UIO, C-UIO) and the errors per state,
                      reset instants marked                        (Figure sts-reset-law-max)
-  error_plane.png    vertex error trajectories (CSV) or the true error (bag) in an error
+  error_plane.png    vertex error trajectories and the true error in an error
                      plane, with the jump sector e'Fe <= 0 shaded (Figures Sec_err_traj_max,
                      bound-traj); F comes from --observer (without it no sector is drawn)
   lyapunov.png       V_i(e_vi) per vertex with the jumps            (Figure lyap_max)
   rse.png            root square error ||e(t)|| of both observers   (Figure RSE_max)
+  fdi.png            when the run has them (doc/fdi.md): the unknown input estimate v_hat
+                     against the true v, and ||r|| of the residual r = y - C x_hat against
+                     the detector's threshold, the fault alarm shaded
 and prints a summary table: resets (t, law, max V before -> after), ||e||_2 and the 2 %
 settling time of R-UIO and C-UIO, and the improvement in percent.
 The Kalman baselines (doc/kalman.md) are drawn and summarised beside them when the run has
@@ -22,7 +25,10 @@ node's ~kalman_estimate and ~gdm_estimate topics in the bag.
 The CSV columns are those of README "CSV files": t, x_1.., x_hat_1.., x_hat_baseline_1..,
 e_1.., V_1.., s_1.., e_v<j>_<i> (the older names x1, xhat1, ev1_1 are read too), and the
 certified intervals x_lower_*, x_upper_* (R-UIO), x_lower_baseline_*, x_upper_baseline_*
-(C-UIO) when present (exact path), shaded behind the states.
+(C-UIO) when present, shaded behind the states; v_hat_1.., v_1.., residual_1.., fault for fdi.png.
+From a bag: the intervals are the estimates' x_lower/x_upper, the vertex errors the
+~lyapunov messages' e_v (error_plane.png then draws them as from a CSV), v_hat
+~unknown_input_estimate against /plant_sim/unknown_input, r ~residual, the alarm ~fault.
 """
 import argparse
 import csv
@@ -46,6 +52,10 @@ BAG_TOPICS = {
     "resets": "/reset_uio/reset_events",
     "lyapunov": "/reset_uio/lyapunov",
     "design": "/reset_uio/design",
+    "v": "/plant_sim/unknown_input",
+    "v_hat": "/reset_uio/unknown_input_estimate",
+    "residual": "/reset_uio/residual",
+    "fault": "/reset_uio/fault",
 }
 
 
@@ -62,6 +72,8 @@ class RunData:
         self.t_V = None
         self.resets = []                           # dicts: t, law, V_before, V_after
         self.law = None
+        self.v = self.v_hat = self.residual = None  # (T, m), (T, m), (T, p): fdi.png
+        self.threshold = self.fault = None          # (T,) each
 
 
 def fail(message):
@@ -116,6 +128,13 @@ def read_csv(path):
             run.bounds[key] = (block(f"x_lower_{suffix}"), block(f"x_upper_{suffix}"))
     if "e_v1_1" in col:
         run.vertices = np.stack([block(f"e_v{j}_") for j in range(1, nv + 1)], axis=1)
+    for attr, prefix in (("v", "v_"), ("v_hat", "v_hat_"), ("residual", "residual_")):
+        count = sum(1 for h in header if re.fullmatch(prefix + r"\d+", h))
+        if count:
+            setattr(run, attr, block(prefix, count))
+    for attr, name in (("fault", "fault"), ("threshold", "residual_threshold")):
+        if name in col:
+            setattr(run, attr, values[:, col[name]])
     for k in range(1, len(run.t)):  # a reset is written as two rows with the same t
         if run.t[k] == run.t[k - 1]:
             run.resets.append({"t": run.t[k], "law": None,
@@ -170,7 +189,42 @@ def read_bag(path):
                            "V_before": list(m.V_before), "V_after": list(m.V_after)})
     if series["design"]:
         run.law = int(series["design"][-1].law)
+    read_bag_extras(run, series, [round(r[0], 6) for r in rows])
     return run
+
+
+def on_rows(messages, keys, value):
+    """value(msg) of the messages at the rows' stamps (the last one at or before each row)."""
+    if not messages:
+        return None
+    stamps = np.array([stamp(m) for m in messages])
+    values = [value(m) for m in messages]
+    picked = []
+    for key in keys:
+        k = int(np.searchsorted(stamps, key + 1e-7, side="right")) - 1
+        picked.append(values[max(k, 0)])
+    return np.array(picked, dtype=float)
+
+
+def read_bag_extras(run, series, keys):
+    """The intervals, vertex errors, v_hat, residual and alarm of the node's newer messages."""
+    by_stamp = {round(stamp(m), 6): m for m in series["estimate"]}
+    base_by_stamp = {round(stamp(m), 6): m for m in series["baseline"]}
+    n = run.x.shape[1]
+    for key, table in (("reset", by_stamp), ("baseline", base_by_stamp)):
+        msgs = [table.get(k) for k in keys]
+        if all(m is not None and len(getattr(m, "x_lower", [])) == n for m in msgs):
+            run.bounds[key] = (np.array([m.x_lower for m in msgs]), np.array([m.x_upper for m in msgs]))
+    lyap = {round(stamp(m), 6): m for m in series["lyapunov"]}
+    msgs = [lyap.get(k) for k in keys]
+    if msgs and all(m is not None and len(getattr(m, "e_v", [])) > 0 for m in msgs):
+        width = min(len(m.e_v) for m in msgs) // n  # a restart may change N_v: keep the common ones
+        run.vertices = np.array([np.reshape(m.e_v[:width * n], (width, n)) for m in msgs])
+    run.v = on_rows(series["v"], keys, lambda m: list(m.data))
+    run.v_hat = on_rows(series["v_hat"], keys, lambda m: list(m.data))
+    run.residual = on_rows(series["residual"], keys, lambda m: list(m.data))
+    run.fault = on_rows(series["fault"], keys, lambda m: float(m.active))
+    run.threshold = on_rows(series["fault"], keys, lambda m: m.threshold)
 
 
 def settling_time(t, err_norm, threshold=0.02):
@@ -351,6 +405,34 @@ def plot_rse(run, path):
            "root square error")
 
 
+def plot_fdi(run, path):
+    """v_hat against v, ||r|| against the threshold, the alarm shaded; False if the run has none."""
+    if run.v_hat is None and run.residual is None:
+        return False
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax = axes[0]
+    if run.v_hat is not None:
+        for i in range(run.v_hat.shape[1]):
+            ax.plot(run.t, run.v_hat[:, i], lw=1.2, label=f"$\\hat v_{i + 1}$ (R-UIO)")
+    if run.v is not None:
+        for i in range(run.v.shape[1]):
+            ax.plot(run.t, run.v[:, i], "k--", lw=1.0, label=f"$v_{i + 1}$ (true)")
+    ax.set_ylabel("unknown input")
+    ax.set_title("unknown input estimate and residual")
+    ax.legend(loc="best", fontsize=8)
+    ax = axes[1]
+    if run.residual is not None:
+        ax.plot(run.t, np.linalg.norm(run.residual, axis=1), "tab:blue", lw=1.2, label="$\\|r\\|$, $r = y - C\\hat x$")
+    if run.threshold is not None:
+        ax.plot(run.t, run.threshold, "tab:red", lw=1.0, ls="--", label="threshold")
+    if run.fault is not None and np.any(run.fault > 0.5):
+        ax.fill_between(run.t, 0, 1, where=run.fault > 0.5, color="tab:red", alpha=0.15,
+                        transform=ax.get_xaxis_transform(), label="fault alarm")
+    ax.set_yscale("log")
+    finish(fig, ax, path, "t (s)", "$\\|r\\|$", "")
+    return True
+
+
 def parse_args(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
@@ -380,6 +462,9 @@ def main(argv=None):
     plot_error_plane(run, load_F(args.observer), plane, files["error_plane.png"])
     plot_lyapunov(run, files["lyapunov.png"])
     plot_rse(run, files["rse.png"])
+    fdi = os.path.join(args.output, "fdi.png")
+    if plot_fdi(run, fdi):
+        files["fdi.png"] = fdi
     summary = summarize(run)
     print_summary(summary)
     if args.summary_json:

@@ -13,13 +13,15 @@ constexpr double kStaleSeconds = 2.0;
 }
 
 EstimatorDiagnostics::EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh,
-                                           const SampledEstimator& est)
-    : est_(est), updater_(nh, pnh) {
+                                           const SampledEstimator& est,
+                                           const DiagnosisOutputs& diagnosis)
+    : est_(est), diagnosis_(diagnosis), updater_(nh, pnh) {
   updater_.setHardwareID("none");
   // diagnostic_updater prefixes the node's name ("reset_uio: inputs" for the node reset_uio).
   updater_.add("inputs", this, &EstimatorDiagnostics::inputs);
   updater_.add("observer", this, &EstimatorDiagnostics::observer);
   updater_.add("design", this, &EstimatorDiagnostics::design);
+  updater_.add("fault", this, &EstimatorDiagnostics::fault);
 }
 
 void EstimatorDiagnostics::update() {
@@ -107,6 +109,25 @@ void EstimatorDiagnostics::design(diagnostic_updater::DiagnosticStatusWrapper& s
   } else {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "R-UIO design loaded");
   }
+}
+
+void EstimatorDiagnostics::fault(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const ResidualStatus& s = diagnosis_.detector().status();
+  status.add("residual norm", s.residual_norm);
+  status.add("threshold", s.threshold);
+  status.add("certified bound", diagnosis_.residualBound());
+  status.add("judged", s.judged);
+  status.add("alarm", s.active);
+  status.add("alarm since (s)", std::isfinite(s.since) ? s.since : -1.0);
+  status.add("alarms", s.alarms);
+  if (s.active)
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "fault alarm: the residual exceeds its threshold");
+  else if (s.ratio > 1.0)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "residual above its threshold (not yet for the hold time)");
+  else if (diagnosis_.hasSample() && !s.judged)
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "no fault judged yet: noise sigma not yet estimated");
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "no fault");
 }
 
 }  // namespace reset_uio::ros_io

@@ -1,5 +1,7 @@
 #include "reset_uio/ros/msg_conversions.h"
 
+#include <cmath>
+
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/reset_law.h"
 #include "reset_uio/core/vertex_supervisor.h"
@@ -21,11 +23,39 @@ StateEstimate toEstimateMsg(const SampledEstimator& est, const std_msgs::Header&
   msg.tau_armed = est.supervisor().tauArmed();
   msg.max_V = maxOrZero(est.supervisor().lyapunov());  // max_i e_viᵀ P e_vi
   msg.time_since_start = est.timeSinceStart();
+  const StateInterval interval = est.interval();  // x̂ - conv{e_vi}, inflated (interval_inflation.h)
+  msg.x_lower = toStd(interval.lower);
+  msg.x_upper = toStd(interval.upper);
   return msg;
 }
 
 StateEstimate toBaselineMsg(const SampledEstimator& est, const std_msgs::Header& header) {
-  return toFilterMsg(est.baselineEstimate(), est, header);
+  StateEstimate msg = toFilterMsg(est.baselineEstimate(), est, header);
+  const StateInterval interval = est.baselineInterval();  // the C-UIO's own vertex set
+  msg.x_lower = toStd(interval.lower);
+  msg.x_upper = toStd(interval.upper);
+  return msg;
+}
+
+Signal toSignalMsg(const Vector& data, const std_msgs::Header& header) {
+  Signal msg;
+  msg.header = header;
+  msg.data = toStd(data);
+  return msg;
+}
+
+FaultStatus toFaultMsg(const DiagnosisOutputs& diagnosis, const std_msgs::Header& header) {
+  const ResidualStatus& s = diagnosis.detector().status();
+  FaultStatus msg;
+  msg.header = header;
+  msg.active = s.active;
+  msg.since = std::isfinite(s.since) ? s.since : 0.0;
+  msg.residual_norm = s.residual_norm;
+  msg.threshold = std::isfinite(s.threshold) ? s.threshold : 0.0;  // 0: not judged (σ unknown)
+  msg.bound = diagnosis.residualBound();
+  msg.judged = s.judged;
+  msg.alarm_count = static_cast<uint32_t>(s.alarms);
+  return msg;
 }
 
 StateEstimate toFilterMsg(const Vector& x_hat, const SampledEstimator& est, const std_msgs::Header& header) {
@@ -53,6 +83,9 @@ LyapunovValues toLyapunovMsg(const SampledEstimator& est, const std_msgs::Header
   msg.suppressed_by_floor = static_cast<uint32_t>(est.suppressedByFloor());
   msg.noise_sigma = est.noiseSigmaInUse();           // declared, or σ̂ (auto; 0 until valid)
   msg.noise_sigma_estimated = est.noiseSigmaEstimateValid();
+  const Matrix& e_v = est.supervisor().vertices();   // column-major: vertex after vertex
+  msg.vertex_count = static_cast<uint32_t>(e_v.cols());
+  msg.e_v.assign(e_v.data(), e_v.data() + e_v.size());
   return msg;
 }
 

@@ -70,6 +70,7 @@ MarkerOptions parseMarkers(const YAML::Node& root, int n) {
   markers.history = readPositive(node, "history", path, markers.history);
   markers.period = readPositive(node, "period", path, markers.period);
   markers.scale = readPositive(node, "scale", path, markers.scale);
+  markers.interval_box = readBool(node, "interval_box", path, markers.interval_box);
   if (const YAML::Node cone = node["cone"]) {
     const std::string cone_path = path + "/cone";
     markers.cone = readBool(cone, "enabled", cone_path, markers.cone);
@@ -115,6 +116,7 @@ NodeConfig parseNodeConfig(const YAML::Node& params) {
   config.publish_baseline = readBool(root, "publish_baseline", kRoot, config.publish_baseline);
   config.kalman.mode = readBool(root, "kalman", kRoot, false) ? KalmanMode::kBoth : KalmanMode::kNone;
   config.kalman.q_v = readPositive(root, "kalman_q_v", kRoot, config.kalman.q_v);
+  config.diagnosis = parseDiagnosisOptions(root, kRoot);
   if (const YAML::Node queues = root["queue_size"]) {
     const std::string path = std::string(kRoot) + "queue_size";
     if (!queues.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a map {input: N, output: N}");
@@ -124,6 +126,8 @@ NodeConfig parseNodeConfig(const YAML::Node& params) {
   config.tf = parseTf(root, n);
   config.markers = parseMarkers(root, n);
   config.markers.jump_F = config.observer.reset.F;
+  config.markers.box_frame = config.tf.parent_frame;     // the box sits around the tf estimate
+  config.markers.box_indices = config.tf.position_indices;
   checkDesign(root, config);
   return config;
 }

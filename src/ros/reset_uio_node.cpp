@@ -47,13 +47,14 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       pnh_(pnh),
       config_(parseNodeConfig(paramTree(pnh))),
       estimator_(config_.observer, config_.estimator),
+      diagnosis_(config_.observer, config_.diagnosis),
       kalman_(config_.kalman.mode == KalmanMode::kNone
                   ? nullptr
                   : std::make_unique<KalmanBaselines>(config_.observer.plant, config_.kalman,
                                                       config_.estimator.noise_sigma)),
       held_input_(config_.input_history),
       publish_baseline_(config_.publish_baseline),
-      diagnostics_(nh_, pnh_, estimator_),
+      diagnostics_(nh_, pnh_, estimator_, diagnosis_),
       tf_(config_.tf),
       markers_(config_.markers, config_.frame_id) {
   if (!config_.design_check_failures.empty()) {
@@ -68,6 +69,9 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   reset_pub_ = pnh_.advertise<ResetEvent>("reset_events", out_queue);
   lyapunov_pub_ = pnh_.advertise<LyapunovValues>("lyapunov", out_queue);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  unknown_input_pub_ = pnh_.advertise<Signal>("unknown_input_estimate", out_queue);
+  residual_pub_ = pnh_.advertise<Signal>("residual", out_queue);
+  fault_pub_ = pnh_.advertise<FaultStatus>("fault", out_queue, true);  // latched: the alarm's state
   if (kalman_) {
     kalman_pub_ = pnh_.advertise<StateEstimate>("kalman_estimate", out_queue);
     gdm_pub_ = pnh_.advertise<StateEstimate>("gdm_estimate", out_queue);
@@ -168,8 +172,11 @@ void ResetUioNode::handleY(const Signal::ConstPtr& msg) {
   if (stampInFuture(sample.t, "y")) return;
   if (estimator_.initialized())
     sample.u = held_input_.heldOver(estimator_.lastTime(), sample.t).value_or(Vector());
+  const double t_prev = estimator_.lastTime();  // t_{k-1} (before this sample moves it)
   const EstimatorStep step = estimator_.process(sample);
   if (kalman_) kalman_->follow(estimator_, sample, step);  // the same accepted samples
+  diagnosis_.follow(estimator_, sample, step);
+  t_prev_ = t_prev;
   if (step.status == SampleStatus::kRejected) {
     if (step.reason == RejectReason::kInputMissing)
       ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: waiting for u on %s (B != 0)", u_sub_.getTopic().c_str());
@@ -225,8 +232,30 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
   if (kalman_ && kalman_->gdm())
     gdm_pub_.publish(toFilterMsg(kalman_->gdm()->estimate(), estimator_, header));
   lyapunov_pub_.publish(toLyapunovMsg(estimator_, header));
+  publishDiagnosis(step, header);
   tf_.publish(estimator_.estimate(), stamp);
-  if (config_.markers.enabled) markers_.add(stamp, estimator_.supervisor().vertices());
+  if (config_.markers.enabled) {
+    markers_.add(stamp, estimator_.supervisor().vertices());
+    markers_.setInterval(estimator_.interval());
+  }
+}
+
+void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header) {
+  const ResidualStatus& alarm = diagnosis_.detector().status();
+  const bool rose = alarm.active && alarm.since == estimator_.lastTime();
+  if (rose)
+    ROS_WARN_STREAM("reset_uio_node: fault alarm at t = " << std::fixed << std::setprecision(6)
+                    << alarm.since << std::defaultfloat << " s: ||r|| = " << alarm.residual_norm
+                    << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")");
+  fault_pub_.publish(toFaultMsg(diagnosis_, header));
+  residual_pub_.publish(toSignalMsg(diagnosis_.residual(), header));
+  const UnknownInputEstimator& v_hat = diagnosis_.unknownInput();
+  if (step.status != SampleStatus::kInitialized && v_hat.valid() &&
+      v_hat.status() == UnknownInputStatus::kUpdated) {
+    std_msgs::Header at_start = header;  // v̂ holds over [t_{k-1}, t_k], as the plant's v_{k-1}
+    at_start.stamp = rosTime(t_prev_);
+    unknown_input_pub_.publish(toSignalMsg(v_hat.estimate(), at_start));
+  }
 }
 
 void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {

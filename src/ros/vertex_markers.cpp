@@ -30,6 +30,7 @@ VertexMarkers::VertexMarkers(const MarkerOptions& options, std::string frame_id)
 }
 
 void VertexMarkers::restart(const std::vector<std::pair<long, long>>& edges) {
+  interval_ = StateInterval();
   edges_ = edges;  // the vertices move by linear maps (flow, jump): the same pairs stay edges
   history_.clear();
   reset_points_.clear();
@@ -98,6 +99,8 @@ visualization_msgs::MarkerArray VertexMarkers::build(const ros::Time& stamp) {
   if (!hull.points.empty()) array.markers.push_back(hull);
   visualization_msgs::Marker jump_cone;
   if (cone(now, stamp, jump_cone)) array.markers.push_back(jump_cone);
+  visualization_msgs::Marker box;
+  if (intervalBox(stamp, box)) array.markers.push_back(box);
   if (!reset_points_.empty()) {
     auto resets = base("resets", 0, visualization_msgs::Marker::SPHERE_LIST, stamp);
     resets.scale.x = resets.scale.y = resets.scale.z = 0.35 * options_.scale;
@@ -131,6 +134,36 @@ bool VertexMarkers::cone(const Matrix& now, const ros::Time& stamp,
     p.y = metres * unit_cone_(1, k);
     p.z = metres * unit_cone_(2, k);
     out.points.push_back(p);
+  }
+  return true;
+}
+
+bool VertexMarkers::intervalBox(const ros::Time& stamp, visualization_msgs::Marker& out) const {
+  const long n = interval_.lower.size();
+  if (!options_.interval_box || n == 0 || interval_.upper.size() != n) return false;
+  double lo[3] = {0.0, 0.0, 0.0}, hi[3] = {0.0, 0.0, 0.0};  // missing axes flat at 0, as the tf
+  for (size_t axis = 0; axis < options_.box_indices.size() && axis < 3; ++axis) {
+    const int j = options_.box_indices[axis];
+    if (j < 0 || j >= n) return false;
+    lo[axis] = interval_.lower(j);
+    hi[axis] = interval_.upper(j);
+  }
+  out = base("interval_box", 0, visualization_msgs::Marker::LINE_LIST, stamp);
+  out.header.frame_id = options_.box_frame;
+  out.scale.x = 0.02 * (hi[0] - lo[0] + hi[1] - lo[1] + hi[2] - lo[2]) + 1e-3;  // thin at any size
+  out.color = color(0.1f, 0.9f, 0.9f);
+  // the 12 edges of the box: corners c and c with one coordinate flipped
+  for (int c = 0; c < 8; ++c) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c & (1 << axis)) continue;
+      for (const int corner : {c, c | (1 << axis)}) {
+        geometry_msgs::Point p;
+        p.x = (corner & 1) ? hi[0] : lo[0];
+        p.y = (corner & 2) ? hi[1] : lo[1];
+        p.z = (corner & 4) ? hi[2] : lo[2];
+        out.points.push_back(p);
+      }
+    }
   }
   return true;
 }

@@ -11,6 +11,7 @@
 #include "sampling_flags.h"
 #include "start_flags.h"
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/held_input.h"
@@ -28,7 +29,8 @@ const char* kUsage =
     "         [--rearm=immediate|fresh] [--no-reset] [--max-gap=S] [--json] [--csv=OUT]\n"
     "         [--noise-sigma=S|auto] [--noise-sigma-window=S] [--reset-floor=auto|V]\n"
     "         [--reset-floor-kappa=K] [--min-reset-interval=S] [--kalman=none|augmented|gdm|both]\n"
-    "         [--q-v=Q]\n\n"
+    "         [--q-v=Q] [--unknown-input-filter=S] [--residual-threshold=auto|T]\n"
+    "         [--residual-hold-time=S]\n\n"
     "Runs the sampled R-UIO of reset_uio_node (same SampledEstimator) and its C-UIO baseline\n"
     "over CSV rows  t,u_1..u_q,y_1..y_p  (seconds; u(t) holds from t on; a header line is\n"
     "skipped). Options come from the node's param file (--params: x_hat0, initial_state_box,\n"
@@ -50,6 +52,12 @@ const char* kUsage =
     "--csv=OUT writes per row t,x_hat_1..x_hat_n,x_hat_baseline_1..x_hat_baseline_n,resets,reason\n"
     "(resets: jumps inside the interval; reason: why a sample was rejected or restarted, or none)\n"
     "and, with --noise-sigma=auto, noise_sigma_estimate,reset_floor (0 until the estimate is valid).\n"
+    "Every CSV row also has the certified intervals x_lower_1.., x_upper_1.. (R-UIO) and\n"
+    "x_lower_baseline_1.., x_upper_baseline_1.. (C-UIO), and the fault-diagnosis outputs of the\n"
+    "node (doc/fdi.md): v_hat_1.. (the unknown input over the row's interval, empty until known),\n"
+    "residual_1.. (r = y - C x_hat), residual_threshold and fault (0/1), from the params'\n"
+    "unknown_input_filter, residual_threshold, residual_hold_time or the flags of those names;\n"
+    "the summary counts the fault alarms.\n"
     "--kalman (default both): the Kalman baselines of the node's ~kalman_estimate and\n"
     "~gdm_estimate on the samples the estimator accepted (augmented-state Kalman filter with\n"
     "v a random walk of intensity Q, --q-v, default 1; Gillijns-De Moor filter), R from\n"
@@ -97,10 +105,24 @@ std::vector<Row> readSamples(const std::string& path, int q, int p) {
   return rows;
 }
 
+YAML::Node paramsFrom(const CliArgs& cli) {
+  return cli.has("params") ? loadYamlFile(cli.get("params", "")) : YAML::Node();
+}
+
+// As the node: the params' unknown_input_filter, residual_threshold, ..., then the flags.
+DiagnosisOptions diagnosisFrom(const CliArgs& cli) {
+  YAML::Node params = paramsFrom(cli);
+  if (cli.has("unknown-input-filter")) params["unknown_input_filter"] = cli.getDouble("unknown-input-filter", 0.0);
+  if (cli.get("residual-threshold", "") == "auto") params["residual_threshold"] = "auto";
+  else if (cli.has("residual-threshold")) params["residual_threshold"] = cli.getDouble("residual-threshold", 0.0);
+  if (cli.has("residual-hold-time")) params["residual_hold_time"] = cli.getDouble("residual-hold-time", 0.0);
+  return parseDiagnosisOptions(params, cli.has("params") ? cli.get("params", "") : "options");
+}
+
 // As the node: the observer file's declared noise_sigma, then --params, then the flags.
 EstimatorOptions optionsFrom(const CliArgs& cli, const ObserverConfig& config) {
   const int n = config.plant.n();
-  YAML::Node params = cli.has("params") ? loadYamlFile(cli.get("params", "")) : YAML::Node();
+  YAML::Node params = paramsFrom(cli);
   if (config.noise_sigma > 0.0 && !params["noise_sigma"]) params["noise_sigma"] = config.noise_sigma;
   auto setVector = [&](const char* flag, const char* key, const char* sub) {
     if (const auto v = cli.getVector(flag)) {
@@ -154,13 +176,49 @@ std::vector<const Vector*> kalmanColumns(const KalmanBaselines& kb) {
   return out;
 }
 
+void writeEntries(std::ostream& out, const Vector& v) {
+  for (long i = 0; i < v.size(); ++i) out << "," << v(i);
+}
+
+void writeCsvHeader(std::ostream& out, const SampledEstimator& est, const KalmanBaselines& kalman) {
+  const int n = est.n(), m = est.config().plant.m();
+  auto block = [&](const char* prefix, int count) {
+    for (int i = 1; i <= count; ++i) out << "," << prefix << i;
+  };
+  out << std::setprecision(17) << "t";
+  block("x_hat_", n);
+  block("x_hat_baseline_", n);
+  block("x_lower_", n);
+  block("x_upper_", n);
+  block("x_lower_baseline_", n);
+  block("x_upper_baseline_", n);
+  if (kalman.augmented()) block("x_hat_kf_", n);
+  if (kalman.gdm()) {
+    block("x_hat_gdm_", n);
+    block("v_hat_gdm_", m);
+  }
+  block("v_hat_", m);
+  block("residual_", est.p());
+  out << ",residual_threshold,fault,resets,reason";
+  if (est.options().noise_sigma_auto) out << ",noise_sigma_estimate,reset_floor";
+  out << "\n";
+}
+
+// A rejected row repeats the last accepted row's values (its reason says why).
 void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const KalmanBaselines& kb,
-                 const EstimatorStep& s) {
+                 const DiagnosisOutputs& fdi, const EstimatorStep& s) {
   out << t;
-  for (long i = 0; i < est.estimate().size(); ++i) out << "," << est.estimate()(i);
-  for (long i = 0; i < est.baselineEstimate().size(); ++i) out << "," << est.baselineEstimate()(i);
-  for (const Vector* v : kalmanColumns(kb))
-    for (long i = 0; i < v->size(); ++i) out << "," << (*v)(i);
+  writeEntries(out, est.estimate());
+  writeEntries(out, est.baselineEstimate());
+  const StateInterval reset = est.interval(), baseline = est.baselineInterval();
+  for (const Vector* v : {&reset.lower, &reset.upper, &baseline.lower, &baseline.upper}) writeEntries(out, *v);
+  for (const Vector* v : kalmanColumns(kb)) writeEntries(out, *v);
+  const UnknownInputEstimator& v_hat = fdi.unknownInput();
+  if (v_hat.valid()) writeEntries(out, v_hat.estimate());
+  else for (int j = 0; j < v_hat.m(); ++j) out << ",";  // empty fields: not yet known
+  writeEntries(out, fdi.hasSample() ? fdi.residual() : Vector::Constant(est.p(), NAN));
+  const ResidualStatus& alarm = fdi.detector().status();
+  out << "," << alarm.threshold << "," << (alarm.active ? 1 : 0);
   out << "," << s.resets.size() << "," << toString(s.reason);
   if (est.options().noise_sigma_auto) out << "," << est.noiseSigmaEstimate() << "," << est.resetFloor();
   out << "\n";
@@ -170,31 +228,21 @@ int run(const std::vector<std::string>& args) {
   const CliArgs cli(args, {"samples", "params", "law", "epsilon", "xhat0", "slab-k", "box-lower",
                            "box-upper", "max-gap", "csv", "rearm", "noise-sigma", "reset-floor",
                            "reset-floor-kappa", "min-reset-interval", "noise-sigma-window", "kalman",
-                           "q-v"},
+                           "q-v", "unknown-input-filter", "residual-threshold", "residual-hold-time"},
                     {"json", "no-reset"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   if (!cli.has("samples")) throw UsageError("--samples=CSV is required");
   SampledEstimator estimator(config, optionsFrom(cli, config));
   KalmanBaselines kalman(config.plant, kalmanFromFlags(cli, KalmanMode::kBoth),
                          estimator.options().noise_sigma);
+  DiagnosisOutputs diagnosis(config, diagnosisFrom(cli));
   const std::vector<Row> rows = readSamples(cli.get("samples", ""), estimator.q(), estimator.p());
 
   std::ofstream csv;
   if (cli.has("csv")) {
     csv.open(cli.get("csv", ""));
     if (!csv) throw Error(ErrorKind::kIo, cli.get("csv", ""), "cannot write the file (--csv)");
-    csv << std::setprecision(17) << "t";
-    for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_" << i;
-    for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_baseline_" << i;
-    if (kalman.augmented())
-      for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_kf_" << i;
-    if (kalman.gdm()) {
-      for (int i = 1; i <= estimator.n(); ++i) csv << ",x_hat_gdm_" << i;
-      for (int j = 1; j <= config.plant.m(); ++j) csv << ",v_hat_gdm_" << j;
-    }
-    csv << ",resets,reason";
-    if (estimator.options().noise_sigma_auto) csv << ",noise_sigma_estimate,reset_floor";
-    csv << "\n";
+    writeCsvHeader(csv, estimator, kalman);
   }
   HeldInput input;
   nlohmann::json resets = nlohmann::json::array(), starts = nlohmann::json::array();
@@ -202,12 +250,18 @@ int run(const std::vector<std::string>& args) {
   double t_prev = 0.0;
   int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
   nlohmann::json valid_at;  // null until σ̂ is valid (auto)
+  bool alarm_active = false;
+  std::vector<double> alarms;  // t of each rise of the fault alarm
   for (const Row& row : rows) {
     if (!input.push(row.t, row.u)) ++rejected[toString(RejectReason::kInputStampNotIncreasing)];
     Sample sample{row.t, Vector(), row.y};
     if (estimator.initialized()) sample.u = input.heldOver(t_prev, row.t).value_or(Vector());
     const EstimatorStep step = estimator.process(sample);
     kalman.follow(estimator, sample, step);
+    diagnosis.follow(estimator, sample, step);
+    const bool was_active = alarm_active;
+    alarm_active = diagnosis.detector().status().active;
+    if (alarm_active && !was_active) alarms.push_back(row.t);
     if (step.status == SampleStatus::kRejected) ++rejected[toString(step.reason)];
     else t_prev = row.t;
     suppressed += step.suppressed_by_floor;
@@ -216,7 +270,7 @@ int run(const std::vector<std::string>& args) {
       starts.push_back({{"t", row.t}, {"x_hat0", toJson(estimator.initialSet().x_hat0)},
                         {"vertices", estimator.initialSet().vertices.cols()},
                         {"note", estimator.initialSet().note}});
-    if (csv.is_open()) writeCsvRow(csv, row.t, estimator, kalman, step);
+    if (csv.is_open()) writeCsvRow(csv, row.t, estimator, kalman, diagnosis, step);
     if (valid_at.is_null() && estimator.noiseSigmaEstimateValid()) valid_at = row.t;
   }
   nlohmann::json out = {{"samples", rows.size()}, {"resets", resets}, {"starts", starts},
@@ -231,6 +285,8 @@ int run(const std::vector<std::string>& args) {
                         {"min_reset_interval", estimator.options().supervisor.min_reset_interval},
                         {"suppressed_by_floor", suppressed},
                         {"noise_sigma_auto", estimator.options().noise_sigma_auto},
+                        {"fault_alarms", alarms},
+                        {"fault_active", diagnosis.detector().status().active},
                         {"kalman", {{"mode", toString(kalman.options().mode)}, {"q_v", kalman.options().q_v}}}};
   if (estimator.options().noise_sigma_auto) {
     out["noise_sigma_estimate"] = estimator.noiseSigmaEstimate();   // 0 until valid
@@ -259,6 +315,9 @@ int run(const std::vector<std::string>& args) {
   for (const auto& r : resets)
     std::cout << "  k=" << r["index"] << " t=" << r["t"] << " s  V_before=" << r["V_before"]
               << " V_after=" << r["V_after"] << " V_tau=" << r["V_tau"] << "\n";
+  std::cout << "  fault alarms: " << alarms.size();
+  for (const double t : alarms) std::cout << (t == alarms.front() ? " at t = " : ", ") << t;
+  std::cout << (diagnosis.detector().status().active ? " (active at the end)" : "") << "\n";
   for (const auto& [reason, count] : rejected) std::cout << "  rejected " << reason << ": " << count << "\n";
   for (const auto& s : starts)
     std::cout << "  start t=" << s["t"] << " s  x_hat(0)=" << s["x_hat0"] << ", " << s["vertices"] << " vertices"

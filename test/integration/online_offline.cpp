@@ -73,24 +73,41 @@ void writeCsv(const Stream& s, const std::string& path) {
     out << s.t[k] << "," << s.u[k](0) << "," << s.y[k](0) << "," << s.y[k](1) << "\n";
 }
 
-// The replay CSV's columns named `prefix`1..n, by stamp in ns.
+// The replay CSV's columns named `prefix`1..count (README "CSV files", 1-based), by the
+// row's stamp in ns; v_hat_ (the unknown input over the row's interval [t_{k-1}, t_k]) by
+// the previous row's stamp, as the node stamps ~unknown_input_estimate. Empty fields (v̂
+// not yet known) leave the row out.
 using Series = std::map<uint64_t, std::vector<double>>;
-std::map<std::string, Series> readReplayCsv(const std::string& path, int n) {
+const std::map<std::string, int> kBlocks = {{"x_hat_", 3}, {"x_hat_kf_", 3}, {"x_hat_gdm_", 3}, {"x_lower_", 3},
+                                            {"x_upper_", 3}, {"residual_", 2}, {"v_hat_", 1}};
+std::map<std::string, Series> readReplayCsv(const std::string& path) {
   std::ifstream in(path);
   std::string line;
-  std::getline(in, line);  // header: the CSV convention (README "CSV files"), 1-based
-  EXPECT_EQ(line, "t,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,x_hat_baseline_2,x_hat_baseline_3,"
-                  "x_hat_kf_1,x_hat_kf_2,x_hat_kf_3,x_hat_gdm_1,x_hat_gdm_2,x_hat_gdm_3,v_hat_gdm_1,"
-                  "resets,reason");
-  const std::map<std::string, int> first = {{"x_hat_", 1}, {"x_hat_kf_", 7}, {"x_hat_gdm_", 10}};
+  std::getline(in, line);
+  std::map<std::string, size_t> column;
+  {
+    std::stringstream names(line);
+    for (std::string f; std::getline(names, f, ',');) column[f] = column.size();
+  }
+  for (const auto& [prefix, count] : kBlocks)
+    for (int i = 1; i <= count; ++i) EXPECT_TRUE(column.count(prefix + std::to_string(i))) << prefix << i;
   std::map<std::string, Series> out;
+  uint64_t previous = 0;
   while (std::getline(in, line)) {
     std::stringstream fields(line);
-    std::vector<double> row;
-    for (std::string f; row.size() < 14 && std::getline(fields, f, ',');) row.push_back(std::stod(f));
-    const uint64_t stamp = ros::Time().fromSec(row[0]).toNSec();
-    for (const auto& [prefix, col] : first)
-      out[prefix][stamp] = std::vector<double>(row.begin() + col, row.begin() + col + n);
+    std::vector<std::string> row;
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(f);
+    const uint64_t stamp = ros::Time().fromSec(std::stod(row[0])).toNSec();
+    for (const auto& [prefix, count] : kBlocks) {
+      std::vector<double> values;
+      for (int i = 1; i <= count; ++i) {
+        const auto c = column.find(prefix + std::to_string(i));
+        if (c == column.end() || c->second >= row.size() || row[c->second].empty()) break;
+        values.push_back(std::stod(row[c->second]));
+      }
+      if (static_cast<int>(values.size()) == count) out[prefix][prefix == "v_hat_" ? previous : stamp] = values;
+    }
+    previous = stamp;
   }
   return out;
 }
@@ -119,7 +136,16 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
   auto u_pub = nh.advertise<reset_uio::Signal>("/u", 10);
   auto y_pub = nh.advertise<reset_uio::Signal>("/y", 10);
   auto est_sub = nh.subscribe<reset_uio::StateEstimate>("/reset_uio/estimate", 2000,
-      [&](const reset_uio::StateEstimate::ConstPtr& m) { online["x_hat_"][m->header.stamp.toNSec()] = m->x_hat; });
+      [&](const reset_uio::StateEstimate::ConstPtr& m) {
+        online["x_hat_"][m->header.stamp.toNSec()] = m->x_hat;
+        online["x_lower_"][m->header.stamp.toNSec()] = m->x_lower;  // the certified interval
+        online["x_upper_"][m->header.stamp.toNSec()] = m->x_upper;
+      });
+  // the fault-diagnosis outputs (diagnosis_outputs.h): the residual, v̂ (stamped t_{k-1})
+  auto r_sub = nh.subscribe<reset_uio::Signal>("/reset_uio/residual", 2000,
+      [&](const reset_uio::Signal::ConstPtr& m) { online["residual_"][m->header.stamp.toNSec()] = m->data; });
+  auto v_sub = nh.subscribe<reset_uio::Signal>("/reset_uio/unknown_input_estimate", 2000,
+      [&](const reset_uio::Signal::ConstPtr& m) { online["v_hat_"][m->header.stamp.toNSec()] = m->data; });
   // the Kalman baselines (the .test sets `kalman: true`), on the same samples
   auto kf_sub = nh.subscribe<reset_uio::StateEstimate>("/reset_uio/kalman_estimate", 2000,
       [&](const reset_uio::StateEstimate::ConstPtr& m) { online["x_hat_kf_"][m->header.stamp.toNSec()] = m->x_hat; });
@@ -151,13 +177,14 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(1.0);
     const uint64_t stamp = ros::Time(stream.t[k]).toNSec();
     const auto got = [&] {
-      return online["x_hat_"].count(stamp) && online["x_hat_kf_"].count(stamp) && online["x_hat_gdm_"].count(stamp);
+      return online["x_hat_"].count(stamp) && online["x_hat_kf_"].count(stamp) && online["x_hat_gdm_"].count(stamp) &&
+             online["residual_"].count(stamp);
     };
     while (ros::WallTime::now() < deadline && !got()) {
       ros::spinOnce();
       ros::WallDuration(0.0002).sleep();
     }
-    ASSERT_TRUE(got()) << "no estimate (R-UIO, Kalman, Gillijns-De Moor) for sample " << k;
+    ASSERT_TRUE(got()) << "no estimate (R-UIO, Kalman, Gillijns-De Moor) or residual for sample " << k;
   }
   ros::WallDuration(0.2).sleep();
   ros::spinOnce();
@@ -166,17 +193,20 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
   const std::string replay_csv = csv + ".replay.csv";
   const nlohmann::json replay = nlohmann::json::parse(runCommand(
       tool + " replay " + observer + " --samples=" + csv + " --params=" + params + " --csv=" + replay_csv + " --json"));
-  auto offline = readReplayCsv(replay_csv, 3);
+  auto offline = readReplayCsv(replay_csv);
   std::map<std::string, double> worst_of;
-  for (const char* prefix : {"x_hat_", "x_hat_kf_", "x_hat_gdm_"}) {
+  for (const auto& [prefix, count] : kBlocks) {
     ASSERT_EQ(offline[prefix].size(), online[prefix].size()) << prefix;
+    ASSERT_GT(online[prefix].size(), 900u) << prefix;
     double& w = worst_of[prefix];
     for (const auto& [t, x] : online[prefix]) {
       const auto it = offline[prefix].find(t);
-      ASSERT_NE(it, offline[prefix].end()) << "replay has no sample at t = " << t;
-      for (int i = 0; i < 3; ++i) w = std::max(w, std::abs(x[i] - it->second[i]));
+      ASSERT_NE(it, offline[prefix].end()) << prefix << ": replay has no sample at t = " << t;
+      ASSERT_EQ(x.size(), static_cast<size_t>(count)) << prefix;
+      for (int i = 0; i < count; ++i) w = std::max(w, std::abs(x[i] - it->second[i]));
     }
-    EXPECT_LT(w, 1e-6) << prefix;
+    // v̂ differences x̂ over one step (÷ h·D): the node's 1e-6 becomes ~1e-4 there
+    EXPECT_LT(w, prefix == "v_hat_" ? 1e-3 : 1e-6) << prefix;
   }
   const double worst = worst_of["x_hat_"];
   ASSERT_EQ(replay["resets"].size(), resets.size());
@@ -199,8 +229,10 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
     worst_instant = std::max(worst_instant, std::abs(resets[k].t - times[k].get<double>()));
   }
   ROS_INFO("online_offline: %zu samples, max |x_hat online - replay| = %.3g (Kalman %.3g, "
-           "Gillijns-De Moor %.3g), %zu resets, max |t_k online - simulate| = %.3g s, first at %.6f s",
-           online["x_hat_"].size(), worst, worst_of["x_hat_kf_"], worst_of["x_hat_gdm_"],
+           "Gillijns-De Moor %.3g; interval %.3g/%.3g, residual %.3g, v_hat %.3g), %zu resets, "
+           "max |t_k online - simulate| = %.3g s, first at %.6f s",
+           online["x_hat_"].size(), worst, worst_of["x_hat_kf_"], worst_of["x_hat_gdm_"], worst_of["x_lower_"],
+           worst_of["x_upper_"], worst_of["residual_"], worst_of["v_hat_"],
            resets.size(), worst_instant, resets[0].t);
   std::remove(csv.c_str());
   std::remove(replay_csv.c_str());

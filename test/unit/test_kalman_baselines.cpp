@@ -435,7 +435,10 @@ TEST(KalmanFlags, SimulateAndReplayTakeThemAndRefuseBadOnesNamingTheFlag) {
   std::string header;
   std::getline(std::ifstream(out), header);
   EXPECT_EQ(header, "t,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,x_hat_baseline_2,x_hat_baseline_3,"
-                    "x_hat_kf_1,x_hat_kf_2,x_hat_kf_3,x_hat_gdm_1,x_hat_gdm_2,x_hat_gdm_3,v_hat_gdm_1,resets,reason");
+                    "x_lower_1,x_lower_2,x_lower_3,x_upper_1,x_upper_2,x_upper_3,x_lower_baseline_1,"
+                    "x_lower_baseline_2,x_lower_baseline_3,x_upper_baseline_1,x_upper_baseline_2,x_upper_baseline_3,"
+                    "x_hat_kf_1,x_hat_kf_2,x_hat_kf_3,x_hat_gdm_1,x_hat_gdm_2,x_hat_gdm_3,v_hat_gdm_1,"
+                    "v_hat_1,residual_1,residual_2,residual_threshold,fault,resets,reason");
   const test::ToolRun none = test::runDesignTool("replay " + obs + " --samples=" + samples +
                                                  " --box-lower=-5,-5,10 --box-upper=-5,5,10 --kalman=none --json", dir);
   ASSERT_EQ(none.code, 0) << none.err;

@@ -1,6 +1,6 @@
 #pragma once
-// /diagnostics of reset_uio_node (diagnostic_updater), three statuses, named "NODE: inputs",
-// "NODE: observer", "NODE: design" (the updater prefixes the node's name; "reset_uio: ..."
+// /diagnostics of reset_uio_node (diagnostic_updater), four statuses, named "NODE: inputs",
+// "NODE: observer", "NODE: design", "NODE: fault" (the updater prefixes the node's name; "reset_uio: ..."
 // for the default name):
 //   "reset_uio: inputs"    y and u rates (Hz, ROS time), rejected samples by reason
 //                          (RejectReason names, plus time_jump_back), "y dropped" (holes in
@@ -11,6 +11,9 @@
 //   "reset_uio: design"    lambda_f, lambda_j, tau_j, margin, max Re eig(N), vertex count;
 //                          ERROR naming the failed checks when the observer fails
 //                          `ruio_design check` and runs by allow_unchecked_design
+//   "reset_uio: fault"     the residual detector (diagnosis_outputs.h): ||r||, threshold,
+//                          bound, alarms; ERROR while the alarm is on, WARN while ||r||
+//                          is above the threshold but not yet for the hold time, OK else
 // update() publishes at the updater's period of ROS time and keeps doing so when ROS time
 // goes back (rosbag play --loop): diagnostic_updater alone would wait for the old time.
 #include <array>
@@ -19,6 +22,7 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/ros/sequence_gaps.h"
 
@@ -26,7 +30,8 @@ namespace reset_uio::ros_io {
 
 class EstimatorDiagnostics {
  public:
-  EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SampledEstimator& est);
+  EstimatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SampledEstimator& est,
+                       const DiagnosisOutputs& diagnosis);
 
   void countY(const ros::Time& now) { ++y_count_; last_y_ = now; }
   void countU() { ++u_count_; }
@@ -43,8 +48,10 @@ class EstimatorDiagnostics {
   void inputs(diagnostic_updater::DiagnosticStatusWrapper& status);
   void observer(diagnostic_updater::DiagnosticStatusWrapper& status);
   void design(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void fault(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   const SampledEstimator& est_;
+  const DiagnosisOutputs& diagnosis_;
   diagnostic_updater::Updater updater_;
   std::array<int, kRejectReasonCount> rejected_{};
   int time_jumps_back_ = 0;

@@ -3,9 +3,12 @@
 #include <std_msgs/Header.h>
 
 #include "reset_uio/DesignSummary.h"
+#include "reset_uio/FaultStatus.h"
 #include "reset_uio/LyapunovValues.h"
 #include "reset_uio/ResetEvent.h"
+#include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/sampled_estimator.h"
 
 namespace reset_uio::ros_io {
@@ -21,6 +24,9 @@ StateEstimate toFilterMsg(const Vector& x_hat, const SampledEstimator& est, cons
 LyapunovValues toLyapunovMsg(const SampledEstimator& est, const std_msgs::Header& header);
 ResetEvent toResetEventMsg(const ResetRecord& record, const SupervisorOptions& options,
                            const std_msgs::Header& header);
+Signal toSignalMsg(const Vector& data, const std_msgs::Header& header);
+// The residual detector's state at the last sample (diagnosis_outputs.h).
+FaultStatus toFaultMsg(const DiagnosisOutputs& diagnosis, const std_msgs::Header& header);
 DesignSummary toDesignSummaryMsg(const ObserverConfig& config, const EstimatorOptions& options,
                                  const std_msgs::Header& header);
 

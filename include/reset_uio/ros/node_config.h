@@ -17,7 +17,13 @@
 //   tf: {enabled: false, parent_frame: world, child_frame: reset_uio_estimate,
 //        position_indices: [0, 1, 2]}      x̂ entries used as translation x, y, z
 //   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0,
-//             cone: {enabled: true, radius_factor: 1.5, min_radius: 0.5, segments: 64}}
+//             cone: {enabled: true, radius_factor: 1.5, min_radius: 0.5, segments: 64},
+//             interval_box: true}   the certified interval around the tf estimate (in
+//                                  tf/parent_frame, entries tf/position_indices)
+//   unknown_input_filter: 0        s, time constant of v̂'s low-pass (~unknown_input_estimate)
+//   residual_threshold: auto       τ_noise of the fault alarm (units of y), or auto from σ
+//   residual_hold_time: 0.1        s above (below) the threshold before the alarm rises (falls)
+//   residual_false_alarm_rate: 1e-6   α per sample of the auto threshold (residual_detector.h)
 //   allow_unchecked_design: false  the observer sections must pass `ruio_design check`
 //                                  (checkObserverDesign, design_check.h) or the node refuses
 //                                  to start; true: it runs, with an ERROR diagnostic
@@ -27,6 +33,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/sampled_estimator.h"
@@ -52,6 +59,11 @@ struct MarkerOptions {
   double cone_min_radius = 0.5;
   int cone_segments = 64;
   Matrix jump_F;                       // F of (R-Obs), copied from the observer design
+  // ns "interval_box": [x_lower, x_upper] of the tf's position entries, in the tf's parent
+  // frame, around the tf estimate (copied from TfOptions)
+  bool interval_box = true;
+  std::string box_frame = "world";
+  std::vector<int> box_indices{0, 1, 2};
 };
 
 struct NodeConfig {
@@ -62,6 +74,7 @@ struct NodeConfig {
   double input_history = 5.0;
   bool publish_baseline = true;
   KalmanOptions kalman;           // mode both with `kalman: true`, none otherwise
+  DiagnosisOptions diagnosis;     // v̂'s filter, the residual detector (diagnosis_outputs.h)
   int input_queue_size = 1000;    // u, y subscribers
   int output_queue_size = 1000;   // per-sample publishers
   TfOptions tf;

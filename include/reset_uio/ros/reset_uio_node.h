@@ -5,8 +5,12 @@
 //   ~estimate, ~baseline_estimate (StateEstimate), ~reset_events (ResetEvent),
 //   ~kalman_estimate, ~gdm_estimate (StateEstimate; with `kalman: true`: the Kalman
 //   baselines of kalman_baselines.h on the samples the estimator accepted),
-//   ~lyapunov (LyapunovValues), ~design (DesignSummary, latched), ~markers, /diagnostics,
-//   optional tf. Services: ~reinitialize. dynamic_reconfigure: cfg/ResetUIO.cfg.
+//   ~lyapunov (LyapunovValues, with the vertex errors e_vi), ~design (DesignSummary,
+//   latched), ~markers, /diagnostics, optional tf; the fault-diagnosis outputs of
+//   diagnosis_outputs.h: ~unknown_input_estimate (Signal, v̂ over [t_{k-1}, t_k], stamped
+//   t_{k-1} as the plant's held v_{k-1}), ~residual (Signal, r = y - C x̂ at the y stamp),
+//   ~fault (FaultStatus, latched, per sample) and the "fault" status on /diagnostics.
+//   ~estimate and ~baseline_estimate carry the certified intervals x_lower, x_upper. Services: ~reinitialize. dynamic_reconfigure: cfg/ResetUIO.cfg.
 // Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s,
 // also while ROS time is 0: stamp_check.h),
 // ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
@@ -23,6 +27,7 @@
 #include "reset_uio/Reinitialize.h"
 #include "reset_uio/ResetUIOConfig.h"
 #include "reset_uio/Signal.h"
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/held_input.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/sampled_estimator.h"
@@ -55,6 +60,7 @@ class ResetUioNode {
   void checkTimeJump();
   void reject(const EstimatorStep& step, const char* topic);
   void publish(const EstimatorStep& step, const ros::Time& stamp);
+  void publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header);
   void logResetSummary(const ResetRecord& last, int new_resets);  // throttled INFO
   void publishDesign();
   void restartViews();
@@ -62,6 +68,8 @@ class ResetUioNode {
   ros::NodeHandle nh_, pnh_;
   NodeConfig config_;
   SampledEstimator estimator_;
+  DiagnosisOutputs diagnosis_;
+  double t_prev_ = 0.0;              // t_{k-1}: the stamp of v̂ over [t_{k-1}, t_k]
   std::unique_ptr<KalmanBaselines> kalman_;  // null unless `kalman: true`
   HeldInput held_input_;
   bool publish_baseline_;
@@ -73,6 +81,7 @@ class ResetUioNode {
   VertexMarkers markers_;
   ros::Publisher estimate_pub_, baseline_pub_, reset_pub_, lyapunov_pub_, design_pub_, marker_pub_;
   ros::Publisher kalman_pub_, gdm_pub_;
+  ros::Publisher unknown_input_pub_, residual_pub_, fault_pub_;
   ros::Subscriber u_sub_, y_sub_;
   ros::ServiceServer reinit_srv_;
   ros::Timer marker_timer_;

@@ -9,12 +9,16 @@
 //                             restricted to the drawn coordinates (sector_cone.h): the cone
 //                             for 3 coordinates, the filled sector {eᵀF₂e ≤ 0} for 2; its
 //                             radius follows the current vertex set (~markers/cone/*)
+//   ns "interval_box"         LINE_LIST of the certified interval [x_lower, x_upper] of the
+//                             tf's position entries, in the tf's parent frame: the box that
+//                             holds the state around the tf estimate (interval_box: true)
 #include <deque>
 #include <utility>
 #include <vector>
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "reset_uio/core/hull_interval.h"
 #include "reset_uio/core/linear_system.h"
 #include "reset_uio/ros/node_config.h"
 
@@ -30,6 +34,7 @@ class VertexMarkers {
   void restart(const std::vector<std::pair<long, long>>& edges);
   void add(const ros::Time& stamp, const Matrix& vertices);        // n×N_v at stamp
   void addReset(const Matrix& vertices_before);
+  void setInterval(const StateInterval& interval) { interval_ = interval; }  // the latest
   visualization_msgs::MarkerArray build(const ros::Time& stamp);  // DELETEALL once after restart()
   bool empty() const { return history_.empty(); }
 
@@ -39,6 +44,8 @@ class VertexMarkers {
                                   const ros::Time& stamp) const;
   // The jump cone (or sector) sized to the vertex set `now`; false if there is none.
   bool cone(const Matrix& now, const ros::Time& stamp, visualization_msgs::Marker& out) const;
+  // The box of interval_ on box_indices; false if there is none.
+  bool intervalBox(const ros::Time& stamp, visualization_msgs::Marker& out) const;
 
   MarkerOptions options_;
   std::string frame_id_;
@@ -47,6 +54,7 @@ class VertexMarkers {
   std::deque<std::pair<ros::Time, Matrix>> history_;
   std::vector<geometry_msgs::Point> reset_points_;
   bool restarted_ = false;  // a DELETEALL goes out with the next array
+  StateInterval interval_;  // empty until setInterval()
 };
 
 }  // namespace reset_uio::ros_io

@@ -1,0 +1,49 @@
+#include "reset_uio/core/diagnosis_outputs.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio {
+
+DiagnosisOptions parseDiagnosisOptions(const YAML::Node& root, const std::string& path) {
+  DiagnosisOptions options;
+  options.detector = parseResidualDetectorOptions(root, path);
+  if (!root) return options;
+  options.unknown_input_filter = readDouble(root, "unknown_input_filter", path, options.unknown_input_filter);
+  if (!std::isfinite(options.unknown_input_filter) || options.unknown_input_filter < 0.0)
+    throw Error(ErrorKind::kConfig, joinPath(path, "unknown_input_filter"),
+                "must be a finite number of seconds >= 0 (0 = no filter)");
+  return options;
+}
+
+DiagnosisOutputs::DiagnosisOutputs(const ObserverConfig& config, const DiagnosisOptions& options)
+    : C_(config.plant.C),
+      C_abs_(config.plant.C.cwiseAbs()),
+      unknown_input_(config, options.unknown_input_filter),
+      detector_(config, options.detector) {}
+
+double DiagnosisOutputs::certifiedBound(const SampledEstimator& est) const {
+  const Matrix& e_v = est.supervisor().vertices();
+  double hull = 0.0;  // max_i ‖C e_vi‖: ‖C e‖ is convex, so its max over the hull is at a vertex
+  for (long i = 0; i < e_v.cols(); ++i) hull = std::max(hull, (C_ * e_v.col(i)).norm());
+  return hull + (C_abs_ * est.samplingErrorBound()).norm();  // + ‖ |C| ζ̄ ‖
+}
+
+void DiagnosisOutputs::follow(const SampledEstimator& est, const Sample& sample, const EstimatorStep& step) {
+  if (step.status == SampleStatus::kRejected) return;
+  unknown_input_.observe(step, est.estimate(), sample.u);
+  if (step.status == SampleStatus::kInitialized) detector_.restart();
+  residual_ = sample.y - C_ * est.estimate();  // r = y - C x̂
+  bound_ = certifiedBound(est);
+  if (est.options().noise_sigma_auto) {
+    sigma_ = est.noiseSigmaEstimateValid() ? std::optional<double>(est.noiseSigmaEstimate()) : std::nullopt;
+  } else {
+    sigma_ = est.options().noise_sigma;
+  }
+  detector_.update(sample.t, residual_, bound_, sigma_);
+}
+
+}  // namespace reset_uio
