@@ -6,9 +6,11 @@
 
 #include "cli_args.h"
 #include "command.h"
+#include "fault_table.h"
 #include "output_format.h"
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/design_check.h"
+#include "reset_uio/core/errors.h"
 #include "reset_uio/core/uio_design.h"
 
 namespace reset_uio::tools {
@@ -22,6 +24,9 @@ const char* kUsage =
     "observer's jump (R-Obs) gives e+ = H e with H = A_R - A_R M + M; numerics: MD = 0 and\n"
     "LC - MA + NM = 0 to 1e-8 relative, min/max eig(P) >= 1e-8; cond(CD) > 1e8 is a warning\n"
     "(stderr, --json \"warnings\").\n"
+    "Then what the C-UIO's residual y - C x_hat can see (fault_sensitivity.h): per fault direction\n"
+    "u_j, y_j the DC gain of a constant fault and persistent / transient only / not detectable\n"
+    "(--json \"fault_directions\").\n"
     "Exit codes: 0 all checks hold, 1 a check fails (the table says which and why),\n"
     "3 the file is malformed (the message names the field), 4 the file cannot be read.\n";
 
@@ -38,6 +43,15 @@ int run(const std::vector<std::string>& args) {
   for (const std::string& w : warnings) std::cerr << "ruio_design check: warning: " << w << "\n";
   bool all = true;
   for (const DesignCheck& c : checks) all = all && c.ok;
+  std::string fault_error;  // the table needs N invertible: a failing design may have none
+  nlohmann::json faults;
+  std::string fault_text;
+  try {
+    faults = faultTableJson(config);
+    fault_text = faultTableText(config);
+  } catch (const Error& e) {
+    fault_error = e.what();
+  }
   if (cli.has("json")) {
     nlohmann::json out;
     out["ok"] = all;
@@ -46,6 +60,7 @@ int run(const std::vector<std::string>& args) {
     for (const DesignCheck& c : checks)
       out["checks"].push_back({{"name", c.name}, {"ok", c.ok}, {"value", numberOrNull(c.value)},
                                {"detail", c.detail}});
+    out["fault_directions"] = fault_error.empty() ? faults : nlohmann::json(nullptr);
     std::cout << out.dump(2) << "\n";
   } else {
     for (const DesignCheck& c : checks) {
@@ -54,6 +69,7 @@ int run(const std::vector<std::string>& args) {
       std::cout << line << c.detail << "\n";
     }
     std::cout << (all ? "all checks hold\n" : "some checks FAIL\n");
+    std::cout << "\n" << (fault_error.empty() ? fault_text : "fault table not computed: " + fault_error + "\n");
   }
   if (!all)
     for (const DesignCheck& c : checks)

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "fault_table.h"
 #include "output_format.h"
 #include "python_script.h"
 #include "trajectory_csv.h"
@@ -190,12 +191,6 @@ void writeSummaryJson(const std::string& path, const DesignReportRequest& q, con
   closeData(out, path);
 }
 
-std::string vectorText(const Vector& v) {
-  std::string out = "(";
-  for (long i = 0; i < v.size(); ++i) out += (i ? ", " : "") + formatShort(v(i));
-  return out + ")";
-}
-
 // What the Markdown says about the pictures.
 struct PictureState {
   std::vector<std::string> drawn;  // kinds whose PNG exists
@@ -262,6 +257,13 @@ std::string markdown(const DesignReportRequest& q, const ReportPaths& p, const D
        << "| resets | - | " << s.resets.size() << " |\n\n";
   } else {
     md << "*No run: see the warning above.*\n\n";
+  }
+
+  md << "### What the residual can see\n\n";
+  try {  // a designed observer has N Hurwitz; the report must not fail on the table anyway
+    md << faultTableMarkdown(r.observer) << "\n";
+  } catch (const Error& e) {
+    md << "*Not computed: " << e.what() << "*\n\n";
   }
 
   md << "### Matrices\n\n```\n";

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
+#include "reset_uio/core/number_text.h"
+
 namespace reset_uio::tools {
 
 nlohmann::json toJson(const Eigen::MatrixXd& M) {
@@ -23,6 +25,12 @@ nlohmann::json toJson(const Eigen::VectorXd& v) {
 
 nlohmann::json numberOrNull(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::string vectorText(const Eigen::VectorXd& v) {
+  std::string out = "(";
+  for (long i = 0; i < v.size(); ++i) out += (i ? ", " : "") + formatShort(v(i));
+  return out + ")";
 }
 
 void printMatrix(std::ostream& out, const std::string& name, const Eigen::MatrixXd& M) {

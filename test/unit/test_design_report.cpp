@@ -85,6 +85,9 @@ TEST(DesignReport, PicturesDataAndLinks) {
   EXPECT_NE(md.find("](design_run.png)"), std::string::npos);
   EXPECT_EQ(md.find("No pictures"), std::string::npos);
   EXPECT_NE(md.find("this report's defaults"), std::string::npos);  // the plant has no sample_rate
+  // what the residual can see (fault_sensitivity.h): the paper plant's three directions
+  EXPECT_NE(md.find("| u_1 | (0, 0) | 0 | transient only |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| y_1 | (-0.077, -0.67) | 0.674 | persistent |"), std::string::npos) << md;
 
   // grid.csv: one row per grid point; feasible / F indefinite as the JSON says.
   const Table grid = readCsv(dir.file("design_data/grid.csv"));
