@@ -61,7 +61,9 @@ VhatRun runVhat(const std::function<double(double)>& v_of_t, double t_end, doubl
                 const std::vector<double>& taus, double rate = kRate) {
   const ObserverConfig config = paperObserver();
   const double h = 1.0 / rate;
-  SampledEstimator est(config, paperOptions());
+  EstimatorOptions options = paperOptions();
+  options.noise_sigma = sigma;  // declared: the auto reset floor (doc/noise.md) stops the noise resets
+  SampledEstimator est(config, options);
   std::vector<UnknownInputEstimator> uie;
   for (double tau : taus) uie.emplace_back(config, tau);
   SampledPlant plant(config.plant, h, kX0, sigma, 7);
@@ -157,7 +159,7 @@ TEST(UnknownInput, ExactStateGivesTheHeldInputAndTheFilterItsExactStep) {
 constexpr double kSteady = 20.0;  // s: the transient's share of e is then below the intersample error
 
 struct Tracking {
-  double e_min = 0.0, e_max = 0.0, err = 0.0, identity = 0.0;
+  double e_min = 0.0, e_max = 0.0, err = 0.0, identity = 0.0, err_from_15 = 0.0;  // the step is at 15 s
 };
 Tracking tracks(const char* name, const std::function<double(double)>& v_of_t, double rate) {
   const VhatRun r = runVhat(v_of_t, 30.0, 0.0, {0.0}, rate);
@@ -168,9 +170,10 @@ Tracking tracks(const char* name, const std::function<double(double)>& v_of_t, d
   m.e_max = maxAfter(r, r.e_norm, kSteady);
   m.err = maxAfter(r, r.err[0], kSteady);
   m.identity = maxAfter(r, r.identity_err, 0.0);
+  m.err_from_15 = maxAfter(r, r.err[0], 15.0);
   std::printf("[ v_hat ] %s v, %.0f Hz noise-free: %d intervals, %d with a jump skipped; t >= %.0f s: "
-              "||e|| in [%.3g, %.3g], max |v_hat - v| = %.3g; identity (2) max residual %.3g\n",
-              name, rate, r.updated, r.skipped_jump, kSteady, m.e_min, m.e_max, m.err, m.identity);
+              "||e|| in [%.3g, %.3g], max |v_hat - v| = %.3g (t >= 15 s: %.3g); identity (2) max residual %.3g\n",
+              name, rate, r.updated, r.skipped_jump, kSteady, m.e_min, m.e_max, m.err, m.err_from_15, m.identity);
   EXPECT_GT(r.updated, 29.5 * rate) << name;  // every interval but the jumps
   EXPECT_LT(m.identity, 1e-9) << name;        // (2), transient included (there |Γ_v⁺ e| ~ 1e3)
   return m;
@@ -193,6 +196,7 @@ TEST(UnknownInput, PaperRunTracksAStepAndASine) {
 TEST(UnknownInput, FilterLowersTheNoiseOfVHat) {
   const std::vector<double> taus = {0.0, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0};
   const VhatRun r = runVhat([](double t) { return 0.5 * std::sin(2.0 * t) + 0.2; }, 30.0, 0.05, taus);
+  std::printf("[ v_hat ] sigma 0.05: %d intervals, %d with a jump skipped\n", r.updated, r.skipped_jump);
   std::vector<double> rms, noise, lag;
   for (size_t i = 0; i < taus.size(); ++i) {
     rms.push_back(rmsAfter(r, r.err[i], 10.0));
@@ -346,20 +350,24 @@ TEST(FaultSensitivity, PaperPlantActuatorBiasIsTransientY1Persistent) {
 struct FaultRun {
   double peak = 0.0;
   Vector r_end, r_end_reset;
+  double v_hat_end = 0.0;  // v̂ from the C-UIO's x̂ (no jumps) at the end
 };
 FaultRun sampledFault(const ObserverConfig& config, FaultKind kind, int j, double t_end) {
   EstimatorOptions o = paperOptions();
   o.box_lower = o.box_upper = Vector::Zero(3);  // x(0) = 0 known
   SampledEstimator est(config, o);
   SampledPlant plant(config.plant, kH, Vector::Zero(3));
+  UnknownInputEstimator uie(config);
   FaultRun run;
   for (long k = 0; k <= std::lround(t_end * kRate); ++k) {
     Vector y = plant.output();
     if (kind == FaultKind::kSensor) y(j) += 1.0;
-    est.process({k * kH, k ? scalar(0.0) : Vector(), y});
+    const Sample s{k * kH, k ? scalar(0.0) : Vector(), y};
+    uie.observe(est.process(s), est.baselineEstimate(), s.u);
     run.r_end = y - config.plant.C * est.baselineEstimate();
     run.r_end_reset = y - config.plant.C * est.estimate();
     run.peak = std::max(run.peak, run.r_end.norm());
+    run.v_hat_end = uie.estimate()(0);
     plant.step(scalar(kind == FaultKind::kActuator ? 1.0 : 0.0), scalar(0.0));
   }
   return run;
@@ -370,11 +378,16 @@ TEST(FaultSensitivity, SampledRunSettlesAtTheDcGain) {
   for (const FaultDirection& d : faultSensitivity(config)) {
     const FaultRun r = sampledFault(config, d.kind, d.index, 40.0);
     std::printf("[ fault ] %s unit bias, 100 Hz: C-UIO peak ||r|| = %.4g, ||r(40 s)|| = %.3g (DC gain norm "
-                "%.3g, off by %.2g); R-UIO ||r(40 s)|| = %.3g\n",
+                "%.3g, off by %.2g); R-UIO ||r(40 s)|| = %.3g; v_hat(40 s) = %.6g (v = 0)\n",
                 d.name.c_str(), r.peak, r.r_end.norm(), d.dc_gain_norm, (r.r_end - d.dc_gain).norm(),
-                r.r_end_reset.norm());
+                r.r_end_reset.norm(), r.v_hat_end);
     EXPECT_LT((r.r_end - d.dc_gain).norm(), 1e-6) << d.name;
     EXPECT_GT(r.peak, 0.1) << d.name;  // every direction is seen, at least while N's transient lasts
+    // Zero DC gain: the fault's steady effect is that of v - 1 with x offset (doc/fdi.md:
+    // u_1 ~ x - (0, 1, 0), y_2 ~ x + (0, -1, 1)), so v̂ takes it
+    if (d.visibility == FaultVisibility::kTransientOnly) {
+      EXPECT_NEAR(r.v_hat_end, -1.0, 1e-6) << d.name;
+    }
   }
 }
 
