@@ -293,6 +293,18 @@ TEST(UnknownInput, BadInputIsSkippedWithAReasonAndVHatHeld) {
     EXPECT_TRUE(uie.valid()) << b.says;
   }
   EXPECT_STREQ(toString(UnknownInputStatus::kHeldJump), "held_jump");
+  EXPECT_FALSE(uie.update(1e300, x0, x1, u, false));  // a stable A: e^{A dt} underflows, Γ_v = 0
+  EXPECT_EQ(uie.estimate()(0), good);
+  ASSERT_TRUE(uie.update(kH, x0, x1, u, false));
+
+  ObserverConfig unstable;  // x' = x + v: e^{1000} overflows
+  unstable.plant = {Matrix::Ones(1, 1), Matrix::Zero(1, 0), Matrix::Ones(1, 1), Matrix::Ones(1, 1)};
+  UnknownInputEstimator grows(unstable);
+  EXPECT_FALSE(grows.update(1000.0, Vector::Zero(1), Vector::Ones(1), Vector(), false));
+  EXPECT_EQ(grows.status(), UnknownInputStatus::kHeldBadInput);
+  EXPECT_NE(grows.reason().find("overflows"), std::string::npos) << grows.reason();
+  EXPECT_TRUE(grows.update(0.1, Vector::Zero(1), Vector::Ones(1), Vector(), false)) << grows.reason();
+  EXPECT_NEAR(grows.estimate()(0), 1.0 / std::expm1(0.1), 1e-12);  // Γ_v = e^{0.1} - 1
 
   // observe(): a restart forgets x̂_{k-1}, a rejected sample changes nothing
   EstimatorStep init, flowed, rejected;
