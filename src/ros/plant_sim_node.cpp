@@ -34,6 +34,7 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   plant_.emplace(sys, 1.0 / rate_, x0, sigma, static_cast<unsigned long>(seed));
   u_ = SignalGenerator::fromYaml(params["u"], "~u", sys.q());
   v_ = SignalGenerator::fromYaml(params["v"], "~v", sys.m());
+  faults_ = FaultInjector::fromYaml(params, kRoot, sys.q(), sys.p());
   duration_ = readDouble(params, "duration", kRoot, 0.0);
   start_time_ = readPositive(params, "start_time", kRoot, start_time_);
   if (!(start_time_ + std::max(0.0, duration_) <= kMaxStampSeconds))  // every stamp fits ros::Time
@@ -50,6 +51,7 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   y_pub_ = nh_.advertise<Signal>("y", 100);
   state_pub_ = pnh_.advertise<Signal>("true_state", 100);
   v_pub_ = pnh_.advertise<Signal>("unknown_input", 100);
+  fault_pub_ = pnh_.advertise<Signal>("fault_active", 100);
 }
 
 void PlantSimNode::publishClock(const ros::Time& stamp) {
@@ -75,7 +77,7 @@ void PlantSimNode::waitForSubscribers() {
   }
 }
 
-void PlantSimNode::publishSample(const ros::Time& stamp, const Vector& u, const Vector& v) {
+void PlantSimNode::publishSample(const ros::Time& stamp, double t, const Vector& u, const Vector& v) {
   Signal msg;
   msg.header.stamp = stamp;
   msg.header.frame_id = frame_id_;
@@ -85,7 +87,9 @@ void PlantSimNode::publishSample(const ros::Time& stamp, const Vector& u, const 
   v_pub_.publish(msg);
   msg.data = toStd(plant_->state());
   state_pub_.publish(msg);
-  msg.data = toStd(plant_->output());
+  msg.data = {faults_.activeAt(t) ? 1.0 : 0.0};
+  fault_pub_.publish(msg);
+  msg.data = toStd(faults_.sensorOutput(t, plant_->output()));
   y_pub_.publish(msg);  // last: u_k is on its way before y_k
 }
 
@@ -112,8 +116,8 @@ void PlantSimNode::run() {
       while (ros::ok() && ros::Time::now() < stamp) ros::Duration(std::min(h, (stamp - ros::Time::now()).toSec())).sleep();
     }
     const Vector u = u_.at(t), v = v_.at(t);
-    publishSample(stamp, u, v);
-    plant_->step(u, v);                               // x_{k+1} = Φ x_k + Γ₀ [u_k; v_k]
+    publishSample(stamp, t, u, v);                    // the commanded u, the faulty y
+    plant_->step(faults_.actuatorInput(t, u), v);     // x_{k+1} = Φ x_k + Γ₀ [u_k + f(t_k); v_k]
     ros::spinOnce();
   }
 }
