@@ -20,8 +20,8 @@
 // the paper example at 100 Hz λ(R₁) = (8.0e-4, 4.92): (I + C E) = [0 1; 0 2] puts y_2's noise
 // on one direction at full size and leaves the other O(h). A 0.5 bias on y_1 has a DC residual
 // of 0.34, mostly along the noisy direction, where σ = 0.05 already gives a 1-σ ‖n‖ of 0.11:
-// no Euclidean threshold separates them (α = 1e-6: 0.58 > 0.34). Along the quiet direction the
-// same fault is 81 σ√λ_min. Why not the plain whitened rᵀ R₁⁻¹ r / σ²: the quiet direction
+// no Euclidean threshold separates them (α = 1e-6: 0.58 > 0.34). Whitened the same fault is
+// ‖R₁^{-1/2} f‖ / σ = 81, almost all of it along the quiet direction. Why not the plain whitened rᵀ R₁⁻¹ r / σ²: the quiet direction
 // carries what is not noise (the intersample error of the linear-y flow, noise_estimate.h),
 // which the whitening multiplies by 1/√λ_min (35 here). S adds b² on every direction: each
 // direction is weighed by its noise variance plus the square of the deterministic bound, so
