@@ -52,6 +52,12 @@ ResidualDetectorOptions parseResidualDetectorOptions(const YAML::Node& root, con
   return o;
 }
 
+double hullResidualBound(const Matrix& C, const Matrix& vertex_errors) {
+  double b = 0.0;
+  for (long i = 0; i < vertex_errors.cols(); ++i) b = std::max(b, (C * vertex_errors.col(i)).norm());
+  return b;
+}
+
 ResidualDetector::ResidualDetector(const ObserverConfig& config, const ResidualDetectorOptions& options)
     : config_(config) {
   setOptions(options);

@@ -104,7 +104,7 @@ Outcome run(Scenario sc) {
     const Vector y = sc.faults.sensorOutput(t, plant.output());  // as plant_sim_node publishes it
     const EstimatorStep step = est.process({t, u_prev, y});
     EXPECT_NE(step.status, SampleStatus::kRejected) << step.detail;
-    const double b = (C * est.supervisor().vertices()).colwise().norm().maxCoeff() + margin;
+    const double b = hullResidualBound(C, est.supervisor().vertices()) + margin;
     std::optional<double> sigma = est.noiseSigmaInUse();
     if (!sc.declared && !est.noiseSigmaEstimateValid()) sigma.reset();
     EXPECT_TRUE(det.update(t, y - C * est.estimate(), b, sigma));
@@ -270,6 +270,12 @@ TEST(ResidualDetector, AutoThresholdMatchesTheEllipsoid) {
   // The noise model in the header's numbers: λ(R₁) at 100 Hz.
   EXPECT_NEAR(det.covarianceEigenvalues()(0), 8.0e-4, 0.05e-4);
   EXPECT_NEAR(det.covarianceEigenvalues()(1), 4.92, 0.005);
+}
+
+TEST(ResidualDetector, HullBoundIsTheLargestVertexResidual) {
+  const Matrix vertices = test::rows({{3, 0}, {7, 0}, {4, 1}});  // C e_v1 = (3, 4), C e_v2 = (0, 1)
+  EXPECT_DOUBLE_EQ(hullResidualBound(paper().plant.C, vertices), 5.0);
+  EXPECT_EQ(hullResidualBound(paper().plant.C, Matrix(3, 0)), 0.0);
 }
 
 TEST(ResidualDetector, GivenThresholdIsBoundPlusTau) {

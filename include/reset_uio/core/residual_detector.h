@@ -21,9 +21,10 @@
 // on one direction at full size and leaves the other O(h). A 0.5 bias on y_1 has a DC residual
 // of 0.34, mostly along the noisy direction, where σ = 0.05 already gives a 1-σ ‖n‖ of 0.11:
 // no Euclidean threshold separates them (α = 1e-6: 0.58 > 0.34). Whitened the same fault is
-// ‖R₁^{-1/2} f‖ / σ = 81, almost all of it along the quiet direction. Why not the plain whitened rᵀ R₁⁻¹ r / σ²: the quiet direction
-// carries what is not noise (the intersample error of the linear-y flow, noise_estimate.h),
-// which the whitening multiplies by 1/√λ_min (35 here). S adds b² on every direction: each
+// ‖R₁^{-1/2} f‖ / σ = 81, almost all of it along the quiet direction. Why not the plain
+// whitened rᵀ R₁⁻¹ r / σ²: the quiet direction carries what is not noise (the intersample
+// error of the linear-y flow, noise_estimate.h), which the whitening multiplies by 1/√λ_min
+// (35 here). S adds b² on every direction: each
 // direction is weighed by its noise variance plus the square of the deterministic bound, so
 // the caller's b (its sampling term) caps the weight of the quiet direction, and the test
 // becomes ‖r‖ > b when σ = 0 and the whitened χ² test when b ≪ σ.
@@ -66,6 +67,11 @@ struct ResidualDetectorOptions {
 // The keys residual_threshold (auto | τ ≥ 0; default auto), residual_hold_time and
 // residual_false_alarm_rate of `root` (path "~" for private params); validated.
 ResidualDetectorOptions parseResidualDetectorOptions(const YAML::Node& root, const std::string& path);
+
+// max_i ‖C e_vi‖ over the vertex errors (columns, e.g. VertexSupervisor::vertices()): the
+// bound on ‖C e‖ the hull gives (Theorem 3; ‖C e‖ is convex); 0 without vertices. b is this
+// plus the sampling term.
+double hullResidualBound(const Matrix& C, const Matrix& vertex_errors);
 
 struct ResidualStatus {
   bool active = false;   // the alarm
