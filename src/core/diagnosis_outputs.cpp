@@ -1,6 +1,5 @@
 #include "reset_uio/core/diagnosis_outputs.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "reset_uio/core/errors.h"
@@ -26,10 +25,8 @@ DiagnosisOutputs::DiagnosisOutputs(const ObserverConfig& config, const Diagnosis
       detector_(config, options.detector) {}
 
 double DiagnosisOutputs::certifiedBound(const SampledEstimator& est) const {
-  const Matrix& e_v = est.supervisor().vertices();
-  double hull = 0.0;  // max_i ‖C e_vi‖: ‖C e‖ is convex, so its max over the hull is at a vertex
-  for (long i = 0; i < e_v.cols(); ++i) hull = std::max(hull, (C_ * e_v.col(i)).norm());
-  return hull + (C_abs_ * est.samplingErrorBound()).norm();  // + ‖ |C| ζ̄ ‖
+  return hullResidualBound(C_, est.supervisor().vertices()) +  // max_i ‖C e_vi‖
+         (C_abs_ * est.samplingErrorBound()).norm();            // + ‖ |C| ζ̄ ‖
 }
 
 void DiagnosisOutputs::follow(const SampledEstimator& est, const Sample& sample, const EstimatorStep& step) {
