@@ -74,6 +74,7 @@ EstimatorOptions parseEstimatorOptions(const YAML::Node& root, int n, const std:
   readNoiseSigma(root, path, options);
   options.reset_floor = readResetFloor(root, path);
   options.reset_floor_kappa = readDouble(root, "reset_floor_kappa", path, options.reset_floor_kappa);
+  options.interval_noise_k = readDouble(root, "interval_noise_k", path, options.interval_noise_k);
   // max_abs_value: auto (the default, value_bound.h's rule) or a number > 0 (.inf = off)
   if (const YAML::Node field = root["max_abs_value"]; field && !field.IsNull() && !isAuto(field))
     options.max_abs_value = readDouble(root, "max_abs_value", path);

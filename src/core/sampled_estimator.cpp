@@ -71,6 +71,9 @@ void EstimatorOptions::validate(int n) const {
     throw Error(ErrorKind::kConfig, "reset_floor_kappa", "must be a finite number > 0");
   if (max_abs_value && !(*max_abs_value > 0.0))  // .inf allowed: the bound off
     throw Error(ErrorKind::kConfig, "max_abs_value", "must be auto or a number > 0");
+  if (!(std::isfinite(interval_noise_k) && interval_noise_k >= 0.0))
+    throw Error(ErrorKind::kConfig, "interval_noise_k",
+                "must be a finite number >= 0 (k of the interval's noise term; 0 = off)");
 }
 
 SampledEstimator::SampledEstimator(const ObserverConfig& config, const EstimatorOptions& options)
@@ -87,7 +90,36 @@ SampledEstimator::SampledEstimator(const ObserverConfig& config, const Estimator
   setNoiseOptions(options_.noise_sigma, options_.reset_floor, options_.reset_floor_kappa);
   x_hat_ = options_.x_hat0;
   x_hat_baseline_ = options_.x_hat0;
+  vertex_flow_ = CachedDiscretizer(config_.cuio.N, Matrix::Zero(n(), 0));
+  sampling_ = SamplingErrorBound(config_);  // N Hurwitz (ObserverConfig::validate)
+  noise_term_ = NoiseIntervalTerm(config_);
 }
+
+StateInterval SampledEstimator::bareHull(const Vector& x_hat, const Matrix& vertices) const {
+  if (!initialized_ || vertices.rows() != n() || vertices.cols() == 0)  // no start yet: x(0) ∈ box
+    return StateInterval{options_.box_lower, options_.box_upper};
+  return hullInterval(x_hat, vertices);  // the sizes agree: never a throw
+}
+
+StateInterval SampledEstimator::widened(const Vector& x_hat, const Matrix& vertices,
+                                        const Vector& sampling) const {
+  StateInterval box = bareHull(x_hat, vertices);
+  if (!initialized_) return box;
+  Vector widen = sampling + noiseErrorBound();
+  if (!widen.allFinite()) widen.setZero();  // never: the bounds are finite by construction
+  box.lower -= widen;
+  box.upper += widen;
+  return box;
+}
+
+StateInterval SampledEstimator::interval() const {
+  return widened(x_hat_, supervisor_.vertices(), sampling_.reset());
+}
+StateInterval SampledEstimator::baselineInterval() const {
+  return widened(x_hat_baseline_, baseline_vertices_, sampling_.baseline());
+}
+StateInterval SampledEstimator::hull() const { return bareHull(x_hat_, supervisor_.vertices()); }
+StateInterval SampledEstimator::baselineHull() const { return bareHull(x_hat_baseline_, baseline_vertices_); }
 
 bool SampledEstimator::needsInput() const {
   return q() > 0 && config_.plant.B.cwiseAbs().maxCoeff() > 0.0;
@@ -140,8 +172,7 @@ void SampledEstimator::setNoiseSigmaAuto(bool on) {
     NoiseEstimator fresh(config_, options_.noise_sigma_window);  // throws before any change
     unit_floor_ = autoResetFloor(config_, 1.0, 1.0);             // trace(P Σ) at σ = 1 (Σ ∝ σ²)
     if (initialized_)  // the C-UIO's vertex trajectories now: e^{N (t - t_0)} e_vi(0)
-      fresh.restart(discretize(config_.cuio.N, Matrix::Zero(n(), 0), supervisor_.time()).Phi *
-                    initial_set_.vertexErrors());
+      fresh.restart(baseline_vertices_);
     noise_ = std::move(fresh);
   } else if (!on) {
     noise_.reset();
@@ -271,6 +302,10 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
   initial_set_ = std::move(set);
   supervisor_.setOptions(options_.supervisor);
   supervisor_.initialize(initial_set_.vertexErrors(), 0.0);
+  baseline_vertices_ = supervisor_.vertices();  // e_vi(0): the C-UIO's own set from here
+  sampling_.restart();                          // ζ = 0: both start at x̂(0)
+  y_before_ = Vector();
+  dt_last_ = 0.0;
   if (noise_) noise_->restart(supervisor_.vertices());  // the C-UIO's transient starts again
   initialized_ = true;
   restart_pending_ = false;
@@ -291,6 +326,11 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
 EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   const double dt = sample.t - t_last_;
   baseline_.flow(dt, u, y_last_, sample.y);   // (C-Obs), u held, y linear between samples
+  const DiscreteStep& whole = vertex_flow_.step(dt);
+  vertex_work_.noalias() = whole.Phi * baseline_vertices_;  // the C-UIO's e_vi ← e^{N dt} e_vi
+  baseline_vertices_.swap(vertex_work_);
+  sampling_.addStep(dt, sample.y, y_last_, y_before_, dt_last_, noiseSigmaInUse(), options_.interval_noise_k);
+  if (options_.interval_noise_k > 0.0 && noiseSigmaInUse() > 0.0) noise_term_.addStep(dt);  // Σ₁ at the period
   EstimatorStep step;
   step.dt = dt;
   step.status = SampleStatus::kFlowed;
@@ -303,6 +343,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
     const double h = options_.supervisor.enable_reset && events < kMaxResetsPerSample
                          ? supervisor_.flowToEvent(rest)
                          : (supervisor_.flow(rest), rest);
+    sampling_.flow(std::min(h, rest));
     flowed = h >= rest ? dt : flowed + h;
     const Vector y_to = flowed == dt ? sample.y : Vector(y_last_ + (sample.y - y_last_) * (flowed / dt));
     observer_.flow(h, u, y_from, y_to);       // (R-Obs) flow over the same piece
@@ -311,6 +352,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
     if (step.decision.reset && options_.supervisor.enable_reset) {
       step.vertices_before.push_back(supervisor_.vertices());
       step.resets.push_back(jumpTogether(observer_, supervisor_, y_to));
+      sampling_.jump();                       // ζ⁺ = H ζ + J w(t_j)
       step.status = SampleStatus::kReset;
       step.decision = supervisor_.decide();   // τ_{k+1} = t_k if the law still holds
     }
@@ -324,7 +366,9 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   step.suppressed_by_floor = supervisor_.suppressedByFloor() - suppressed_before;
   if (!step.resets.empty()) t_last_reset_ = t_start_ + step.resets.back().t;
   t_last_ = sample.t;
+  y_before_.swap(y_last_);  // y_{k-1} for the next second difference (no allocation)
   y_last_ = sample.y;
+  dt_last_ = dt;
   u_last_ = u;
   x_hat_ = x_hat;
   x_hat_baseline_ = x_hat_baseline;

@@ -123,6 +123,11 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       tr.V.push_back(estimator.supervisor().lyapunov());
       tr.s.push_back(estimator.supervisor().sector());
       tr.vertices.push_back(estimator.supervisor().vertices());
+      const StateInterval r = estimator.interval(), b = estimator.baselineInterval();  // inflated
+      tr.x_lower.push_back(r.lower);
+      tr.x_upper.push_back(r.upper);
+      tr.x_lower_baseline.push_back(b.lower);
+      tr.x_upper_baseline.push_back(b.upper);
       if (kalman.augmented()) tr.x_hat_kf.push_back(kalman.augmented()->estimate());
       if (kalman.gdm()) {
         tr.x_hat_gdm.push_back(kalman.gdm()->estimate());

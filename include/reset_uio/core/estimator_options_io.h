@@ -13,6 +13,7 @@
 //   reset_floor: auto   V_floor: auto = reset_floor_kappa · trace(P Σ) (noise_floor.h), or V >= 0
 //   reset_floor_kappa: 1.0   min_reset_interval: 0   seconds between resets (0 = the paper)
 //   max_abs_value: auto   |y|, |u|, |x̂(0)|, |box| beyond it are refused (value_bound.h), or a number > 0
+//   interval_noise_k: 4   k of the certified interval's noise term k σ √Σ_jj (interval_inflation.h), >= 0
 // Every error names the key (Error kConfig/kSize/kNonFinite).
 #include <yaml-cpp/yaml.h>
 

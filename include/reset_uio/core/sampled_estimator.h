@@ -19,10 +19,16 @@
 // With noise_sigma_auto, σ of the auto floor is estimated online from the C-UIO's residual
 // y - C x̂ once the transient is over (noise_estimate.h); the floor is 0 until the estimate
 // is valid and then follows it (re-resolved at most every kNoiseFloorUpdatePeriod).
+// The certified interval (hull_interval.h) per accepted sample: x ∈ x̂ - conv{e_vi}, exact
+// on the continuous path, widened by what sampling and noise add (interval_inflation.h):
+// the R-UIO's from the supervisor's jumping vertices, the C-UIO's from the same initial
+// vertices flowed without jumps (baselineVertices()); doc/interval.md.
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "reset_uio/core/hull_interval.h"
+#include "reset_uio/core/interval_inflation.h"
 #include "reset_uio/core/noise_estimate.h"
 #include "reset_uio/core/noise_floor.h"
 #include "reset_uio/core/observer_config.h"
@@ -50,6 +56,7 @@ struct EstimatorOptions {
   std::optional<double> reset_floor;  // V_floor; empty = auto: κ trace(P Σ) (noise_floor.h); 0 = off
   double reset_floor_kappa = kDefaultResetFloorKappa;  // κ of the auto floor
   std::optional<double> max_abs_value;  // |y|, |u|, |x̂(0)|, |box| ≤ it; empty = auto (value_bound.h)
+  double interval_noise_k = kDefaultIntervalNoiseK;  // k of the interval's noise term k σ √Σ_jj; 0 = off
   void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
 };
 
@@ -136,6 +143,21 @@ class SampledEstimator {
   const VertexSupervisor& supervisor() const { return supervisor_; }
   const InitialVertexSet& initialSet() const { return initial_set_; }  // of the last (re)start
   const SupervisorDecision& lastDecision() const { return decision_; }
+  // The certified interval at t_k (x_lower ≤ x ≤ x_upper): the vertex hull widened entry-wise
+  // by the sampling bound and the noise bound (interval_inflation.h). Before the first
+  // sample, the box. Never throws, always finite.
+  StateInterval interval() const;          // R-UIO: the supervisor's (jumping) vertices
+  StateInterval baselineInterval() const;  // C-UIO: baselineVertices()
+  StateInterval hull() const;              // the bare hulls x̂ - conv{e_vi} (exact on the
+  StateInterval baselineHull() const;      // continuous path only)
+  // The C-UIO's vertex errors e^{N (t_k - t_0)} e_vi(0), as columns (the initial set's).
+  const Matrix& baselineVertices() const { return baseline_vertices_; }
+  // Bounds on |ζ|, the x̂ error the sampling adds (n entries, units of x), R-UIO and C-UIO.
+  Vector samplingErrorBound() const { return sampling_.reset(); }
+  Vector baselineSamplingErrorBound() const { return sampling_.baseline(); }
+  // k σ √Σ_jj with k = interval_noise_k, σ = noiseSigmaInUse() (0 without noise), both observers.
+  Vector noiseErrorBound() const { return noise_term_.bound(noiseSigmaInUse(), options_.interval_noise_k); }
+  const SamplingErrorBound& samplingBound() const { return sampling_; }
   const EstimatorOptions& options() const { return options_; }
   const ObserverConfig& config() const { return config_; }
   int n() const { return config_.plant.n(); }
@@ -153,6 +175,8 @@ class SampledEstimator {
   EstimatorStep advance(const Sample& sample, const Vector& u);
   double resolveFloor(const EstimatorOptions& options) const;  // V_floor the options ask for
   void updateNoiseEstimate(double dt, const Vector& y);        // after an accepted flow
+  StateInterval bareHull(const Vector& x_hat, const Matrix& vertices) const;  // the box before a start
+  StateInterval widened(const Vector& x_hat, const Matrix& vertices, const Vector& sampling) const;
 
   ObserverConfig config_;
   EstimatorOptions options_;
@@ -168,6 +192,12 @@ class SampledEstimator {
   double unit_floor_ = 0.0;               // trace(P Σ) at σ = 1: V_floor = κ σ̂² unit_floor_
   double t_floor_update_ = 0.0;
   bool floor_from_estimate_ = false;      // v_floor was set from σ̂ (at t_floor_update_)
+  CachedDiscretizer vertex_flow_;         // of N: the C-UIO's vertices, the sampling bound's flow
+  Matrix baseline_vertices_, vertex_work_;
+  SamplingErrorBound sampling_;
+  NoiseIntervalTerm noise_term_;
+  Vector y_before_;                       // y_{k-2} for the second difference (empty: none)
+  double dt_last_ = 0.0;                  // t_{k-1} - t_{k-2}
 };
 
 }  // namespace reset_uio

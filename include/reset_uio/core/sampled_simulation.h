@@ -8,6 +8,8 @@
 // samples: ‖e‖₂² = trapezoid rule of ‖e_k‖² over [0, t_end] (over [0, transient] for the
 // transient index), the steady-state RMS = sqrt(mean ‖e_k‖² over t_k > transient), the
 // settling time = the last t_k with ‖e_k‖ above the threshold. Units: seconds, units of x.
+// The trajectory records the certified intervals the estimator gives at each sample
+// (SampledEstimator::interval(), baselineInterval(): the hulls widened for sampling and noise).
 #include <cstdint>
 #include <optional>
 

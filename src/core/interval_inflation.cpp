@@ -1,0 +1,166 @@
+#include "reset_uio/core/interval_inflation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/lyapunov.h"
+#include "reset_uio/core/reset_observer.h"
+
+namespace reset_uio {
+
+namespace {
+
+constexpr double kFadingDecayShare = 0.25;  // 1/T_f = |α(N)| / 4
+constexpr double kTailContraction = 0.5;    // ‖e^{T1/T_f} |e^{N T1}|‖_∞ ≤ this on [0, T1]
+constexpr long kQuadratureSteps = 4000;     // per [0, T1]
+constexpr double kQuadratureMargin = 1.02;  // the trapezoid rule on |·| (kinks at zeros)
+constexpr double kGainTolerance = 0.05;     // relative change of h before Σ₁ is recomputed
+constexpr double kPeriodWindow = 1.0;       // s, the EWMA of the period Σ₁ is taken at
+constexpr double kSameStep = 1e-12;         // relative: a cached e^{-dt/T} is reused (as CachedDiscretizer)
+
+bool sameStep(double dt, double cached) { return std::abs(dt - cached) <= kSameStep * cached; }
+
+// The std of the second divided difference of three samples with white noise of std 1:
+// y'' ≈ 2 [(y_k - y_{k-1}) / h1 - (y_{k-1} - y_{k-2}) / h2] / (h1 + h2)  (√6 / h² at h1 = h2).
+double curvatureNoiseStd(double h1, double h2) {
+  const double a = 2.0 / (h1 * (h1 + h2)), b = 2.0 / (h1 * h2), c = 2.0 / (h2 * (h1 + h2));
+  return std::sqrt(a * a + b * b + c * c);
+}
+
+}  // namespace
+
+Matrix estimateNoiseCovariance(const ObserverConfig& config, double h) {
+  if (!(std::isfinite(h) && h > 0.0))
+    throw Error(ErrorKind::kInput, "dt", "the sample period must be finite and > 0");
+  const DiscreteStep step = discretize(config.cuio.N, config.cuio.L, h);  // y linear: Γ₀, Γ₁
+  const Matrix B_xi = step.Phi * step.Gamma1 + step.Gamma0 - step.Gamma1;  // ξ_{k+1} = Φ ξ_k + B_ξ n_k
+  const Matrix Q = B_xi * B_xi.transpose();
+  const Matrix Xi = solveDiscreteLyapunov(step.Phi, 0.5 * (Q + Q.transpose()), "interval Ξ").X;
+  const Matrix direct = step.Gamma1 - config.cuio.E;                      // x̂-noise = ξ_k + (Γ₁ - E) n_k
+  return Xi + direct * direct.transpose();                                // Σ₁
+}
+
+Matrix fadingGain(const Matrix& N, const Matrix& L, double T_f) {
+  const double alpha = spectralAbscissa(N);
+  if (!(std::isfinite(alpha) && alpha < 0.0 && 1.0 / T_f < -alpha))
+    throw Error(ErrorKind::kNotHurwitz, "N", "the interval's sampling term needs N Hurwitz");
+  const long n = N.rows();
+  const Matrix none = Matrix::Zero(n, 0);
+  // [0, T1] long enough that the tail contracts: with A = e^{T1/T_f} |e^{N T1}| ≥ 0,
+  // ∫_{T1}^∞ ≤ A G_f, so G_f ≤ (I - A)⁻¹ G_[0,T1] (a Neumann series of A ≥ 0, ‖A‖_∞ < 1).
+  double T1 = 1.0 / -alpha;
+  Matrix A;
+  for (int i = 0;; ++i) {
+    A = std::exp(T1 / T_f) * discretize(N, none, T1).Phi.cwiseAbs();
+    if (A.cwiseAbs().rowwise().sum().maxCoeff() <= kTailContraction) break;
+    if (i == 40) throw Error(ErrorKind::kNotHurwitz, "N", "the interval's sampling gain does not converge");
+    T1 *= 2.0;
+  }
+  const double ds = T1 / static_cast<double>(kQuadratureSteps);
+  const Matrix step = discretize(N, none, ds).Phi;
+  Matrix flowed = L, G = 0.5 * L.cwiseAbs(), work;  // flowed = e^{N s} L on the grid
+  for (long i = 1; i <= kQuadratureSteps; ++i) {
+    work.noalias() = step * flowed;
+    flowed.swap(work);
+    const double w = (i == kQuadratureSteps ? 0.5 : 1.0) * std::exp(static_cast<double>(i) * ds / T_f);
+    G += w * flowed.cwiseAbs();
+  }
+  G *= ds * kQuadratureMargin;
+  return (Matrix::Identity(n, n) - A).inverse() * G;  // (I - A)⁻¹ ≥ 0: the tail folded in
+}
+
+SamplingErrorBound::SamplingErrorBound(const ObserverConfig& config)
+    : T_f_(1.0 / (kFadingDecayShare * -spectralAbscissa(config.cuio.N))) {
+  const Matrix& N = config.cuio.N;
+  G_f_ = fadingGain(N, config.cuio.L, T_f_);  // throws for N not Hurwitz (checked first)
+  const long n = N.rows(), p = config.plant.p();
+  if (config.reset.A_R.size() > 0) {
+    H_abs_ = config.H.cwiseAbs();
+    const Matrix I = Matrix::Identity(n, n);
+    J_abs_ = ((I - config.reset.A_R) * config.cuio.M * config.cuio.E).cwiseAbs();  // |(I - A_R) M E|
+  }
+  const Matrix P = solveLyapunovTransposed(N, Matrix::Identity(n, n), "interval P").X;  // Nᵀ P + P N = -I
+  lambda_ = 0.5 / Eigen::SelfAdjointEigenSolver<Matrix>(P).eigenvalues().maxCoeff();
+  P_abs_ = P.cwiseAbs();
+  unit_ = P.inverse().diagonal().cwiseMax(0.0).cwiseSqrt();
+  delta_ = Vector::Zero(p);
+  delta_bar_ = Vector::Zero(p);
+}
+
+void SamplingErrorBound::restart() {
+  t_ = t_jump_ = r_jump_ = 0.0;
+  delta_.setZero();
+  delta_bar_.setZero();
+  jumped_ = false;
+}
+
+void SamplingErrorBound::addStep(double dt, const Vector& y, const Vector& y_last,
+                                 const Vector& y_before, double dt_before, double sigma,
+                                 double noise_k) {
+  if (!(dt > 0.0 && std::isfinite(dt))) return;
+  if (!sameStep(dt, fade_dt_)) {  // a fixed rate pays one exp in all
+    fade_ = std::exp(-dt / T_f_);
+    fade_dt_ = dt;
+  }
+  const bool curvature = y_before.size() == y.size() && dt_before > 0.0 && std::isfinite(dt_before);
+  const double noise_floor =
+      curvature && noise_k * sigma > 0.0 ? noise_k * sigma * curvatureNoiseStd(dt, dt_before) : 0.0;
+  const double a = 1.0 / dt, b = 1.0 / dt_before, c = 2.0 / (dt + dt_before);
+  const double chord = kSamplingSafety * dt * dt / 8.0;
+  for (long i = 0; i < delta_.size(); ++i) {
+    double d = 0.0;  // δ_k = s h² (|y''| - k σ_{y''})₊ / 8; unknown (0) on the first step
+    if (curvature) {
+      const double y2 = c * ((y(i) - y_last(i)) * a - (y_last(i) - y_before(i)) * b);  // y''
+      d = chord * std::max(0.0, std::abs(y2) - noise_floor);
+    }
+    delta_(i) = std::isfinite(d) ? d : 0.0;
+    delta_bar_(i) = std::max(delta_(i), fade_ * delta_bar_(i));  // δ̄_k
+  }
+}
+
+void SamplingErrorBound::flow(double h) {
+  if (h > 0.0 && std::isfinite(h)) t_ += h;
+}
+
+void SamplingErrorBound::jump() {
+  if (H_abs_.size() == 0) return;
+  const Vector b = H_abs_ * reset() + J_abs_ * delta_;  // b⁺ = |H| b(t_j⁻) + |J| δ_k
+  const double r = std::sqrt(b.dot(P_abs_ * b));       // ‖ζ⁺‖_P ≤ r⁺
+  r_jump_ = std::isfinite(r) ? r : 0.0;
+  t_jump_ = t_;
+  jumped_ = true;
+}
+
+Vector SamplingErrorBound::reset() const {
+  Vector b = G_f_ * delta_bar_;
+  if (jumped_) b += r_jump_ * std::exp(-lambda_ * (t_ - t_jump_)) * unit_;  // the jump's part, decayed
+  return b;
+}
+
+Vector SamplingErrorBound::baseline() const { return G_f_ * delta_bar_; }
+
+void NoiseIntervalTerm::addStep(double dt) {
+  if (!(dt > 0.0 && std::isfinite(dt))) return;
+  ++count_;
+  if (!sameStep(dt, weight_dt_)) {  // a fixed rate pays one expm1 in all
+    weight_ = -std::expm1(-dt / kPeriodWindow);
+    weight_dt_ = dt;
+  }
+  h_mean_ += std::max(1.0 / static_cast<double>(count_), weight_) * (dt - h_mean_);
+  if (h_cached_ > 0.0 && std::abs(h_mean_ - h_cached_) <= kGainTolerance * h_cached_) return;
+  try {
+    unit_std_ = estimateNoiseCovariance(config_, h_mean_).diagonal().cwiseMax(0.0).cwiseSqrt();
+    h_cached_ = h_mean_;
+  } catch (const Error&) {  // e.g. a period so short Φ ≈ I: keep the last Σ₁, never throw
+  }
+}
+
+Vector NoiseIntervalTerm::bound(double sigma, double k) const {
+  const long n = config_.cuio.N.rows();
+  if (unit_std_.size() != n || !(sigma > 0.0) || !(k > 0.0)) return Vector::Zero(n);
+  const Vector b = k * sigma * unit_std_;
+  return b.allFinite() ? b : Vector::Zero(n);
+}
+
+}  // namespace reset_uio
