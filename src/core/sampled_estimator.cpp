@@ -96,9 +96,12 @@ SampledEstimator::SampledEstimator(const ObserverConfig& config, const Estimator
 }
 
 StateInterval SampledEstimator::bareHull(const Vector& x_hat, const Matrix& vertices) const {
-  if (!initialized_ || vertices.rows() != n() || vertices.cols() == 0)  // no start yet: x(0) ∈ box
-    return StateInterval{options_.box_lower, options_.box_upper};
-  return hullInterval(x_hat, vertices);  // the sizes agree: never a throw
+  const StateInterval box{options_.box_lower, options_.box_upper};
+  if (!initialized_ || vertices.rows() != n() || vertices.cols() == 0) return box;  // x(0) ∈ box
+  StateInterval hull = hullInterval(x_hat, vertices);  // the sizes agree: never a throw
+  // Non-finite only after a numerical failure (the restart pending, kNumerical): the state is
+  // lost; the box keeps the answer finite until the restart.
+  return hull.lower.allFinite() && hull.upper.allFinite() ? hull : box;
 }
 
 StateInterval SampledEstimator::widened(const Vector& x_hat, const Matrix& vertices,

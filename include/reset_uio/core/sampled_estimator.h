@@ -145,7 +145,7 @@ class SampledEstimator {
   const SupervisorDecision& lastDecision() const { return decision_; }
   // The certified interval at t_k (x_lower ≤ x ≤ x_upper): the vertex hull widened entry-wise
   // by the sampling bound and the noise bound (interval_inflation.h). Before the first
-  // sample, the box. Never throws, always finite.
+  // sample (and after a numerical failure, until the restart), the box. Never throws, finite.
   StateInterval interval() const;          // R-UIO: the supervisor's (jumping) vertices
   StateInterval baselineInterval() const;  // C-UIO: baselineVertices()
   StateInterval hull() const;              // the bare hulls x̂ - conv{e_vi} (exact on the
