@@ -26,7 +26,7 @@ DiagnosisOutputs::DiagnosisOutputs(const ObserverConfig& config, const Diagnosis
 
 double DiagnosisOutputs::certifiedBound(const SampledEstimator& est) const {
   return hullResidualBound(C_, est.supervisor().vertices()) +  // max_i ‖C e_vi‖
-         (C_abs_ * est.samplingErrorBound()).norm();            // + ‖ |C| ζ̄ ‖
+         (C_abs_ * est.residualSamplingErrorBound()).norm();    // + ‖ |C| ζ̄ ‖
 }
 
 void DiagnosisOutputs::follow(const SampledEstimator& est, const Sample& sample, const EstimatorStep& step) {

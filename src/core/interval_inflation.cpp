@@ -86,12 +86,17 @@ SamplingErrorBound::SamplingErrorBound(const ObserverConfig& config)
   unit_ = P.inverse().diagonal().cwiseMax(0.0).cwiseSqrt();
   delta_ = Vector::Zero(p);
   delta_bar_ = Vector::Zero(p);
+  recent_ = Matrix::Zero(p, kRobustSteps);
+  robust_bar_ = Vector::Zero(p);
 }
 
 void SamplingErrorBound::restart() {
-  t_ = t_jump_ = r_jump_ = 0.0;
+  t_ = t_jump_ = r_jump_ = r_jump_robust_ = 0.0;
   delta_.setZero();
   delta_bar_.setZero();
+  recent_.setZero();
+  robust_bar_.setZero();
+  steps_ = 0;
   jumped_ = false;
 }
 
@@ -117,6 +122,14 @@ void SamplingErrorBound::addStep(double dt, const Vector& y, const Vector& y_las
     delta_(i) = std::isfinite(d) ? d : 0.0;
     delta_bar_(i) = std::max(delta_(i), fade_ * delta_bar_(i));  // δ̄_k
   }
+  recent_.col(steps_++ % kRobustSteps) = delta_;
+  const long count = std::min<long>(steps_, kRobustSteps);
+  for (long i = 0; i < delta_.size(); ++i) {  // the median of the last `count` δ_k (no heap)
+    double window[kRobustSteps];
+    for (long j = 0; j < count; ++j) window[j] = recent_(i, j);
+    std::nth_element(window, window + count / 2, window + count);
+    robust_bar_(i) = std::max(window[count / 2], fade_ * robust_bar_(i));
+  }
 }
 
 void SamplingErrorBound::flow(double h) {
@@ -125,18 +138,26 @@ void SamplingErrorBound::flow(double h) {
 
 void SamplingErrorBound::jump() {
   if (H_abs_.size() == 0) return;
-  const Vector b = H_abs_ * reset() + J_abs_ * delta_;  // b⁺ = |H| b(t_j⁻) + |J| δ_k
-  const double r = std::sqrt(b.dot(P_abs_ * b));       // ‖ζ⁺‖_P ≤ r⁺
-  r_jump_ = std::isfinite(r) ? r : 0.0;
+  // b⁺ = |H| b(t_j⁻) + |J| δ_k, ‖ζ⁺‖_P ≤ r⁺; the residual's the same from its median δ
+  r_jump_ = jumpRadius(reset(), delta_);
+  r_jump_robust_ = jumpRadius(residualReset(), recent_.col((steps_ + kRobustSteps - 1) % kRobustSteps).cwiseMin(robust_bar_));
   t_jump_ = t_;
   jumped_ = true;
 }
 
-Vector SamplingErrorBound::reset() const {
-  Vector b = G_f_ * delta_bar_;
-  if (jumped_) b += r_jump_ * std::exp(-lambda_ * (t_ - t_jump_)) * unit_;  // the jump's part, decayed
-  return b;
+double SamplingErrorBound::jumpRadius(const Vector& before, const Vector& delta) const {
+  const Vector b = H_abs_ * before + J_abs_ * delta;
+  const double r = std::sqrt(b.dot(P_abs_ * b));
+  return std::isfinite(r) ? r : 0.0;
 }
+
+Vector SamplingErrorBound::jumpPart(double r_jump) const {
+  return jumped_ ? Vector(r_jump * std::exp(-lambda_ * (t_ - t_jump_)) * unit_) : Vector::Zero(unit_.size());
+}
+
+Vector SamplingErrorBound::reset() const { return G_f_ * delta_bar_ + jumpPart(r_jump_); }
+
+Vector SamplingErrorBound::residualReset() const { return G_f_ * robust_bar_ + jumpPart(r_jump_robust_); }
 
 Vector SamplingErrorBound::baseline() const { return G_f_ * delta_bar_; }
 

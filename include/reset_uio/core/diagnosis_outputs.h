@@ -5,7 +5,8 @@
 //   r    = y - C x̂ of the R-UIO, the residual, decoupled from v (C-Obs: M D = 0),
 //   the alarm of r against b + τ_noise (residual_detector.h), where b, the certified bound on
 //        the fault-free noise-free part of ‖r‖, comes from the R-UIO's vertex hull and its
-//        sampling term:  r = -C e, e ∈ ζ + conv{e_vi} (hull_interval.h, interval_inflation.h)
+//        sampling term (its median-step form, residualSamplingErrorBound: a jump of y is
+//        the fault to see):  r = -C e, e ∈ ζ + conv{e_vi} (hull_interval.h, interval_inflation.h)
 //          ⇒ ‖r‖ ≤ max_i ‖C e_vi‖ + ‖ |C| ζ̄ ‖ = b,
 //        so the detector is quiet through the transient by construction, not by a delay;
 //   σ    the declared noise_sigma, or σ̂ with noise_sigma auto (unknown until valid: the

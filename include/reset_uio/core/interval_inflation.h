@@ -43,6 +43,13 @@ namespace reset_uio {
 
 constexpr double kDefaultIntervalNoiseK = 4.0;  // k of k σ √Σ_jj: ≥ 99.9 % jointly for n ≤ 15
 constexpr double kSamplingSafety = 2.0;         // on the second-difference estimate of y''
+// The residual's sampling term (residualReset) takes the median of the last kRobustSteps
+// step bounds δ_k before the fading max: a jump of y at one sample (a sensor fault's onset,
+// a bias or a stuck reading) gives two huge second differences, which the interval must
+// count (y is no longer C²) but which, counted in the detector's bound b, would hide the very
+// fault it is to see (seen: b 0.26 for 8 s after a 0.5 bias on y_1 of the paper example).
+// Real curvature lasts over many samples and passes the median.
+constexpr int kRobustSteps = 5;
 
 // Σ₁ = Cov(x̂ error from noise) / σ² of the sampled C-UIO at period h (above).
 // Error(kInput, "dt") for h not finite > 0, the Stein solver's errors otherwise.
@@ -69,6 +76,9 @@ class SamplingErrorBound {
 
   Vector reset() const;     // bound on |ζ| of the R-UIO at the last sample (n entries)
   Vector baseline() const;  // bound on |ζ| of the C-UIO
+  // reset() with δ̄ of the median of the last kRobustSteps δ_k (above): the sampling term of
+  // the residual detector's bound (diagnosis_outputs.h); no bound where y jumps.
+  Vector residualReset() const;
   const Vector& chordBound() const { return delta_bar_; }  // δ̄ (p entries, units of y)
 
  private:
@@ -78,7 +88,13 @@ class SamplingErrorBound {
   double t_ = 0.0, t_jump_ = 0.0, r_jump_ = 0.0;  // time since the start, of the last jump; r⁺
   double fade_dt_ = 0.0, fade_ = 1.0;   // e^{-dt/T_f} for the last dt (cached)
   Vector delta_, delta_bar_;
+  Matrix recent_;            // the last kRobustSteps δ_k (p × kRobustSteps, a ring)
+  Vector robust_bar_;        // fading max of their median
+  long steps_ = 0;           // δ_k's since the (re)start
   bool jumped_ = false;
+  Vector jumpPart(double r_jump) const;  // the R-UIO's last jump, decayed
+  double jumpRadius(const Vector& before, const Vector& delta) const;  // r⁺ of a jump
+  double r_jump_robust_ = 0.0;           // r⁺ of residualReset()
 };
 
 // k σ √(Σ₁)_jj, Σ₁ cached per period (recomputed when the period's 1 s EWMA moves by > 5 %).

@@ -155,6 +155,9 @@ class SampledEstimator {
   // Bounds on |ζ|, the x̂ error the sampling adds (n entries, units of x), R-UIO and C-UIO.
   Vector samplingErrorBound() const { return sampling_.reset(); }
   Vector baselineSamplingErrorBound() const { return sampling_.baseline(); }
+  // The same with the median step bound (interval_inflation.h, kRobustSteps): for the
+  // residual detector, where a jump of y is a fault to see, not curvature to allow.
+  Vector residualSamplingErrorBound() const { return sampling_.residualReset(); }
   // k σ √Σ_jj with k = interval_noise_k, σ = noiseSigmaInUse() (0 without noise), both observers.
   Vector noiseErrorBound() const { return noise_term_.bound(noiseSigmaInUse(), options_.interval_noise_k); }
   const SamplingErrorBound& samplingBound() const { return sampling_; }
