@@ -55,20 +55,22 @@ catkin_package(
 # Include dirs per target, none for the whole folder: the core sees only its own headers and
 # its libraries' (imported targets), the ROS layer catkin's as well (ruio_use_ros below).
 
-# --- core: ROS-free maths (Eigen, CSDP, SLICOT, Ceres, yaml-cpp, Boost.Math) ---------------------
+# --- core: ROS-free maths (Eigen, CSDP/DSDP, SLICOT, Ceres, yaml-cpp, Boost.Math) ----------------
 file(GLOB RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+list(REMOVE_ITEM RUIO_CORE_SOURCES ${RUIO_SDP_UNBUILT_SOURCES})  # RESET_UIO_SDP (cmake/external.cmake)
 add_library(reset_uio_core ${RUIO_CORE_SOURCES})
 # generate_messages() and generate_dynamic_reconfigure_options() put devel/include (generated
 # ROS headers, and the workspace's other packages) on every target of this folder: not here.
 set_property(TARGET reset_uio_core PROPERTY INCLUDE_DIRECTORIES "")
 target_include_directories(reset_uio_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_CSDP_INCLUDE_DIRS} ${CERES_INCLUDE_DIRS})
+target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_SDP_INCLUDE_DIRS} ${CERES_INCLUDE_DIRS})
+set_source_files_properties(src/core/sdp.cpp PROPERTIES COMPILE_DEFINITIONS "${RUIO_SDP_DEFINITIONS}")
 include(cmake/ros_free_core.cmake)
 ruio_forbid_ros_headers(reset_uio_core ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS}
-                        ${Boost_INCLUDE_DIRS} ${RUIO_CSDP_INCLUDE_DIRS})
+                        ${Boost_INCLUDE_DIRS} ${RUIO_SDP_INCLUDE_DIRS})
 target_link_libraries(reset_uio_core
   PUBLIC Eigen3::Eigen Boost::boost PkgConfig::YAMLCPP Threads::Threads
-  PRIVATE ${CERES_LIBRARIES} ${RUIO_CSDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})  # Ceres: gain_optimizer.cpp only
+  PRIVATE ${CERES_LIBRARIES} ${RUIO_SDP_LIBRARIES} ${RUIO_SLICOT_LIBRARIES})  # Ceres: gain_optimizer.cpp only
 
 # --- ROS wrapper library and nodes ---------------------------------------------------
 # A target of the ROS layer (the library, nodes, ROS tests and benches): catkin's headers and
@@ -103,9 +105,9 @@ file(GLOB RUIO_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
 add_executable(ruio_design ${RUIO_TOOL_SOURCES})
 target_link_libraries(ruio_design reset_uio_core)
 # Where `design --report` and `benchmark --report` find their plotting scripts: the source
-# tree, then the install (python_script.h).
-target_compile_definitions(ruio_design PRIVATE RUIO_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
-  RUIO_INSTALL_SCRIPTS_DIR="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
+# tree, then beside the executable, as installed (python_script.h; no install prefix in the
+# flags, so `catkin_make install` into another prefix recompiles nothing: scripts/install_check.sh).
+target_compile_definitions(ruio_design PRIVATE RUIO_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 install(TARGETS reset_uio_core reset_uio_ros ruio_design
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -113,11 +115,13 @@ install(TARGETS reset_uio_core reset_uio_ros ruio_design
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/reset_uio/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS bench/ros/results_section.py scripts/count_test_results.py
-  scripts/plot_run.py scripts/plot_design.py scripts/plot_benchmark.py
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS bench/diagnostics_loop.sh bench/hostile_node.sh bench/node_bench.sh bench/run_benchmarks.sh bench/soak.sh bench/u_flood.sh bench/valgrind_node.sh
-  scripts/demo.sh scripts/noise_study.sh scripts/ruio scripts/rviz_screenshot.sh scripts/sigma_study.sh
+# The plotting scripts of `ruio_design design/benchmark --report` and of `simulate` CSVs, beside
+# ruio_design (python_script.h). The repo's shell scripts (scripts/ruio, demo.sh, the studies,
+# rviz_screenshot.sh, install_check.sh, bench/) build and read the source tree: not installed
+# (so catkin_lint's "executable but not installed" is silenced for them, on purpose).
+# scripts/install_check.sh checks the install space in the test command.
+#catkin_lint: ignore uninstalled_script
+catkin_install_python(PROGRAMS scripts/plot_run.py scripts/plot_design.py scripts/plot_benchmark.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- tests and benchmarks ------------------------------------------------------------

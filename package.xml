@@ -4,7 +4,7 @@
   <version>0.1.0</version>
   <description>
     Reset Unknown Input Observer (R-UIO) for linear systems with unknown inputs:
-    C-UIO design, Theorem 1 LMI design on CSDP, vertex-trajectory reset supervision
+    C-UIO design, Theorem 1 LMI design on CSDP or DSDP, vertex-trajectory reset supervision
     (Theorems 2-3), an offline design tool and a roscpp estimator node.
   </description>
   <maintainer email="maintainers@reset-uio.dev">reset_uio maintainers</maintainer>
@@ -25,11 +25,14 @@
   <!-- Header-only Boost.Math, in src/core only. -->
   <build_depend>boost</build_depend>
   <!-- Linked by reset_uio_core: Ceres (gain optimiser) with glog (Ceres's logging, linked
-       through it), CSDP (Theorem 1 LMIs), SLICOT (CARE/Lyapunov), BLAS/LAPACK under both.
-       libsdp-dev and libslicot-dev: rosdep/reset_uio.yaml (no upstream rule). -->
+       through it), CSDP and DSDP (the two SDP solvers of the Theorem 1 LMIs, CMake
+       RESET_UIO_SDP; Ubuntu 20.04 has DSDP only: skip the key libsdp-dev there, doc/install.md),
+       SLICOT (CARE/Lyapunov), BLAS/LAPACK under them.
+       libsdp-dev, libdsdp-dev and libslicot-dev: rosdep/reset_uio.yaml (no upstream rule). -->
   <depend>libceres-dev</depend>
   <depend>libgoogle-glog-dev</depend>
   <depend>libsdp-dev</depend>
+  <depend>libdsdp-dev</depend>
   <depend>libslicot-dev</depend>
   <depend>liblapack-dev</depend>
   <depend>libblas-dev</depend>

@@ -11,6 +11,14 @@
 libsdp-dev:
   debian:
     bookworm: [libsdp-dev]
+# DSDP, the other SDP solver of the Theorem 1 LMIs (src/core/sdp_dsdp.cpp), the one Ubuntu
+# 20.04 has: Debian and Ubuntu libdsdp-dev (source package dsdp, 5.8-10 in bookworm; upstream
+# rosdistro has no dsdp key as of late 2026).
+libdsdp-dev:
+  debian:
+    bookworm: [libdsdp-dev]
+  ubuntu:
+    focal: [libdsdp-dev]
 # SLICOT, the CARE / Lyapunov solvers (riccati.h, lyapunov.h): Debian and Ubuntu libslicot-dev
 # (source package slicot, 5.0+20101122).
 libslicot-dev:

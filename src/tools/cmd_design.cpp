@@ -1,6 +1,7 @@
 // ruio_design design PLANT.yaml -o OBSERVER.yaml: C-UIO (UIO-Cond), Theorem 1 on the
 // (λ_f, λ_j, τ_j) grid (lmi_design.h), Monte Carlo ranking of the feasible points with F
 // indefinite (monte_carlo.h), the best written to the observer file.
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -28,14 +29,16 @@ const char* kUsage =
     "                          [--objective=O] [--jobs=J] [--sample-rate=HZ] [--noise-sigma=S]\n"
     "                          [--noise-seed=N] [--transient=T] [--reset-floor=V] [--u=SIGNAL]\n"
     "                          [--v=SIGNAL] [--xhat0=from_output|X] [--slab-k=K]\n"
-    "                          [--gain=declared|lqr|optimal|joint] [--json] [--quiet]\n\n"
+    "                          [--gain=declared|lqr|optimal|joint] [--sdp=csdp|dsdp] [--json] [--quiet]\n\n"
     "1. C-UIO of (UIO-Cond) from the plant's uio: section.\n"
-    "2. Theorem 1 (tau_f = 1) on CSDP at every grid point (plant.yaml lmi: grid:, default\n"
+    "2. Theorem 1 (tau_f = 1) on an SDP solver at every grid point (plant.yaml lmi: grid:, default\n"
     "   lambda_f = 0.1 + i, lambda_j = 0.1 + 0.1 i, tau_j = 1..10): margin t maximised with\n"
     "   trace P = 1; feasible when t > lmi: margin (default 1e-6) and the eigenvalue re-check holds.\n"
     "   --objective=O (plant.yaml lmi: objective:) picks which solution is kept: max_margin (the\n"
     "   default, the t above), max_sector (then min trace F) or min_jump (then min ||PH||2), both\n"
     "   with t >= objective_theta t* (default 0.1); see doc/design.md 'Which LMI solution'.\n"
+    "   --sdp=S (or the environment's RESET_UIO_SDP) picks the solver among those built in:\n"
+    "   csdp (CSDP, the default when built) or dsdp (DSDP); doc/install.md 'Solvers and platforms'.\n"
     "3. Monte Carlo (plant.yaml monte_carlo:, default 1000 trials, seed 1) of every feasible\n"
     "   point with F indefinite and LMI-stab3 holding or marginal (what check accepts), reset\n"
     "   law L (default 1); ranked by C (default 'both': share of runs improving ||e||2 and T_s\n"
@@ -127,6 +130,15 @@ void printTable(std::ostream& out, const std::vector<DesignCandidate>& cands, si
   }
 }
 
+// --sdp=, else the environment's RESET_UIO_SDP, else the configured default; errors name the
+// one that was given (command.h maps both to exit code 2).
+SdpBackend sdpBackendFromFlags(const CliArgs& cli, SdpBackend fallback) {
+  if (cli.has("sdp")) return sdpBackendFromString(cli.get("sdp", ""), "sdp");
+  const char* env = std::getenv("RESET_UIO_SDP");
+  if (env && *env) return sdpBackendFromString(env, "RESET_UIO_SDP");
+  return fallback;
+}
+
 DesignOptions options(const CliArgs& cli, const PlantConfig& plant) {
   DesignOptions o = parseDesignOptions(plant);
   const int jobs = static_cast<int>(cli.getInt("jobs", 2, 1, 64));
@@ -145,6 +157,7 @@ DesignOptions options(const CliArgs& cli, const PlantConfig& plant) {
   o.reset_penalty = cli.getDouble("reset-penalty", o.reset_penalty);
   o.lmi.options.objective =
       lmiObjectiveFromString(cli.get("objective", toString(o.lmi.options.objective)), "objective");
+  o.lmi.options.sdp.backend = sdpBackendFromFlags(cli, o.lmi.options.sdp.backend);
   const StartFlags start = startFromFlags(cli);  // over plant.yaml monte_carlo: x_hat0, slab_k
   if (start.mode) {
     o.monte_carlo.x_hat0_mode = *start.mode;
@@ -169,7 +182,8 @@ void printJson(const DesignResult& r, const std::string& out_path) {
 
 int run(const std::vector<std::string>& args) {
   std::set<std::string> value_flags = {"output", "report", "trials", "seed", "law", "criterion",
-                                       "reset-penalty", "objective", "jobs", "xhat0", "slab-k", "gain"};
+                                       "reset-penalty", "objective", "jobs", "xhat0", "slab-k", "gain",
+                                       "sdp"};
   value_flags.insert(std::begin(kSamplingFlags), std::end(kSamplingFlags));
   const CliArgs cli(args, value_flags, {"json", "quiet", "no-pictures"});
   const std::string plant_path = cli.positional(0, "PLANT.yaml");
@@ -201,6 +215,7 @@ int run(const std::vector<std::string>& args) {
   if (mc_bar) mc_bar->finish();
   DesignResult& r = joint.designs[joint.chosen];
   r.observer.notes["source"] = "ruio_design design " + plant_path;
+  r.observer.notes["sdp"] = toString(o.lmi.options.sdp.backend);
   writeObserverConfig(r.observer, out_path);
   if (cli.has("report")) {
     std::ostringstream table;
@@ -233,7 +248,8 @@ const RegisterCommand kRegister({"design", "grid of Theorem 1 LMIs + Monte Carlo
                                   {"sample_rate", "--sample-rate"}, {"noise_sigma", "--noise-sigma"},
                                   {"transient", "--transient"}, {"reset_floor", "--reset-floor"},
                                   {"objective", "--objective"}, {"monte_carlo/x_hat0", "--xhat0"},
-                                  {"monte_carlo/slab_k", "--slab-k"}, {"gain", "--gain"}}});
+                                  {"monte_carlo/slab_k", "--slab-k"}, {"gain", "--gain"}, {"sdp", "--sdp"},
+                                  {"RESET_UIO_SDP", "RESET_UIO_SDP"}}});
 
 }  // namespace
 }  // namespace reset_uio::tools

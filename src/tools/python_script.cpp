@@ -5,17 +5,25 @@
 
 #include "child_process.h"
 
-// Set by CMakeLists.txt: the source tree's scripts/ and the installed scripts' folder.
+// Set by CMakeLists.txt: the source tree's scripts/.
 #ifndef RUIO_SCRIPTS_DIR
 #define RUIO_SCRIPTS_DIR ""
-#endif
-#ifndef RUIO_INSTALL_SCRIPTS_DIR
-#define RUIO_INSTALL_SCRIPTS_DIR ""
 #endif
 
 namespace reset_uio::tools {
 
 namespace fs = std::filesystem;
+
+namespace {
+// The installed scripts sit beside the installed ruio_design (lib/reset_uio/, CMakeLists.txt):
+// found from the running executable, so the install prefix is no compile-time constant and
+// an install space moved elsewhere still finds them.
+std::string executableDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
+}  // namespace
 
 std::string findScript(const std::string& file, const char* env_override, std::string* looked) {
   if (const char* env = env_override ? std::getenv(env_override) : nullptr; env && *env) {
@@ -24,9 +32,9 @@ std::string findScript(const std::string& file, const char* env_override, std::s
     return "";
   }
   std::string tried;
-  for (const char* dir : {RUIO_SCRIPTS_DIR, RUIO_INSTALL_SCRIPTS_DIR}) {
-    if (!*dir) continue;
-    const std::string path = std::string(dir) + "/" + file;
+  for (const std::string& dir : {std::string(RUIO_SCRIPTS_DIR), executableDir()}) {
+    if (dir.empty()) continue;
+    const std::string path = dir + "/" + file;
     if (fs::is_regular_file(path)) return path;
     tried += (tried.empty() ? "" : ", ") + path;
   }

@@ -1,7 +1,7 @@
 #pragma once
 // The package's Python scripts (the pictures of design --report and of benchmark --report):
 // where ruio_design finds them and how it runs them. A script is found in the source
-// tree's scripts/, then in the installed lib/reset_uio/, unless an environment variable
+// tree's scripts/, then beside the running ruio_design (the installed lib/reset_uio/), unless an environment variable
 // names the file; it runs under python3 from PATH, or RUIO_PYTHON.
 #include <string>
 #include <vector>

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/sdp.h"
 
 namespace {
 
@@ -175,8 +176,49 @@ TEST(CliDesign, BadInputLeavesNoFile) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--gain: joint needs the sampled Monte Carlo with noise_sigma > 0"), std::string::npos) << r.err;
   noOutput();
+  // An unknown SDP backend, as --sdp and in the environment (both bad arguments).
+  r = ruio("design '" + kPaperPlant + "' -o '" + obs + "' --sdp=mosek --quiet", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--sdp: unknown SDP backend 'mosek' (expected csdp or dsdp"), std::string::npos) << r.err;
+  r = reset_uio::test::runDesignTool("design '" + kPaperPlant + "' -o '" + obs + "' --quiet", dir.path(),
+                                     "RESET_UIO_SDP=mosek ");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("RESET_UIO_SDP: unknown SDP backend 'mosek'"), std::string::npos) << r.err;
+  noOutput();
   // Missing -o, bad --jobs.
   EXPECT_EQ(ruio("design '" + kPaperPlant + "'", dir).code, 2);
   EXPECT_EQ(ruio("design '" + kPaperPlant + "' -o '" + obs + "' --jobs=0", dir).code, 2);
   noOutput();
+}
+
+// --sdp picks the backend, over RESET_UIO_SDP, over the configured default; the observer's notes
+// say which ran, and both backends design the same point (one grid point, a few trials).
+TEST(CliDesign, SdpBackendFlagAndEnvironment) {
+  TempDir dir;
+  const std::string plant = smallGridPlant(dir, "{lambda_f: [1.1], lambda_j: [0.8], tau_j: [1]}");
+  auto design = [&](const std::string& flags, const std::string& env, const std::string& name) {
+    const std::string obs = dir.file(name + ".yaml");
+    const ToolRun r = reset_uio::test::runDesignTool("design '" + plant + "' -o '" + obs + "' --trials=20 --json --quiet " +
+                                                     flags, dir.path(), env);
+    EXPECT_EQ(r.code, 0) << flags << " " << env << ": " << r.err;
+    return std::make_pair(YAML::LoadFile(obs)["notes"]["sdp"].as<std::string>(),
+                          nlohmann::json::parse(r.out)["chosen"]["margin"].get<double>());
+  };
+  const std::string fallback = reset_uio::toString(reset_uio::defaultSdpBackend());
+  const auto by_default = design("", "", "default");
+  EXPECT_EQ(by_default.first, fallback);
+  for (reset_uio::SdpBackend b : reset_uio::builtSdpBackends()) {
+    const std::string name = reset_uio::toString(b);
+    const auto flag = design("--sdp=" + name, "RESET_UIO_SDP=mosek ", name);  // the flag wins
+    EXPECT_EQ(flag.first, name);
+    EXPECT_NEAR(flag.second, by_default.second, 1e-5) << name;  // the point's t ≈ 0.217
+    EXPECT_EQ(design("", "RESET_UIO_SDP=" + name + " ", name + "_env").first, name);
+  }
+  for (reset_uio::SdpBackend b : {reset_uio::SdpBackend::kCsdp, reset_uio::SdpBackend::kDsdp}) {
+    if (reset_uio::sdpBackendBuilt(b)) continue;
+    const ToolRun r = ruio("design '" + plant + "' -o '" + dir.file("x.yaml") + "' --quiet --sdp=" +
+                           reset_uio::toString(b), dir);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("is not built in"), std::string::npos) << r.err;
+  }
 }

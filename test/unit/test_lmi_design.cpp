@@ -1,6 +1,7 @@
-// Theorem 1 LMIs on CSDP for the paper's example (Section Simulation): the 22 points of
-// Table feas-sol, the default grid, monotonicity in λ_j and λ_f, the recovered A_R / H,
-// LMI-stab3, the sector size, the parallel grid and the lmi: YAML section.
+// Theorem 1 LMIs on the default SDP backend (CSDP when built) for the paper's example
+// (Section Simulation): the 22 points of Table feas-sol, the default grid, monotonicity in λ_j
+// and λ_f, the recovered A_R / H, LMI-stab3, the sector size, the parallel grid, the lmi: YAML
+// section; and CSDP against DSDP on the default grid.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -270,4 +271,45 @@ TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
   // and implied in the other 6; 5.1 is implied in all 9.
   EXPECT_EQ(feasible, 9 + 3);
   EXPECT_EQ(implied, 6 + 9);
+}
+
+// Issue 16: the DSDP backend (Ubuntu 20.04 has no CSDP library) gives CSDP's verdict at every
+// point of the default grid, as the design runs it (skip_implied, both: 325 points solved).
+// Measured on this machine: 225 feasible and 79 with F indefinite on both, no point differs;
+// on the feasible points |t_csdp - t_dsdp| ≤ 1.1e-6 and the re-checked margins.min() the same
+// (DSDP stops at a strictly feasible y a little inside: its t is the lower one). On the solved
+// infeasible points near λ_f = 2.1 the best t is 0 (only a singular P); there DSDP stops at
+// t ≈ -3e-5 with reduced accuracy where CSDP reaches ≈ 1e-11: both far below lmi/margin.
+TEST(LmiDesign, CsdpAndDsdpAgreeOnTheDefaultGrid) {
+  if (!sdpBackendBuilt(SdpBackend::kCsdp) || !sdpBackendBuilt(SdpBackend::kDsdp))
+    GTEST_SKIP() << "only " << toString(defaultSdpBackend())
+                 << " is built (configure with -DRESET_UIO_SDP=both to compare CSDP and DSDP)";
+  ASSERT_EQ(defaultSdpBackend(), SdpBackend::kCsdp);  // so defaultGridSolutions() are CSDP's
+  LmiOptions dsdp;
+  dsdp.sdp.backend = SdpBackend::kDsdp;
+  dsdp.jobs = 2;  // forked workers: the results equal the serial ones (ParallelGridEqualsSerial)
+  const std::vector<LmiSolution>& a = defaultGridSolutions();
+  const std::vector<LmiSolution> b = solveGrid(paperData(), defaultLmiGrid(), dsdp);
+  ASSERT_EQ(a.size(), b.size());
+  int feasible = 0, indefinite = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const LmiGridPoint& p = a[i].point;
+    const std::string where = "(" + std::to_string(p.lambda_f) + ", " + std::to_string(p.lambda_j) + ", " +
+                              std::to_string(p.tau_j) + ")";
+    ASSERT_EQ(a[i].feasible, b[i].feasible) << where << " csdp t = " << a[i].t << " (" << a[i].reason
+                                            << "), dsdp t = " << b[i].t << " (" << b[i].reason << ")";
+    EXPECT_EQ(a[i].implied, b[i].implied) << where;
+    feasible += b[i].feasible;
+    if (!a[i].feasible) {
+      EXPECT_LT(b[i].t, 1e-6) << where;
+      continue;
+    }
+    indefinite += b[i].f_indefinite;
+    EXPECT_EQ(a[i].f_indefinite, b[i].f_indefinite) << where;
+    EXPECT_EQ(b[i].status, SdpStatus::kSolved) << where;
+    EXPECT_NEAR(a[i].t, b[i].t, 1e-5) << where;  // measured ≤ 1.1e-6
+    EXPECT_NEAR(a[i].margins.min(), b[i].margins.min(), 1e-5) << where;
+  }
+  EXPECT_EQ(feasible, 225);
+  EXPECT_EQ(indefinite, 79);
 }
