@@ -44,6 +44,15 @@ const LmiSolution& at(double lf, double lj, double tj) {
   throw std::runtime_error("point not on the grid");
 }
 
+// How far the solver's t may be off, for the comparisons of t between points: CSDP's
+// ~1e-8; DSDP (the default when only it is built) stops a little inside, ≤ 1.1e-6 below CSDP's
+// t at feasible points and down to -5e-5 where the best t is 0 (infeasible, a singular P):
+// CsdpAndDsdpAgreeOnTheDefaultGrid measures both.
+double tAccuracy(bool feasible) {
+  if (defaultSdpBackend() == SdpBackend::kCsdp) return 1e-8;
+  return feasible ? 2e-6 : 1e-4;
+}
+
 }  // namespace
 
 TEST(LmiDesign, DefaultGridIsTheDesignMdGrid) {
@@ -93,13 +102,13 @@ TEST(LmiDesign, FeasibilityGrowsWithLambdaJAndShrinksWithLambdaF) {
         const LmiSolution& s = at(g.lambda_f[a], g.lambda_j[b], tj);
         if (b + 1 < g.lambda_j.size()) {
           const LmiSolution& up = at(g.lambda_f[a], g.lambda_j[b + 1], tj);
-          EXPECT_GE(up.t, s.t - 1e-7);  // larger λ_j: LMI-stab2 only gets easier
+          EXPECT_GE(up.t, s.t - 1e-7 - tAccuracy(s.feasible));  // larger λ_j: LMI-stab2 only gets easier
           EXPECT_TRUE(!s.feasible || up.feasible);
           strict_increases += up.feasible && !s.feasible;
         }
         if (a + 1 < g.lambda_f.size()) {
           const LmiSolution& right = at(g.lambda_f[a + 1], g.lambda_j[b], tj);
-          EXPECT_LE(right.t, s.t + 1e-7);  // larger λ_f: LMI-stab1 only gets harder
+          EXPECT_LE(right.t, s.t + 1e-7 + tAccuracy(right.feasible));  // larger λ_f: LMI-stab1 only gets harder
           EXPECT_TRUE(!right.feasible || s.feasible);
         }
       }
@@ -261,7 +270,7 @@ TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
     if (a[i].implied) {
       ++implied;
       EXPECT_LT(b[i].t, 1e-6);             // really infeasible when solved
-      EXPECT_LE(b[i].t, a[i].t + 1e-8);    // and below the bound carried over
+      EXPECT_LE(b[i].t, a[i].t + tAccuracy(false));  // and below the bound carried over
     } else {
       EXPECT_EQ(a[i].t, b[i].t);
     }
