@@ -1,6 +1,7 @@
-// Theorem 1 LMIs on CSDP for the paper's example (Section Simulation): the 22 points of
-// Table feas-sol, the default grid, monotonicity in λ_j and λ_f, the recovered A_R / H,
-// LMI-stab3, the sector size, the parallel grid and the lmi: YAML section.
+// Theorem 1 LMIs on the default SDP backend (CSDP when built) for the paper's example
+// (Section Simulation): the 22 points of Table feas-sol, the default grid, monotonicity in λ_j
+// and λ_f, the recovered A_R / H, LMI-stab3, the sector size, the parallel grid, the lmi: YAML
+// section; and CSDP against DSDP on the default grid.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -41,6 +42,15 @@ const LmiSolution& at(double lf, double lj, double tj) {
         std::abs(s.point.tau_j - tj) < 1e-9)
       return s;
   throw std::runtime_error("point not on the grid");
+}
+
+// How far the solver's t may be off, for the comparisons of t between points: CSDP's
+// ~1e-8; DSDP (the default when only it is built) stops a little inside, ≤ 1.1e-6 below CSDP's
+// t at feasible points and down to -5e-5 where the best t is 0 (infeasible, a singular P):
+// CsdpAndDsdpAgreeOnTheDefaultGrid measures both.
+double tAccuracy(bool feasible) {
+  if (defaultSdpBackend() == SdpBackend::kCsdp) return 1e-8;
+  return feasible ? 2e-6 : 1e-4;
 }
 
 }  // namespace
@@ -92,13 +102,13 @@ TEST(LmiDesign, FeasibilityGrowsWithLambdaJAndShrinksWithLambdaF) {
         const LmiSolution& s = at(g.lambda_f[a], g.lambda_j[b], tj);
         if (b + 1 < g.lambda_j.size()) {
           const LmiSolution& up = at(g.lambda_f[a], g.lambda_j[b + 1], tj);
-          EXPECT_GE(up.t, s.t - 1e-7);  // larger λ_j: LMI-stab2 only gets easier
+          EXPECT_GE(up.t, s.t - 1e-7 - tAccuracy(s.feasible));  // larger λ_j: LMI-stab2 only gets easier
           EXPECT_TRUE(!s.feasible || up.feasible);
           strict_increases += up.feasible && !s.feasible;
         }
         if (a + 1 < g.lambda_f.size()) {
           const LmiSolution& right = at(g.lambda_f[a + 1], g.lambda_j[b], tj);
-          EXPECT_LE(right.t, s.t + 1e-7);  // larger λ_f: LMI-stab1 only gets harder
+          EXPECT_LE(right.t, s.t + 1e-7 + tAccuracy(right.feasible));  // larger λ_f: LMI-stab1 only gets harder
           EXPECT_TRUE(!right.feasible || s.feasible);
         }
       }
@@ -260,7 +270,7 @@ TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
     if (a[i].implied) {
       ++implied;
       EXPECT_LT(b[i].t, 1e-6);             // really infeasible when solved
-      EXPECT_LE(b[i].t, a[i].t + 1e-8);    // and below the bound carried over
+      EXPECT_LE(b[i].t, a[i].t + tAccuracy(false));  // and below the bound carried over
     } else {
       EXPECT_EQ(a[i].t, b[i].t);
     }
@@ -270,4 +280,45 @@ TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
   // and implied in the other 6; 5.1 is implied in all 9.
   EXPECT_EQ(feasible, 9 + 3);
   EXPECT_EQ(implied, 6 + 9);
+}
+
+// Issue 16: the DSDP backend (Ubuntu 20.04 has no CSDP library) gives CSDP's verdict at every
+// point of the default grid, as the design runs it (skip_implied, both: 325 points solved).
+// Measured on this machine: 225 feasible and 79 with F indefinite on both, no point differs;
+// on the feasible points |t_csdp - t_dsdp| ≤ 1.1e-6 and the re-checked margins.min() the same
+// (DSDP stops at a strictly feasible y a little inside: its t is the lower one). On the solved
+// infeasible points near λ_f = 2.1 the best t is 0 (only a singular P); there DSDP stops at
+// t ≈ -3e-5 with reduced accuracy where CSDP reaches ≈ 1e-11: both far below lmi/margin.
+TEST(LmiDesign, CsdpAndDsdpAgreeOnTheDefaultGrid) {
+  if (!sdpBackendBuilt(SdpBackend::kCsdp) || !sdpBackendBuilt(SdpBackend::kDsdp))
+    GTEST_SKIP() << "only " << toString(defaultSdpBackend())
+                 << " is built (configure with -DRESET_UIO_SDP=both to compare CSDP and DSDP)";
+  ASSERT_EQ(defaultSdpBackend(), SdpBackend::kCsdp);  // so defaultGridSolutions() are CSDP's
+  LmiOptions dsdp;
+  dsdp.sdp.backend = SdpBackend::kDsdp;
+  dsdp.jobs = 2;  // forked workers: the results equal the serial ones (ParallelGridEqualsSerial)
+  const std::vector<LmiSolution>& a = defaultGridSolutions();
+  const std::vector<LmiSolution> b = solveGrid(paperData(), defaultLmiGrid(), dsdp);
+  ASSERT_EQ(a.size(), b.size());
+  int feasible = 0, indefinite = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const LmiGridPoint& p = a[i].point;
+    const std::string where = "(" + std::to_string(p.lambda_f) + ", " + std::to_string(p.lambda_j) + ", " +
+                              std::to_string(p.tau_j) + ")";
+    ASSERT_EQ(a[i].feasible, b[i].feasible) << where << " csdp t = " << a[i].t << " (" << a[i].reason
+                                            << "), dsdp t = " << b[i].t << " (" << b[i].reason << ")";
+    EXPECT_EQ(a[i].implied, b[i].implied) << where;
+    feasible += b[i].feasible;
+    if (!a[i].feasible) {
+      EXPECT_LT(b[i].t, 1e-6) << where;
+      continue;
+    }
+    indefinite += b[i].f_indefinite;
+    EXPECT_EQ(a[i].f_indefinite, b[i].f_indefinite) << where;
+    EXPECT_EQ(b[i].status, SdpStatus::kSolved) << where;
+    EXPECT_NEAR(a[i].t, b[i].t, 1e-5) << where;  // measured ≤ 1.1e-6
+    EXPECT_NEAR(a[i].margins.min(), b[i].margins.min(), 1e-5) << where;
+  }
+  EXPECT_EQ(feasible, 225);
+  EXPECT_EQ(indefinite, 79);
 }
