@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/sampled_metrics.h"
@@ -75,6 +76,21 @@ EstimatorOptions sampledEstimatorOptions(const SimulationOptions& options, const
   return eo;
 }
 
+namespace {
+// The fault-diagnosis outputs of one sample: r, the true v and v̂ of the interval ending at
+// it (NaN where there is none: the node publishes none either), the threshold, the alarm.
+void recordDiagnosis(Trajectory& tr, const DiagnosisOutputs& diagnosis, const Vector& v_held) {
+  const UnknownInputEstimator& v_hat = diagnosis.unknownInput();
+  const bool updated = v_hat.valid() && v_hat.status() == UnknownInputStatus::kUpdated;
+  const ResidualStatus& alarm = diagnosis.detector().status();
+  tr.residual.push_back(diagnosis.residual());
+  tr.v.push_back(v_held);
+  tr.v_hat.push_back(updated ? v_hat.estimate() : Vector::Constant(v_held.size(), NAN));
+  tr.residual_threshold.push_back(Vector::Constant(1, alarm.threshold));
+  tr.fault.push_back(Vector::Constant(1, alarm.active ? 1.0 : 0.0));
+}
+}  // namespace
+
 SimulationResult simulateSampled(const ObserverConfig& config, const SimulationOptions& options,
                                  const SamplingOptions& sampling) {
   const long n = config.plant.n(), q = config.plant.q(), m = config.plant.m();
@@ -84,6 +100,8 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
                      static_cast<unsigned long>(sampling.noise_seed));
   SampledEstimator estimator(config, sampledEstimatorOptions(options, sampling, static_cast<int>(n)));
   KalmanBaselines kalman(config.plant, sampling.kalman, sampling.noise_sigma);
+  std::optional<DiagnosisOutputs> diagnosis;  // as the node with default params; recorded runs only
+  if (options.record) diagnosis.emplace(config, DiagnosisOptions());
 
   SimulationResult result;
   result.v_floor = estimator.resetFloor();
@@ -92,10 +110,12 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
   SampledMetrics kf_metrics(h, sampling.transient, options.settling);
   SampledMetrics gdm_metrics(h, sampling.transient, options.settling);
   Vector u_held = signalAt(options.u, 0.0, q, "u");
+  Vector v_held = Vector::Constant(m, NAN);  // v over [t_{k-1}, t_k]; none before the first step
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * h;
     if (k > 0) {
-      plant.step(u_held, signalAt(options.v, static_cast<double>(k - 1) * h, m, "v"));
+      v_held = signalAt(options.v, static_cast<double>(k - 1) * h, m, "v");
+      plant.step(u_held, v_held);
     }
     const Sample sample{t, u_held, plant.output()};
     const EstimatorStep step = estimator.process(sample);
@@ -103,6 +123,7 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       throw Error(ErrorKind::kInput, "sample_rate", "sample at t = " + std::to_string(t) +
                                                             " rejected: " + step.detail);
     kalman.follow(estimator, sample, step);
+    if (diagnosis) diagnosis->follow(estimator, sample, step);
     for (const ResetRecord& r : step.resets) result.resets.push_back(r);
     if (k == 0) {
       result.x_hat0 = estimator.initialSet().x_hat0;
@@ -128,6 +149,7 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       tr.x_upper.push_back(r.upper);
       tr.x_lower_baseline.push_back(b.lower);
       tr.x_upper_baseline.push_back(b.upper);
+      recordDiagnosis(tr, *diagnosis, v_held);
       if (kalman.augmented()) tr.x_hat_kf.push_back(kalman.augmented()->estimate());
       if (kalman.gdm()) {
         tr.x_hat_gdm.push_back(kalman.gdm()->estimate());

@@ -100,6 +100,7 @@ SimulationResult simulate(const ObserverConfig& config, const SimulationOptions&
     tr.x_upper.push_back(r.upper);
     tr.x_lower_baseline.push_back(b.lower);
     tr.x_upper_baseline.push_back(b.upper);
+    tr.residual.push_back(y - C * tr.x_hat.back());  // r = y - C x̂ = -C e
   };
   record(0.0);
   supervisor.decide();

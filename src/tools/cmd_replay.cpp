@@ -54,7 +54,8 @@ const char* kUsage =
     "and, with --noise-sigma=auto, noise_sigma_estimate,reset_floor (0 until the estimate is valid).\n"
     "Every CSV row also has the certified intervals x_lower_1.., x_upper_1.. (R-UIO) and\n"
     "x_lower_baseline_1.., x_upper_baseline_1.. (C-UIO), and the fault-diagnosis outputs of the\n"
-    "node (doc/fdi.md): v_hat_1.. (the unknown input over the row's interval, empty until known),\n"
+    "node (doc/fdi.md): v_hat_1.. (the unknown input over the row's interval; empty until known\n"
+    "and where the R-UIO jumped inside the interval),\n"
     "residual_1.. (r = y - C x_hat), residual_threshold and fault (0/1), from the params'\n"
     "unknown_input_filter, residual_threshold, residual_hold_time or the flags of those names;\n"
     "the summary counts the fault alarms.\n"
@@ -214,8 +215,9 @@ void writeCsvRow(std::ostream& out, double t, const SampledEstimator& est, const
   for (const Vector* v : {&reset.lower, &reset.upper, &baseline.lower, &baseline.upper}) writeEntries(out, *v);
   for (const Vector* v : kalmanColumns(kb)) writeEntries(out, *v);
   const UnknownInputEstimator& v_hat = fdi.unknownInput();
-  if (v_hat.valid()) writeEntries(out, v_hat.estimate());
-  else for (int j = 0; j < v_hat.m(); ++j) out << ",";  // empty fields: not yet known
+  // empty where the node publishes none: not yet known, or held (a jump inside the interval)
+  if (v_hat.valid() && v_hat.status() == UnknownInputStatus::kUpdated) writeEntries(out, v_hat.estimate());
+  else for (int j = 0; j < v_hat.m(); ++j) out << ",";
   writeEntries(out, fdi.hasSample() ? fdi.residual() : Vector::Constant(est.p(), NAN));
   const ResidualStatus& alarm = fdi.detector().status();
   out << "," << alarm.threshold << "," << (alarm.active ? 1 : 0);

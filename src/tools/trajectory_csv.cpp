@@ -34,6 +34,16 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& r, cons
   for (const auto& [name, series] : bounds)
     if (!series->empty())
       for (long i = 1; i <= n; ++i) out << "," << name << i;
+  // The fault-diagnosis outputs (diagnosis_outputs.h): r on both paths, the rest sampled.
+  const std::pair<const char*, const std::vector<Vector>*> fdi[] = {
+      {"v_", &tr.v}, {"v_hat_", &tr.v_hat}, {"residual_", &tr.residual}};
+  for (const auto& [name, series] : fdi)
+    if (!series->empty())
+      for (long i = 1; i <= (*series)[0].size(); ++i) out << "," << name << i;
+  const std::pair<const char*, const std::vector<Vector>*> scalars[] = {
+      {"residual_threshold", &tr.residual_threshold}, {"fault", &tr.fault}};
+  for (const auto& [name, series] : scalars)
+    if (!series->empty()) out << "," << name;
   out << "\n" << std::setprecision(12);
   for (size_t k = 0; k < tr.t.size(); ++k) {
     out << tr.t[k];
@@ -49,6 +59,8 @@ void writeTrajectoryCsv(const std::string& path, const SimulationResult& r, cons
     };
     values(kalman);
     values(bounds);
+    values(fdi);
+    values(scalars);
     out << "\n";
   }
   if (!out.flush()) throw Error(ErrorKind::kIo, path, "write failed (" + what + ")");

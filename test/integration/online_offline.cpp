@@ -205,8 +205,7 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
       ASSERT_EQ(x.size(), static_cast<size_t>(count)) << prefix;
       for (int i = 0; i < count; ++i) w = std::max(w, std::abs(x[i] - it->second[i]));
     }
-    // v̂ differences x̂ over one step (÷ h·D): the node's 1e-6 becomes ~1e-4 there
-    EXPECT_LT(w, prefix == "v_hat_" ? 1e-3 : 1e-6) << prefix;
+    EXPECT_LT(w, 1e-6) << prefix;
   }
   const double worst = worst_of["x_hat_"];
   ASSERT_EQ(replay["resets"].size(), resets.size());

@@ -57,7 +57,9 @@ TEST_F(PlotRun, WritesFiguresAndSummaryFromSimulateCsv) {
   EXPECT_EQ(header.rfind("t,x_1,x_2,x_3,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,", 0), 0u) << header;
   EXPECT_NE(header.find(",e_3,V_1,V_2,s_1,s_2,e_v1_1,"), std::string::npos) << header;
   EXPECT_NE(header.find(",e_v2_3,x_lower_1,"), std::string::npos) << header;
-  EXPECT_EQ(header.substr(header.size() - 19), ",x_upper_baseline_3") << header;
+  EXPECT_NE(header.find(",x_upper_baseline_3,residual_1,residual_2"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - 11), ",residual_2") << header;
+  const reset_uio::Matrix C = reset_uio::test::paperObserver().plant.C;
   {  // the certified intervals hold the plant's x in every row (exact path, x(0) in the box)
     std::ifstream rows(csv);
     std::string line;
@@ -67,7 +69,10 @@ TEST_F(PlotRun, WritesFiguresAndSummaryFromSimulateCsv) {
       std::vector<double> v;
       std::stringstream cells(line);
       for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
-      ASSERT_EQ(v.size(), 35u);
+      ASSERT_EQ(v.size(), 37u);
+      const reset_uio::Vector e = Eigen::Map<const reset_uio::Vector>(v.data() + 10, 3);
+      const reset_uio::Vector r = Eigen::Map<const reset_uio::Vector>(v.data() + 35, 2);
+      EXPECT_LT((r + C * e).norm(), 1e-9 * (1.0 + e.norm()));  // r = y - C x̂ = -C e
       for (int i = 0; i < 3; ++i) {  // x_i at 1 + i; x_lower_i at 23 + i, x_upper_i 26 + i, baseline 29, 32
         EXPECT_LE(v[23 + i], v[1 + i] + 1e-9);
         EXPECT_GE(v[26 + i], v[1 + i] - 1e-9);
@@ -114,10 +119,14 @@ TEST_F(PlotRun, DrawsAndSummarisesTheKalmanBaselinesOfASampledRun) {
   std::getline(std::ifstream(csv), header);
   EXPECT_NE(header.find(",x_hat_kf_1,x_hat_kf_2,x_hat_kf_3,x_hat_gdm_1,x_hat_gdm_2,x_hat_gdm_3,v_hat_gdm_1"),
             std::string::npos) << header;
+  // the fault-diagnosis outputs of the node (diagnosis_outputs.h), drawn in fdi.png
+  EXPECT_NE(header.find(",v_1,v_hat_1,residual_1,residual_2,residual_threshold,fault"), std::string::npos) << header;
   const Output out = run(kPlot + " " + csv.string() + " -o " + (dir_ / "fig").string() +
                          " --summary-json " + json.string());
   ASSERT_EQ(out.code, 0) << out.text;
   EXPECT_NE(out.text.find("Gillijns-De Moor"), std::string::npos) << out.text;
+  EXPECT_TRUE(fs::exists(dir_ / "fig" / "fdi.png")) << out.text;
+  EXPECT_GT(fs::file_size(dir_ / "fig" / "fdi.png"), 20000u);
   const nlohmann::json s = nlohmann::json::parse(std::ifstream(json));
   for (const auto& [mine, theirs] : {std::pair{"kalman", "augmented"}, std::pair{"gdm", "gdm"}}) {
     const double l2 = r["kalman"][theirs]["l2_norm"].get<double>();

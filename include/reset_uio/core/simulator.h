@@ -48,6 +48,11 @@ struct Trajectory {
   std::vector<Vector> x_lower, x_upper, x_lower_baseline, x_upper_baseline;
   // simulateSampled() with Kalman baselines only (kalman_baselines.h), else empty:
   std::vector<Vector> x_hat_kf, x_hat_gdm, v_hat_gdm;      // v̂: d̂_{k-1} of Gillijns-De Moor
+  // The residual r = y - C x̂ of the R-UIO (both paths); simulateSampled() also the fault-
+  // diagnosis outputs of diagnosis_outputs.h (default options): the true v and v̂ over the
+  // interval ending at t (NaN where unknown), the detector's threshold and alarm (0/1), as
+  // 1-entry vectors.
+  std::vector<Vector> residual, v, v_hat, residual_threshold, fault;
 };
 
 struct RunMetrics {
