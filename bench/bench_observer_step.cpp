@@ -28,6 +28,7 @@
 
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/estimator_options_io.h"
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/reset_observer.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/vertex_supervisor.h"
@@ -334,19 +335,32 @@ BENCHMARK(BM_FlowToEvent)->Args({3, 2})->Args({10, 16})->Args({50, 1024})->ArgNa
 // example's 1 kHz stream (bench/ros/paper_stream.h: the node benchmark's): 20 s of samples,
 // replayed from t = 0 with a restart (gap) at the wrap. Counters: allocations and resets
 // per sample (the Sample's own vectors are built outside the loop, as the node's message is).
-void BM_SampledEstimatorProcess(benchmark::State& state) {
-  const double h = 1e-3;
-  const auto cfg = reset_uio::loadObserverConfig(sourceDir() + "/config/paper_example_observer.yaml");
-  const YAML::Node node = YAML::LoadFile(sourceDir() + "/config/paper_example_node.yaml");
-  const reset_uio::EstimatorOptions opt = reset_uio::parseEstimatorOptions(node, 3, "~");
-  reset_uio::bench::PaperStream stream(sourceDir() + "/config/paper_example_plant.yaml", h);
-  std::vector<reset_uio::Sample> samples(20000);
-  for (auto& s : samples) {
-    s.t = stream.t();
-    s.u = stream.u();
-    s.y = stream.y();
-    stream.step(s.u);
+// The paper example's observer, node params and 20 s of its 1 kHz stream
+// (bench/ros/paper_stream.h: the node benchmark's).
+struct PaperSamples {
+  reset_uio::ObserverConfig cfg = reset_uio::loadObserverConfig(sourceDir() + "/config/paper_example_observer.yaml");
+  YAML::Node node = YAML::LoadFile(sourceDir() + "/config/paper_example_node.yaml");
+  reset_uio::EstimatorOptions opt = reset_uio::parseEstimatorOptions(node, 3, "~");
+  std::vector<reset_uio::Sample> samples = stream(20000, 1e-3);
+
+  static std::vector<reset_uio::Sample> stream(size_t count, double h) {
+    reset_uio::bench::PaperStream plant(sourceDir() + "/config/paper_example_plant.yaml", h);
+    std::vector<reset_uio::Sample> out(count);
+    for (auto& s : out) {
+      s.t = plant.t();
+      s.u = plant.u();
+      s.y = plant.y();
+      plant.step(s.u);
+    }
+    return out;
   }
+};
+
+void BM_SampledEstimatorProcess(benchmark::State& state) {
+  PaperSamples paper;
+  const auto& cfg = paper.cfg;
+  const auto& opt = paper.opt;
+  auto& samples = paper.samples;
   reset_uio::SampledEstimator est(cfg, opt);
   size_t k = 0, allocs = 0;
   long resets = 0;
@@ -373,6 +387,38 @@ void BM_SampledEstimatorProcess(benchmark::State& state) {
   state.counters["resets_per_sample"] = double(resets) / it;
 }
 BENCHMARK(BM_SampledEstimatorProcess);
+
+// The same sample with everything else the node computes from the estimator per y (issue 15):
+// the two certified intervals (interval_inflation.h) and the fault-diagnosis outputs
+// (diagnosis_outputs.h: v̂, r and the detector). Against BM_SampledEstimatorProcess: their cost.
+void BM_SampledEstimatorWithOutputs(benchmark::State& state) {
+  PaperSamples paper;
+  const auto& cfg = paper.cfg;
+  const auto& opt = paper.opt;
+  auto& samples = paper.samples;
+  const YAML::Node& node = paper.node;
+  reset_uio::SampledEstimator est(cfg, opt);
+  reset_uio::DiagnosisOutputs diagnosis(cfg, reset_uio::parseDiagnosisOptions(node, "~"));
+  size_t k = 0;
+  double t_offset = 0.0;
+  for (auto _ : state) {
+    reset_uio::Sample& s = samples[k];
+    const double t_data = s.t;
+    s.t = t_data + t_offset;
+    const reset_uio::EstimatorStep step = est.process(s);
+    const reset_uio::StateInterval r = est.interval(), c = est.baselineInterval();
+    diagnosis.follow(est, s, step);
+    s.t = t_data;
+    benchmark::DoNotOptimize(r.lower.data());
+    benchmark::DoNotOptimize(c.upper.data());
+    benchmark::DoNotOptimize(diagnosis.residual().data());
+    if (++k == samples.size()) {
+      k = 0;
+      t_offset += samples.back().t + 2.0 * opt.max_gap;
+    }
+  }
+}
+BENCHMARK(BM_SampledEstimatorWithOutputs);
 
 // ---------------------------------------------------------------- located resets
 // The cost of locating reset instants (VertexSupervisor::flowToEvent's root finding), on

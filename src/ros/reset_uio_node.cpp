@@ -234,24 +234,31 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
   lyapunov_pub_.publish(toLyapunovMsg(estimator_, header));
   publishDiagnosis(step, header);
   tf_.publish(estimator_.estimate(), stamp);
-  if (config_.markers.enabled) {
-    markers_.add(stamp, estimator_.supervisor().vertices());
-    markers_.setInterval(estimator_.interval());
-  }
+  if (config_.markers.enabled) markers_.add(stamp, estimator_.supervisor().vertices());
 }
 
 void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header) {
   const ResidualStatus& alarm = diagnosis_.detector().status();
-  const bool rose = alarm.active && alarm.since == estimator_.lastTime();
-  if (rose)
+  const bool changed = alarm.active != fault_published_active_ || !fault_published_;
+  if (alarm.active && changed)
     ROS_WARN_STREAM("reset_uio_node: fault alarm at t = " << std::fixed << std::setprecision(6)
                     << alarm.since << std::defaultfloat << " s: ||r|| = " << alarm.residual_norm
                     << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")");
-  fault_pub_.publish(toFaultMsg(diagnosis_, header));
-  residual_pub_.publish(toSignalMsg(diagnosis_.residual(), header));
+  else if (changed && fault_published_)
+    ROS_INFO_STREAM("reset_uio_node: fault alarm cleared at t = " << std::fixed << std::setprecision(6)
+                    << estimator_.lastTime() << " s");
+  // The detector runs on every sample; its messages are built only for a subscriber (three
+  // more publishes per sample would be the node's largest new cost), but every change of the
+  // alarm goes out on the latched ~fault, so a late subscriber still gets the current state.
+  if (changed || fault_pub_.getNumSubscribers() > 0) {
+    fault_pub_.publish(toFaultMsg(diagnosis_, header));
+    fault_published_ = true;
+    fault_published_active_ = alarm.active;
+  }
+  if (residual_pub_.getNumSubscribers() > 0) residual_pub_.publish(toSignalMsg(diagnosis_.residual(), header));
   const UnknownInputEstimator& v_hat = diagnosis_.unknownInput();
-  if (step.status != SampleStatus::kInitialized && v_hat.valid() &&
-      v_hat.status() == UnknownInputStatus::kUpdated) {
+  if (unknown_input_pub_.getNumSubscribers() > 0 && step.status != SampleStatus::kInitialized &&
+      v_hat.valid() && v_hat.status() == UnknownInputStatus::kUpdated) {
     std_msgs::Header at_start = header;  // v̂ holds over [t_{k-1}, t_k], as the plant's v_{k-1}
     at_start.stamp = rosTime(t_prev_);
     unknown_input_pub_.publish(toSignalMsg(v_hat.estimate(), at_start));
@@ -260,7 +267,10 @@ void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::H
 
 void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
   if (marker_pub_.getNumSubscribers() == 0) return;
-  guarded("markers", [&] { marker_pub_.publish(markers_.build(ros::Time::now())); });
+  guarded("markers", [&] {
+    if (estimator_.initialized()) markers_.setInterval(estimator_.interval());  // at the marker rate
+    marker_pub_.publish(markers_.build(ros::Time::now()));
+  });
 }
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {

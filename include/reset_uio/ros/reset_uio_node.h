@@ -70,6 +70,7 @@ class ResetUioNode {
   SampledEstimator estimator_;
   DiagnosisOutputs diagnosis_;
   double t_prev_ = 0.0;              // t_{k-1}: the stamp of v̂ over [t_{k-1}, t_k]
+  bool fault_published_ = false, fault_published_active_ = false;  // the last ~fault sent
   std::unique_ptr<KalmanBaselines> kalman_;  // null unless `kalman: true`
   HeldInput held_input_;
   bool publish_baseline_;
