@@ -42,9 +42,13 @@ stop_launch() {
 trap cleanup EXIT
 
 step "catkin_make install into $PREFIX"
-[ ! -f /opt/ros/noetic/setup.bash ] || { set +u; source /opt/ros/noetic/setup.bash; }
-(cd "$WS" && catkin_make --source "$SRC" install/fast -DCMAKE_INSTALL_PREFIX="$PREFIX" \
-   >"$WS/install_check_build.log" 2>&1) || { tail -n 40 "$WS/install_check_build.log"; fail "catkin_make install failed"; }
+# In a clean environment: catkin records the CMAKE_PREFIX_PATH of the configure as the install
+# space's parent workspaces, and the test command runs this with WS/devel sourced (seen in a
+# fresh clone: the install's setup.bash then put WS/devel and the source space back).
+env -i HOME="$HOME" PATH=/usr/bin:/bin LANG=C.UTF-8 bash -c '
+  [ ! -f /opt/ros/noetic/setup.bash ] || source /opt/ros/noetic/setup.bash
+  cd "$0" && catkin_make --source "$1" install/fast -DCMAKE_INSTALL_PREFIX="$2"' "$WS" "$SRC" "$PREFIX" \
+   >"$WS/install_check_build.log" 2>&1 || { tail -n 40 "$WS/install_check_build.log"; fail "catkin_make install failed"; }
 if grep -E '^\[ *[0-9]+%\] Building' "$WS/install_check_build.log"; then
   fail "catkin_make install recompiled the lines above (an install prefix in a compile flag?)"
 fi
