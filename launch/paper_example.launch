@@ -30,5 +30,5 @@
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find reset_uio)/rviz/reset_uio.rviz"/>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(arg bag) /u /y /plant_sim/true_state /plant_sim/unknown_input /reset_uio/estimate /reset_uio/baseline_estimate /reset_uio/kalman_estimate /reset_uio/gdm_estimate /reset_uio/reset_events /reset_uio/lyapunov /reset_uio/design /diagnostics"/>
+        args="-O $(arg bag) /u /y /plant_sim/true_state /plant_sim/unknown_input /reset_uio/estimate /reset_uio/baseline_estimate /reset_uio/kalman_estimate /reset_uio/gdm_estimate /reset_uio/reset_events /reset_uio/lyapunov /reset_uio/design /reset_uio/unknown_input_estimate /reset_uio/residual /reset_uio/fault /plant_sim/fault_active /diagnostics"/>
 </launch>

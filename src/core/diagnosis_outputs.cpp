@@ -7,6 +7,10 @@
 
 namespace reset_uio {
 
+namespace {
+constexpr double kBoundRoundoff = 1e-9;  // relative: far above double rounding, far below any fault
+}  // namespace
+
 DiagnosisOptions parseDiagnosisOptions(const YAML::Node& root, const std::string& path) {
   DiagnosisOptions options;
   options.detector = parseResidualDetectorOptions(root, path);
@@ -25,8 +29,11 @@ DiagnosisOutputs::DiagnosisOutputs(const ObserverConfig& config, const Diagnosis
       detector_(config, options.detector) {}
 
 double DiagnosisOutputs::certifiedBound(const SampledEstimator& est) const {
-  return hullResidualBound(C_, est.supervisor().vertices()) +  // max_i ‖C e_vi‖
-         (C_abs_ * est.residualSamplingErrorBound()).norm();    // + ‖ |C| ζ̄ ‖
+  // max_i ‖C e_vi‖ + ‖ |C| ζ̄ ‖, and the rounding of both: a true x(0) at a box corner makes
+  // r = -C e_vi exactly (paper example), so ‖r‖ = b in exact arithmetic through the transient
+  const double b = hullResidualBound(C_, est.supervisor().vertices()) +
+                   (C_abs_ * est.residualSamplingErrorBound()).norm();
+  return b * (1.0 + kBoundRoundoff);
 }
 
 void DiagnosisOutputs::follow(const SampledEstimator& est, const Sample& sample, const EstimatorStep& step) {
