@@ -97,6 +97,7 @@ void SamplingErrorBound::restart() {
   recent_.setZero();
   robust_bar_.setZero();
   steps_ = 0;
+  sigma_last_ = 0.0;
   jumped_ = false;
 }
 
@@ -108,6 +109,12 @@ void SamplingErrorBound::addStep(double dt, const Vector& y, const Vector& y_las
     fade_ = std::exp(-dt / T_f_);
     fade_dt_ = dt;
   }
+  if (sigma > kSigmaRise * sigma_last_) {  // σ became known (auto) or rose: the residual's past
+    recent_.setZero();                      // δ_k counted that much noise as curvature
+    robust_bar_.setZero();
+    steps_ = 0;
+  }
+  sigma_last_ = sigma;
   const bool curvature = y_before.size() == y.size() && dt_before > 0.0 && std::isfinite(dt_before);
   const double noise_floor =
       curvature && noise_k * sigma > 0.0 ? noise_k * sigma * curvatureNoiseStd(dt, dt_before) : 0.0;

@@ -1,8 +1,10 @@
 // ResidualDetector and the simulator's fault injection (issue 15 item 3), on the paper's
 // example (Section Simulation) sampled at 100 Hz as plant_sim_node runs it: x(0) = (-5, -5, 10),
 // x2 ∈ [-5, 5], u = sin t, v = 0.5 sin 2t + 0.2 (never seen by the observer).
-// r = y - C x̂ of the R-UIO; b = max_i ‖C e_vi‖ over the supervisor's vertices plus the sampling
-// margin of samplingMargin() below.
+// r = y - C x̂ of the R-UIO; the scenarios run DiagnosisOutputs (diagnosis_outputs.h), as the
+// node and replay do: b = max_i ‖C e_vi‖ over the supervisor's vertices plus the computed
+// sampling term (interval_inflation.h), checked against the independent margin of
+// samplingMargin() below and against the noise-free ‖r‖ it must bound.
 #include <gtest/gtest.h>
 
 #include <boost/math/distributions/chi_squared.hpp>
@@ -11,6 +13,7 @@
 #include <limits>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/discretization.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/fault_injection.h"
@@ -84,6 +87,8 @@ struct Outcome {
   long alarms_before_quiet = 0;   // rises in the transient (t < quiet_from)
   double max_ratio_after = 0.0;   // max ratio at t ≥ t_fault
   double max_floor = 0.0;         // max ‖r‖ over [quiet_from, t_fault) (noise-free: the sampling term)
+  double min_bound_excess = INFINITY;  // min (b - ‖r‖) over [quiet_from, t_fault): ≥ 0 noise-free
+  double max_sampling = 0.0;      // max (b - hull part) over [quiet_from, t_fault): the sampling term
   long alarms = 0;
 };
 
@@ -92,9 +97,8 @@ Outcome run(Scenario sc) {
   if (sc.declared) opts.noise_sigma = *sc.declared;
   opts.noise_sigma_auto = !sc.declared;
   SampledEstimator est(paper(), opts);
-  ResidualDetector det(paper(), sc.detector);
+  DiagnosisOutputs fdi(paper(), DiagnosisOptions{0.0, sc.detector});
   SampledPlant plant(paper().plant, kH, kX0, sc.plant_sigma, 7);
-  const double margin = samplingMargin();
   const Matrix& C = paper().plant.C;
   Outcome out;
   Vector u_prev;
@@ -102,14 +106,17 @@ Outcome run(Scenario sc) {
     const double t = k * kH;
     const Vector u = Vector::Constant(1, uAt(t)), v = Vector::Constant(1, vAt(t));
     const Vector y = sc.faults.sensorOutput(t, plant.output());  // as plant_sim_node publishes it
-    const EstimatorStep step = est.process({t, u_prev, y});
+    const Sample sample{t, u_prev, y};
+    const EstimatorStep step = est.process(sample);
     EXPECT_NE(step.status, SampleStatus::kRejected) << step.detail;
-    const double b = hullResidualBound(C, est.supervisor().vertices()) + margin;
-    std::optional<double> sigma = est.noiseSigmaInUse();
-    if (!sc.declared && !est.noiseSigmaEstimateValid()) sigma.reset();
-    EXPECT_TRUE(det.update(t, y - C * est.estimate(), b, sigma));
-    const ResidualStatus& s = det.status();
+    fdi.follow(est, sample, step);
+    EXPECT_EQ(fdi.sigma().has_value(), sc.declared.has_value() || est.noiseSigmaEstimateValid());
+    EXPECT_LT((fdi.residual() - (y - C * est.estimate())).norm(), 1e-15);
+    const ResidualStatus& s = fdi.detector().status();
     if (t >= sc.quiet_from && t < sc.t_fault) {
+      out.min_bound_excess = std::min(out.min_bound_excess, fdi.residualBound() - s.residual_norm);
+      out.max_sampling = std::max(out.max_sampling,
+                                  fdi.residualBound() - hullResidualBound(C, est.supervisor().vertices()));
       out.max_ratio_quiet = std::max(out.max_ratio_quiet, s.ratio);
       out.max_floor = std::max(out.max_floor, s.residual_norm);
       out.alarm_quiet |= s.active;
@@ -126,7 +133,7 @@ Outcome run(Scenario sc) {
     plant.step(sc.faults.actuatorInput(t, u), v);  // the plant gets u + f, the observer u
     u_prev = u;
   }
-  out.alarms = det.status().alarms;
+  out.alarms = fdi.detector().status().alarms;
   return out;
 }
 
@@ -176,9 +183,17 @@ void expectSensorBiasDetected(const Scenario& sc, const char* name) {
 }
 
 TEST(ResidualDetector, SensorBiasOnY1NoiseFree) {
-  std::printf("[sampling margin] %.3g\n", samplingMargin());
   // σ = 0 declared, threshold auto: τ_noise = 0, ‖r‖ > b
-  expectSensorBiasDetected(sensorBiasScenario(0.0, 0.0), "sensor bias, noise-free");
+  const Scenario sc = sensorBiasScenario(0.0, 0.0);
+  expectSensorBiasDetected(sc, "sensor bias, noise-free");
+  // Noise-free and fault-free, b bounds ‖r‖ (certified), and its sampling term is of the
+  // size of the independent margin h²/8 γ max‖ÿ‖ (a factor 10 either way).
+  const Outcome o = run(sc);
+  std::printf("[sampling term] computed max %.3g in [8, 20) s, independent margin %.3g, min b - |r| %.3g\n",
+              o.max_sampling, samplingMargin(), o.min_bound_excess);
+  EXPECT_GE(o.min_bound_excess, 0.0);
+  EXPECT_GT(o.max_sampling, 0.1 * samplingMargin());
+  EXPECT_LT(o.max_sampling, 10.0 * samplingMargin());
 }
 
 TEST(ResidualDetector, SensorBiasOnY1WithNoiseAutoThreshold) {

@@ -50,6 +50,10 @@ constexpr double kSamplingSafety = 2.0;         // on the second-difference esti
 // fault it is to see (seen: b 0.26 for 8 s after a 0.5 bias on y_1 of the paper example).
 // Real curvature lasts over many samples and passes the median.
 constexpr int kRobustSteps = 5;
+// When σ in use rises by more than this factor (or becomes known: noise_sigma auto), the
+// residual's window restarts: its past δ_k took the noise above the old σ for curvature (seen:
+// with σ̂ a 1.8 s detection delay, against 0.8 s with σ declared).
+constexpr double kSigmaRise = 1.1;
 
 // Σ₁ = Cov(x̂ error from noise) / σ² of the sampled C-UIO at period h (above).
 // Error(kInput, "dt") for h not finite > 0, the Stein solver's errors otherwise.
@@ -90,7 +94,8 @@ class SamplingErrorBound {
   Vector delta_, delta_bar_;
   Matrix recent_;            // the last kRobustSteps δ_k (p × kRobustSteps, a ring)
   Vector robust_bar_;        // fading max of their median
-  long steps_ = 0;           // δ_k's since the (re)start
+  long steps_ = 0;           // δ_k's since the (re)start (or the last rise of σ)
+  double sigma_last_ = 0.0;  // σ of the last step
   bool jumped_ = false;
   Vector jumpPart(double r_jump) const;  // the R-UIO's last jump, decayed
   double jumpRadius(const Vector& before, const Vector& delta) const;  // r⁺ of a jump
