@@ -138,37 +138,40 @@ void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
                            << " [counts in /diagnostics]");
 }
 
-void ResetUioNode::onU(const Signal::ConstPtr& msg) { guarded("u callback", [&] { handleU(msg); }); }
-void ResetUioNode::onY(const Signal::ConstPtr& msg) { guarded("y callback", [&] { handleY(msg); }); }
+void ResetUioNode::onU(const Signal::ConstPtr& msg) {
+  guarded("u callback", [&] { handleU(stampOf(*msg), toVector(msg->data)); });
+}
+void ResetUioNode::onY(const Signal::ConstPtr& msg) {
+  guarded("y callback", [&] { handleY(stampOf(*msg), toVector(msg->data)); });
+}
 
-void ResetUioNode::handleU(const Signal::ConstPtr& msg) {
+void ResetUioNode::handleU(double t, const Vector& u) {
   checkTimeJump();
   diagnostics_.countU();
-  const double t = stampOf(*msg);
   EstimatorStep bad;
-  if (static_cast<int>(msg->data.size()) != estimator_.q()) {
+  if (u.size() != estimator_.q()) {
     bad.reason = RejectReason::kInputSize;
-    bad.detail = "u has " + std::to_string(msg->data.size()) + " entries, expected q = " +
+    bad.detail = "u has " + std::to_string(u.size()) + " entries, expected q = " +
                  std::to_string(estimator_.q());
-  } else if (!toVector(msg->data).allFinite()) {
+  } else if (!u.allFinite()) {
     bad.reason = RejectReason::kInputNonFinite;
     bad.detail = "u has NaN/Inf";
   }
   if (bad.reason != RejectReason::kNone) return reject(bad, "u");
   if (stampInFuture(t, "u")) return;
-  if (!held_input_.push(t, toVector(msg->data))) {  // a duplicate or older u stamp
+  if (!held_input_.push(t, u)) {  // a duplicate or older u stamp
     bad.reason = RejectReason::kInputStampNotIncreasing;
     bad.detail = "u stamp " + std::to_string(t) + " s is not after the last u";
     reject(bad, "u");
   }
 }
 
-void ResetUioNode::handleY(const Signal::ConstPtr& msg) {
+void ResetUioNode::handleY(double t, const Vector& y) {
   checkTimeJump();
   diagnostics_.countY(ros::Time::now());
   Sample sample;
-  sample.t = stampOf(*msg);
-  sample.y = toVector(msg->data);
+  sample.t = t;
+  sample.y = y;
   if (stampInFuture(sample.t, "y")) return;
   if (estimator_.initialized())
     sample.u = held_input_.heldOver(estimator_.lastTime(), sample.t).value_or(Vector());

@@ -48,8 +48,9 @@ class ResetUioNode {
  private:
   void onU(const Signal::ConstPtr& msg);      // handleU/handleY inside a catch-all (no
   void onY(const Signal::ConstPtr& msg);      // exception leaves a callback)
-  void handleU(const Signal::ConstPtr& msg);
-  void handleY(const Signal::ConstPtr& msg);
+  // t: the sample's stamp in seconds (stampOf: a zero stamp is the arrival time)
+  void handleU(double t, const Vector& u);
+  void handleY(double t, const Vector& y);
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);
