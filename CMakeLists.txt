@@ -59,6 +59,8 @@ catkin_package(
 file(GLOB RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 list(REMOVE_ITEM RUIO_CORE_SOURCES ${RUIO_SDP_UNBUILT_SOURCES})  # RESET_UIO_SDP (cmake/external.cmake)
 add_library(reset_uio_core ${RUIO_CORE_SOURCES})
+include(cmake/precompiled_headers.cmake)
+ruio_precompile(reset_uio_core ${RUIO_PCH_CORE})
 # generate_messages() and generate_dynamic_reconfigure_options() put devel/include (generated
 # ROS headers, and the workspace's other packages) on every target of this folder: not here.
 set_property(TARGET reset_uio_core PROPERTY INCLUDE_DIRECTORIES "")
@@ -86,6 +88,7 @@ file(GLOB RUIO_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 if(RUIO_ROS_SOURCES)
   add_library(reset_uio_ros ${RUIO_ROS_SOURCES})
   ruio_use_ros(reset_uio_ros)
+  ruio_precompile(reset_uio_ros ${RUIO_PCH_ROS})
 else()
   add_library(reset_uio_ros INTERFACE)
 endif()
@@ -104,6 +107,7 @@ endforeach()
 file(GLOB RUIO_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)
 add_executable(ruio_design ${RUIO_TOOL_SOURCES})
 target_link_libraries(ruio_design reset_uio_core)
+ruio_precompile(ruio_design ${RUIO_PCH_CORE})
 # Where `design --report` and `benchmark --report` find their plotting scripts: the source
 # tree, then beside the executable, as installed (python_script.h; no install prefix in the
 # flags, so `catkin_make install` into another prefix recompiles nothing: scripts/install_check.sh).

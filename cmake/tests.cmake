@@ -12,6 +12,7 @@ foreach(test_src ${RUIO_UNIT_TESTS})
     RUIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RUIO_DESIGN_EXE="$<TARGET_FILE:ruio_design>")
   add_dependencies(${test_name} ruio_design)
+  ruio_share_precompiled(${test_name} RUIO_UNIT_TEST_PCH ${RUIO_PCH_UNIT_TEST})
 endforeach()
 
 # One gtest binary per file in test/unit_ros: the ROS wrapper's ROS-free parts (param
@@ -34,6 +35,7 @@ foreach(launch_file ${RUIO_ROSTESTS})
   if(EXISTS ${test_src})
     add_rostest_gtest(${test_name} ${launch_file} ${test_src})
     ruio_use_ros(${test_name} reset_uio_ros)
+    ruio_share_precompiled(${test_name} RUIO_ROSTEST_PCH ${RUIO_PCH_ROSTEST})
   else()
     add_rostest(${launch_file})
   endif()
