@@ -27,7 +27,7 @@ endif()
 
 set(RUIO_CATKIN_DEPS
   diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation
-  rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs)
+  nodelet pluginlib rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
 
 find_package(Eigen3 REQUIRED)
@@ -49,7 +49,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES reset_uio_core reset_uio_ros
   CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs
-                 message_runtime rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs
+                 message_runtime nodelet pluginlib rosgraph_msgs roscpp std_msgs tf2_ros
+                 visualization_msgs
   DEPENDS EIGEN3)
 
 # Include dirs per target, none for the whole folder: the core sees only its own headers and
@@ -83,6 +84,10 @@ macro(ruio_use_ros target)
 endmacro()
 
 file(GLOB RUIO_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+# The nodelet plugin is a library of its own, loaded by the manager (pluginlib): linked into
+# reset_uio_ros, every node would carry the plugin registration.
+set(RUIO_NODELET_SOURCE ${PROJECT_SOURCE_DIR}/src/ros/reset_uio_nodelet.cpp)
+list(REMOVE_ITEM RUIO_ROS_SOURCES ${RUIO_NODELET_SOURCE})
 if(RUIO_ROS_SOURCES)
   add_library(reset_uio_ros ${RUIO_ROS_SOURCES})
   ruio_use_ros(reset_uio_ros)
@@ -99,6 +104,12 @@ foreach(node_src ${RUIO_NODE_SOURCES})
   ruio_use_ros(${node_name} reset_uio_ros)
   install(TARGETS ${node_name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
+
+# reset_uio/ResetUioNodelet: the node's class ResetUioNode (reset_uio_ros) as a nodelet.
+add_library(reset_uio_nodelet SHARED ${RUIO_NODELET_SOURCE})
+ruio_use_ros(reset_uio_nodelet reset_uio_ros)
+install(TARGETS reset_uio_nodelet LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- companion design tool -----------------------------------------------------------
 file(GLOB RUIO_TOOL_SOURCES CONFIGURE_DEPENDS src/tools/*.cpp)

@@ -51,6 +51,9 @@
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>tf2_ros</depend>
+  <!-- reset_uio/ResetUioNodelet (nodelet_plugins.xml) -->
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
 
   <exec_depend>rosbag</exec_depend>
   <!-- rviz:=true of paper_example.launch. -->
@@ -62,4 +65,8 @@
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rosunit</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

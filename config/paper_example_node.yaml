@@ -28,14 +28,17 @@ input_history: 5.0          # s of u samples kept
 queue_size:                 # roscpp queues: 1 s at 1 kHz (a stalled reader loses nothing)
   input: 1000               # u, y subscribers
   output: 1000              # ~estimate, ~baseline_estimate, ~lyapunov, ~reset_events
-frame_id: reset_uio_error
+# Frames (REP 105, doc/launch_frames.md). NAME: the node's name without the leading '/'
+# (reset_uio, obs_a/reset_uio), so instances loading this file do not share a frame.
+# frame_id: odom            # header.frame_id of ~estimate etc. (default: tf/parent_frame)
 tf:
   enabled: false
-  parent_frame: world
-  child_frame: reset_uio_estimate
+  parent_frame: odom
+  # child_frame: NAME_estimate (the default)
   position_indices: [0, 1, 2]
 markers:
   enabled: true
+  # frame_id: NAME_error    # the error space of the vertex markers (rviz/reset_uio.rviz: reset_uio_error)
   indices: [0, 1, 2]        # error coordinates drawn as x, y, z
   history: 10.0             # s of vertex trajectories
   period: 0.1               # s between ~markers messages

@@ -1,7 +1,9 @@
 <!-- reset_uio_node on an observer designed by `ruio_design design` (doc/design.md §1.2).
      roslaunch reset_uio observer.launch observer:=/path/observer.yaml params:=/path/node.yaml
-     law / epsilon / kalman / x_hat0 override the params file when given (x_hat0: from_output
-     or a YAML list, e.g. x_hat0:="[0, 0, 0]"); topics u, y are in `ns`. -->
+     law / epsilon / kalman / x_hat0 / tf override the params file when given (x_hat0:
+     from_output or a YAML list, e.g. x_hat0:="[0, 0, 0]"); the node is `ns`/`node_name`, its
+     inputs the topics `u`, `y` (relative: in `ns`; u:=/u y:=/y feeds several namespaces
+     from one plant). Frames: doc/launch_frames.md. -->
 <launch>
   <arg name="observer" default="$(find reset_uio)/config/paper_example_observer.yaml"/>
   <arg name="params" default="$(find reset_uio)/config/paper_example_node.yaml"/>
@@ -11,18 +13,26 @@
        empty: the params file's `kalman` (default false) -->
   <arg name="kalman" default=""/>
   <arg name="x_hat0" default=""/>
+  <!-- true/false: publish the tf tf/parent_frame -> tf/child_frame; empty: the params file's -->
+  <arg name="tf" default=""/>
   <arg name="ns" default="/"/>
   <arg name="node_name" default="reset_uio"/>
+  <!-- the input topics (reset_uio/Signal), resolved in `ns` unless absolute -->
+  <arg name="u" default="u"/>
+  <arg name="y" default="y"/>
   <arg name="output" default="screen"/>
 
   <group ns="$(arg ns)">
     <node pkg="reset_uio" type="reset_uio_node" name="$(arg node_name)" output="$(arg output)" required="true">
+      <remap from="u" to="$(arg u)"/>
+      <remap from="y" to="$(arg y)"/>
       <rosparam command="load" file="$(arg observer)"/>
       <rosparam command="load" file="$(arg params)"/>
       <param if="$(eval arg('law') != '')" name="reset_law" value="$(arg law)" type="int"/>
       <param if="$(eval arg('epsilon') != '')" name="epsilon" value="$(arg epsilon)" type="double"/>
       <param if="$(eval arg('kalman') != '')" name="kalman" value="$(arg kalman)" type="bool"/>
       <rosparam if="$(eval arg('x_hat0') != '')" param="x_hat0" subst_value="true">$(arg x_hat0)</rosparam>
+      <param if="$(eval arg('tf') != '')" name="tf/enabled" value="$(arg tf)" type="bool"/>
     </node>
   </group>
 </launch>

@@ -11,6 +11,7 @@
 # 2. In an environment holding only the system ROS and PREFIX/setup.bash (not WS/devel, not
 #    the source tree): `rosrun reset_uio ruio_design --help`; `roslaunch --files` and the
 #    nodes' command lines of paper_example.launch (rviz:=true too) all resolve inside PREFIX;
+#    the nodelet's plugin xml and library are installed and exported (rospack plugins);
 #    a headless `roslaunch reset_uio paper_example.launch` publishes /reset_uio/estimate.
 set -eo pipefail
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin"
@@ -108,6 +109,14 @@ if not any(k.startswith("/reset_uio/") for k in config.params):
 sys.exit("\n".join(bad) if bad else 0)
 PY
 [ -f "$pkg/rviz/reset_uio.rviz" ] || fail "rviz:=true's $pkg/rviz/reset_uio.rviz is not installed"
+
+step "reset_uio/ResetUioNodelet: plugin description and library"
+plugins="$(in_install rospack plugins --attrib=plugin nodelet)" || fail "rospack plugins failed"
+xml="$(printf '%s\n' "$plugins" | awk '$1 == "reset_uio" {print $2}')"
+echo "  $xml"
+inside "$xml" && [ -f "$xml" ] || fail "nodelet_plugins.xml is not exported from the install space ($plugins)"
+grep -q 'name="reset_uio/ResetUioNodelet"' "$xml" || fail "$xml declares no reset_uio/ResetUioNodelet"
+[ -f "$PREFIX/lib/libreset_uio_nodelet.so" ] || fail "the nodelet library is not installed in $PREFIX/lib"
 
 step "headless paper_example.launch: first estimates"
 port="$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"

@@ -47,25 +47,37 @@ YAML::Node observerSections(const YAML::Node& root) {
   return sections;
 }
 
-TfOptions parseTf(const YAML::Node& root, int n) {
+// A tf2 frame id: not empty, no leading '/' (tf2 refuses both).
+std::string readFrame(const YAML::Node& node, const std::string& key, const std::string& path,
+                      const std::string& fallback) {
+  const std::string frame = readString(node, key, path, fallback);
+  if (frame.empty() || frame.front() == '/')
+    throw Error(ErrorKind::kConfig, joinPath(path, key), "a tf2 frame id: not empty, no leading '/'");
+  return frame;
+}
+
+TfOptions parseTf(const YAML::Node& root, int n, const std::string& node_frame) {
   TfOptions tf;
+  tf.child_frame = node_frame + "_estimate";
   const YAML::Node node = root["tf"];
   if (!node) return tf;
   const std::string path = std::string(kRoot) + "tf";
   tf.enabled = readBool(node, "enabled", path, tf.enabled);
-  tf.parent_frame = readString(node, "parent_frame", path, tf.parent_frame);
-  tf.child_frame = readString(node, "child_frame", path, tf.child_frame);
+  tf.parent_frame = readFrame(node, "parent_frame", path, tf.parent_frame);
+  tf.child_frame = readFrame(node, "child_frame", path, tf.child_frame);
   tf.position_indices = readIndices(node, "position_indices", path, n, {0, 1, 2});
   return tf;
 }
 
-MarkerOptions parseMarkers(const YAML::Node& root, int n) {
+MarkerOptions parseMarkers(const YAML::Node& root, int n, const std::string& node_frame) {
   MarkerOptions markers;
+  markers.frame_id = node_frame + "_error";
   if (n < 3) markers.indices.resize(n);
   const YAML::Node node = root["markers"];
   if (!node) return markers;
   const std::string path = std::string(kRoot) + "markers";
   markers.enabled = readBool(node, "enabled", path, markers.enabled);
+  markers.frame_id = readFrame(node, "frame_id", path, markers.frame_id);
   markers.indices = readIndices(node, "indices", path, n, markers.indices);
   markers.history = readPositive(node, "history", path, markers.history);
   markers.period = readPositive(node, "period", path, markers.period);
@@ -98,7 +110,12 @@ void checkDesign(const YAML::Node& root, NodeConfig& config) {
 
 }  // namespace
 
-NodeConfig parseNodeConfig(const YAML::Node& params) {
+std::string nodeFrameName(const std::string& private_namespace) {
+  const size_t start = private_namespace.find_first_not_of('/');
+  return start == std::string::npos ? "reset_uio" : private_namespace.substr(start);
+}
+
+NodeConfig parseNodeConfig(const YAML::Node& params, const std::string& node_frame) {
   NodeConfig config;
   const YAML::Node root = withParamFiles(params, {"params_file", "observer_file"});
   for (const char* key : {"plant", "uio", "reset"})
@@ -110,7 +127,6 @@ NodeConfig parseNodeConfig(const YAML::Node& params) {
   config.observer = parseObserverConfig(observerSections(root));
   const int n = config.observer.plant.n();
   config.estimator = parseEstimatorOptions(root, n, kRoot);
-  config.frame_id = readString(root, "frame_id", kRoot, config.frame_id);
   config.max_future = readPositive(root, "max_future", kRoot, config.max_future);
   config.input_history = readPositive(root, "input_history", kRoot, config.input_history);
   config.publish_baseline = readBool(root, "publish_baseline", kRoot, config.publish_baseline);
@@ -123,8 +139,9 @@ NodeConfig parseNodeConfig(const YAML::Node& params) {
     config.input_queue_size = readQueueSize(queues, "input", path, config.input_queue_size);
     config.output_queue_size = readQueueSize(queues, "output", path, config.output_queue_size);
   }
-  config.tf = parseTf(root, n);
-  config.markers = parseMarkers(root, n);
+  config.tf = parseTf(root, n, node_frame);
+  config.frame_id = readFrame(root, "frame_id", kRoot, config.tf.parent_frame);  // REP 105: x̂ is in odom
+  config.markers = parseMarkers(root, n, node_frame);
   config.markers.jump_F = config.observer.reset.F;
   config.markers.box_frame = config.tf.parent_frame;     // the box sits around the tf estimate
   config.markers.box_indices = config.tf.position_indices;

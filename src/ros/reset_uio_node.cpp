@@ -45,7 +45,7 @@ void guarded(const char* what, Body body) {
 ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      config_(parseNodeConfig(paramTree(pnh))),
+      config_(parseNodeConfig(paramTree(pnh), nodeFrameName(pnh.getNamespace()))),
       estimator_(config_.observer, config_.estimator),
       diagnosis_(config_.observer, config_.diagnosis),
       kalman_(config_.kalman.mode == KalmanMode::kNone
@@ -56,12 +56,15 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       publish_baseline_(config_.publish_baseline),
       diagnostics_(nh_, pnh_, estimator_, diagnosis_),
       tf_(config_.tf),
-      markers_(config_.markers, config_.frame_id) {
+      markers_(config_.markers) {
   if (!config_.design_check_failures.empty()) {
     ROS_ERROR_STREAM("reset_uio_node: running an observer that fails `ruio_design check` "
                      "(allow_unchecked_design: true): " << config_.design_check_failures);
     diagnostics_.setDesignCheckFailures(config_.design_check_failures);
   }
+  ROS_INFO_STREAM("reset_uio_node: frames: messages in " << config_.frame_id << ", tf "
+                  << config_.tf.parent_frame << " -> " << config_.tf.child_frame
+                  << (config_.tf.enabled ? "" : " (off)") << ", markers in " << config_.markers.frame_id);
   restartViews();
   const int out_queue = config_.output_queue_size, in_queue = config_.input_queue_size;
   estimate_pub_ = pnh_.advertise<StateEstimate>("estimate", out_queue);

@@ -17,8 +17,7 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
 }
 }  // namespace
 
-VertexMarkers::VertexMarkers(const MarkerOptions& options, std::string frame_id)
-    : options_(options), frame_id_(std::move(frame_id)) {
+VertexMarkers::VertexMarkers(const MarkerOptions& options) : options_(options) {
   const size_t dims = std::min<size_t>(options_.indices.size(), 3);
   if (!options_.cone || options_.jump_F.size() == 0 || dims < 2) return;
   // F_I = F(I, I): eᵀFe restricted to the drawn coordinates (the others set to 0). The
@@ -60,7 +59,7 @@ geometry_msgs::Point VertexMarkers::point(const Matrix& vertices, long column) c
 visualization_msgs::Marker VertexMarkers::base(const std::string& ns, int id, int type,
                                                const ros::Time& stamp) const {
   visualization_msgs::Marker m;
-  m.header.frame_id = frame_id_;
+  m.header.frame_id = options_.frame_id;
   m.header.stamp = stamp;
   m.ns = ns;
   m.id = id;

@@ -43,7 +43,8 @@ std::string errorKey(const YAML::Node& root) {
 TEST(NodeConfig, PaperParamsParse) {
   const NodeConfig c = parseNodeConfig(paperParams());
   EXPECT_EQ(c.observer.plant.n(), 3);
-  EXPECT_EQ(c.frame_id, "reset_uio_error");
+  EXPECT_EQ(c.frame_id, "odom");
+  EXPECT_EQ(c.markers.frame_id, "reset_uio_error");  // rviz/reset_uio.rviz's fixed frame
   EXPECT_EQ(c.input_queue_size, 1000);
   EXPECT_EQ(c.output_queue_size, 1000);
   EXPECT_DOUBLE_EQ(c.max_future, 0.5);
@@ -60,7 +61,11 @@ TEST(NodeConfig, DefaultsWithoutNodeKeys) {
   const NodeConfig c = parseNodeConfig(params);
   EXPECT_EQ(c.input_queue_size, 1000);
   EXPECT_EQ(c.output_queue_size, 1000);
-  EXPECT_EQ(c.frame_id, "reset_uio");
+  EXPECT_EQ(c.frame_id, "odom");
+  EXPECT_EQ(c.tf.parent_frame, "odom");
+  EXPECT_EQ(c.tf.child_frame, "reset_uio_estimate");
+  EXPECT_EQ(c.markers.frame_id, "reset_uio_error");
+  EXPECT_EQ(c.markers.box_frame, "odom");
   EXPECT_TRUE(c.publish_baseline);
   EXPECT_FALSE(c.tf.enabled);
   EXPECT_EQ(c.kalman.mode, reset_uio::KalmanMode::kNone);  // the Kalman baselines are opt-in
@@ -120,6 +125,44 @@ TEST(NodeConfig, OtherBadKeysNameTheKey) {
   p = paperParams();
   p.remove("uio");
   EXPECT_EQ(errorKey(p), "~uio");
+  p = paperParams();
+  p["tf"]["child_frame"] = "/absolute";  // tf2 refuses a leading '/'
+  EXPECT_EQ(errorKey(p), "~tf/child_frame");
+  p = paperParams();
+  p["markers"]["frame_id"] = "";
+  EXPECT_EQ(errorKey(p), "~markers/frame_id");
+  p = paperParams();
+  p["frame_id"] = "/odom";
+  EXPECT_EQ(errorKey(p), "~frame_id");
+}
+
+// REP 105 (doc/launch_frames.md): the estimate in the tf parent frame (odom unless given), the
+// tf child and the markers' error frame named after the node, so two instances differ.
+TEST(NodeConfig, FramesFollowTheNodeNameAndTheParent) {
+  EXPECT_EQ(reset_uio::ros_io::nodeFrameName("/obs_a/reset_uio"), "obs_a/reset_uio");
+  EXPECT_EQ(reset_uio::ros_io::nodeFrameName("/reset_uio"), "reset_uio");
+  EXPECT_EQ(reset_uio::ros_io::nodeFrameName("/"), "reset_uio");
+  const NodeConfig a = parseNodeConfig(paperParams(), "obs_a/reset_uio");
+  const NodeConfig b = parseNodeConfig(paperParams(), "obs_b/reset_uio");
+  EXPECT_EQ(a.tf.child_frame, "obs_a/reset_uio_estimate");
+  EXPECT_EQ(b.tf.child_frame, "obs_b/reset_uio_estimate");
+  EXPECT_EQ(a.markers.frame_id, "obs_a/reset_uio_error");
+  EXPECT_EQ(b.markers.frame_id, "obs_b/reset_uio_error");
+  EXPECT_EQ(a.frame_id, "odom");
+  YAML::Node p = paperParams();
+  p["tf"]["parent_frame"] = "map";  // frame_id and the interval box follow the parent
+  NodeConfig c = parseNodeConfig(p, "obs_a/reset_uio");
+  EXPECT_EQ(c.frame_id, "map");
+  EXPECT_EQ(c.markers.box_frame, "map");
+  p["frame_id"] = "base_link";  // an explicit frame_id still wins, for the messages only
+  p["markers"]["frame_id"] = "error_space";
+  p["tf"]["child_frame"] = "x_hat";
+  c = parseNodeConfig(p, "obs_a/reset_uio");
+  EXPECT_EQ(c.frame_id, "base_link");
+  EXPECT_EQ(c.tf.parent_frame, "map");
+  EXPECT_EQ(c.tf.child_frame, "x_hat");
+  EXPECT_EQ(c.markers.frame_id, "error_space");
+  EXPECT_EQ(c.markers.box_frame, "map");
 }
 
 // cfg/ResetUIO.cfg is Python and cannot include the core's defaults: it repeats them, and

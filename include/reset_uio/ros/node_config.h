@@ -1,7 +1,9 @@
 #pragma once
 // Everything reset_uio_node reads from its private params, parsed from one YAML tree by
 // the core loaders (parseObserverConfig, parseEstimatorOptions) plus the ROS-only keys:
-//   frame_id: reset_uio            header.frame_id of the published messages
+// Frames (REP 105; doc/launch_frames.md), NAME the node's (nodelet's) name without the leading
+// '/' (nodeFrameName: "reset_uio", "obs_a/reset_uio"), so two instances never share a frame:
+//   frame_id: tf/parent_frame      header.frame_id of ~estimate and the other messages
 //   max_future: 0.5                s; a y/u stamp further ahead of ROS time is rejected
 //   publish_baseline: true         ~baseline_estimate (the C-UIO on the same samples)
 //   kalman: false                  ~kalman_estimate, ~gdm_estimate: the Kalman baselines on
@@ -14,9 +16,10 @@
 //                                  (publishers): 1 s at 1 kHz, so a subscriber or the node
 //                                  stalled by the scheduler loses nothing (a queue of 10
 //                                  dropped samples at 1 kHz on a loaded 2-core machine)
-//   tf: {enabled: false, parent_frame: world, child_frame: reset_uio_estimate,
+//   tf: {enabled: false, parent_frame: odom, child_frame: NAME_estimate,
 //        position_indices: [0, 1, 2]}      x̂ entries used as translation x, y, z
-//   markers: {enabled: true, indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0,
+//   markers: {enabled: true, frame_id: NAME_error (the error space e = x̂ - x of the
+//             vertex markers), indices: [0, 1, 2], history: 10.0, period: 0.1, scale: 1.0,
 //             cone: {enabled: true, radius_factor: 1.5, min_radius: 0.5, segments: 64},
 //             interval_box: true}   the certified interval around the tf estimate (in
 //                                  tf/parent_frame, entries tf/position_indices)
@@ -42,12 +45,14 @@ namespace reset_uio::ros_io {
 
 struct TfOptions {
   bool enabled = false;
-  std::string parent_frame = "world", child_frame = "reset_uio_estimate";
+  std::string parent_frame = "odom";            // REP 105: the estimate is continuous, not global
+  std::string child_frame = "reset_uio_estimate";  // NAME_estimate (parseNodeConfig)
   std::vector<int> position_indices{0, 1, 2};
 };
 
 struct MarkerOptions {
   bool enabled = true;
+  std::string frame_id = "reset_uio_error";  // the error-space frame: NAME_error (parseNodeConfig)
   std::vector<int> indices{0, 1, 2};   // which 2-3 error coordinates are drawn as x, y, z
   double history = 10.0;               // seconds of vertex trajectories kept
   double period = 0.1;                 // seconds between ~markers messages (ROS time)
@@ -62,14 +67,14 @@ struct MarkerOptions {
   // ns "interval_box": [x_lower, x_upper] of the tf's position entries, in the tf's parent
   // frame, around the tf estimate (copied from TfOptions)
   bool interval_box = true;
-  std::string box_frame = "world";
+  std::string box_frame = "odom";
   std::vector<int> box_indices{0, 1, 2};
 };
 
 struct NodeConfig {
   ObserverConfig observer;
   EstimatorOptions estimator;
-  std::string frame_id = "reset_uio";
+  std::string frame_id = "odom";  // of the estimate messages: tf/parent_frame unless given
   double max_future = 0.5;
   double input_history = 5.0;
   bool publish_baseline = true;
@@ -83,9 +88,14 @@ struct NodeConfig {
   std::string design_check_failures;  // failedChecks() of the observer; empty: all hold
 };
 
+// The frame name of a node: its private namespace without the leading '/' ("/obs_a/reset_uio"
+// → "obs_a/reset_uio"; "/" → "reset_uio").
+std::string nodeFrameName(const std::string& private_namespace);
+
 // params: the private param tree (param_tree.h) with the keys of the files named by
 // `params_file` (node params) and `observer_file` (ruio_design design's observer YAML)
-// where the tree has none (withParamFiles). Throws reset_uio::Error naming the key.
-NodeConfig parseNodeConfig(const YAML::Node& params);
+// where the tree has none (withParamFiles). node_frame: nodeFrameName of the node, the
+// prefix of the default tf child and marker frames. Throws reset_uio::Error naming the key.
+NodeConfig parseNodeConfig(const YAML::Node& params, const std::string& node_frame = "reset_uio");
 
 }  // namespace reset_uio::ros_io

@@ -1,5 +1,6 @@
 #pragma once
-// ~markers for rviz (visualization_msgs/MarkerArray), in ~frame_id, drawing 2-3 chosen
+// ~markers for rviz (visualization_msgs/MarkerArray), in ~markers/frame_id (the error space,
+// default NAME_error: node_config.h), drawing 2-3 chosen
 // error coordinates (~markers/indices) as x, y, z:
 //   ns "vertex_trajectories"  one LINE_STRIP per vertex e_vi(t) over the last `history` s
 //   ns "vertex_polytope"      LINE_LIST of the current vertex set (images of the initial edges:
@@ -27,7 +28,7 @@ namespace reset_uio::ros_io {
 class VertexMarkers {
  public:
   // options.jump_F: the F of (R-Obs); an empty F (or cone: false) draws no cone.
-  VertexMarkers(const MarkerOptions& options, std::string frame_id);
+  explicit VertexMarkers(const MarkerOptions& options);
 
   // edges: the vertex pairs joined by an edge of the initial vertex set (InitialVertexSet::edges:
   // the box corners' or those of the box cut by the measurement slab), kept through the jumps.
@@ -48,7 +49,6 @@ class VertexMarkers {
   bool intervalBox(const ros::Time& stamp, visualization_msgs::Marker& out) const;
 
   MarkerOptions options_;
-  std::string frame_id_;
   Matrix unit_cone_;  // 3×3T mesh of radius 1 in the drawn coordinates (empty: none)
   std::vector<std::pair<long, long>> edges_;  // vertex pairs differing in one box coordinate
   std::deque<std::pair<ros::Time, Matrix>> history_;

@@ -82,6 +82,22 @@ repositories:
         release: release/noetic/{package}/{version}
       url: https://github.com/ros-gbp/message_runtime-release.git
       version: 0.4.13-1
+  nodelet_core:
+    release:
+      packages:
+      - nodelet
+      - nodelet_core
+      - nodelet_topic_tools
+      tags:
+        release: release/noetic/{package}/{version}
+      url: https://github.com/ros-gbp/nodelet_core-release.git
+      version: 1.11.2-1
+  pluginlib:
+    release:
+      tags:
+        release: release/noetic/{package}/{version}
+      url: https://github.com/ros-gbp/pluginlib-release.git
+      version: 1.13.2-1
   ros:
     release:
       packages:
