@@ -1,4 +1,6 @@
 #pragma once
+// reset_uio_node (src/nodes/reset_uio_node_main.cpp) and reset_uio/ResetUioNodelet
+// (src/ros/reset_uio_nodelet.cpp) both run this class; frames per node name: node_config.h.
 // reset_uio_node: the thin ROS face of SampledEstimator (the very observer + supervisor the
 // offline tools run). On each y (reset_uio/Signal) it passes the sample with the u held
 // since the previous y (held_input.h) to the estimator and publishes what it did:
