@@ -3,7 +3,8 @@
      law / epsilon / kalman / x_hat0 / tf override the params file when given (x_hat0:
      from_output or a YAML list, e.g. x_hat0:="[0, 0, 0]"); the node is `ns`/`node_name`, its
      inputs the topics `u`, `y` (relative: in `ns`; u:=/u y:=/y feeds several namespaces
-     from one plant). Frames: doc/launch_frames.md. -->
+     from one plant). manager:=NAME loads it as the nodelet reset_uio/ResetUioNodelet into
+     that nodelet manager instead (observer_nodelet.launch). Frames: doc/launch_frames.md. -->
 <launch>
   <arg name="observer" default="$(find reset_uio)/config/paper_example_observer.yaml"/>
   <arg name="params" default="$(find reset_uio)/config/paper_example_node.yaml"/>
@@ -20,10 +21,15 @@
   <!-- the input topics (reset_uio/Signal), resolved in `ns` unless absolute -->
   <arg name="u" default="u"/>
   <arg name="y" default="y"/>
+  <!-- empty: the node reset_uio_node; else the nodelet manager to load the nodelet into -->
+  <arg name="manager" default=""/>
   <arg name="output" default="screen"/>
 
   <group ns="$(arg ns)">
-    <node pkg="reset_uio" type="reset_uio_node" name="$(arg node_name)" output="$(arg output)" required="true">
+    <!-- as a nodelet: this is the loader, its name, private params and remaps are the nodelet's -->
+    <node pkg="$(eval 'nodelet' if manager else 'reset_uio')" type="$(eval 'nodelet' if manager else 'reset_uio_node')"
+          args="$(eval 'load reset_uio/ResetUioNodelet ' + manager if manager else '')"
+          name="$(arg node_name)" output="$(arg output)" required="true">
       <remap from="u" to="$(arg u)"/>
       <remap from="y" to="$(arg y)"/>
       <rosparam command="load" file="$(arg observer)"/>
