@@ -82,7 +82,14 @@ TEST(Observers, EachConvergesInItsOwnFrames) {
       for (Observer& o : observers)
         o.tf_seen |= t.header.frame_id == "odom" && t.child_frame_id == o.frame + "_estimate";
   });
-  auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });  // the plant waits for us
+  // The plant starts once this node listens on /y too (wait_for_subscribers): only after its
+  // estimate and state links are up (a link made late, under load, lost the run's start).
+  ASSERT_TRUE(reset_uio::test::spinUntil([&] {
+    for (const Observer& o : observers)
+      if (o.estimate_sub.getNumPublishers() == 0) return false;
+    return state_sub.getNumPublishers() > 0;
+  }, 30.0)) << "no link to the observers' ~estimate or /plant_sim/true_state";
+  auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });
   const bool done = reset_uio::test::spinUntil([&] {
     if (truth.empty()) return false;
     for (const Observer& o : observers)
@@ -98,20 +105,21 @@ TEST(Observers, EachConvergesInItsOwnFrames) {
     EXPECT_EQ(o.marker_frames, std::set<std::string>{o.frame + "_error"}) << o.name;
     EXPECT_EQ(o.box_frames, std::set<std::string>{"odom"}) << o.name;
     EXPECT_TRUE(o.tf_seen) << o.name << ": no tf odom -> " << o.frame << "_estimate";
-    double worst = 0.0;
+    double worst = 0.0, t_worst = 0.0;
     size_t matched = 0;
     for (const auto& [t, x_hat] : o.x_hat) {
       const auto x = truth.find(t);
       if (t < t_settled || x == truth.end()) continue;
       double e2 = 0.0;
       for (size_t j = 0; j < x_hat.size(); ++j) e2 += (x_hat[j] - x->second[j]) * (x_hat[j] - x->second[j]);
+      if (std::sqrt(e2) > worst) t_worst = (t - truth.begin()->first) * 1e-9;
       worst = std::max(worst, std::sqrt(e2));
       ++matched;
     }
     EXPECT_GT(matched, 300u) << o.name;
     EXPECT_LT(worst, kTolerance) << o.name;
-    ROS_INFO("two_namespaces: %s: %zu estimates, %zu after %.0f s, max |e| %.5f", o.name.c_str(),
-             o.x_hat.size(), matched, kSettle, worst);
+    ROS_INFO("two_namespaces: %s: %zu estimates, %zu after %.0f s, max |e| %.5f at %.2f s", o.name.c_str(),
+             o.x_hat.size(), matched, kSettle, worst, t_worst);
   }
 }
 
