@@ -27,7 +27,7 @@ endif()
 
 set(RUIO_CATKIN_DEPS
   diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation
-  rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs)
+  nav_msgs rosgraph_msgs roscpp sensor_msgs std_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
 
 find_package(Eigen3 REQUIRED)
@@ -49,7 +49,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES reset_uio_core reset_uio_ros
   CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs
-                 message_runtime rosgraph_msgs roscpp std_msgs tf2_ros visualization_msgs
+                 message_runtime nav_msgs rosgraph_msgs roscpp sensor_msgs std_msgs tf2_ros
+                 visualization_msgs
   DEPENDS EIGEN3)
 
 # Include dirs per target, none for the whole folder: the core sees only its own headers and

@@ -46,6 +46,10 @@
   <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>geometry_msgs</depend>
+  <!-- y_sources / u_sources from nav_msgs/Odometry, sensor_msgs/JointState and Imu
+       (input_sources.h; message_fields.h is a public header). -->
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>

@@ -42,6 +42,7 @@ const char* toString(RejectReason reason) {
     case RejectReason::kInputTooLarge: return "input_too_large";
     case RejectReason::kInputMissing: return "input_missing";
     case RejectReason::kInputStampNotIncreasing: return "input_stamp_not_increasing";
+    case RejectReason::kSourceMissing: return "source_missing";
     case RejectReason::kStampNonFinite: return "stamp_non_finite";
     case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
     case RejectReason::kStampInFuture: return "stamp_in_future";

@@ -50,6 +50,8 @@ void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& s
     status.add(std::string("rejected ") + toString(static_cast<RejectReason>(r)), rejected_[r]);
   status.add("rejected time_jump_back", time_jumps_back_);
   status.add("y dropped", y_gaps_.dropped());
+  status.add("stamped_on_arrival", stamped_on_arrival_);
+  status.add("source_wait_timeouts", source_timeouts_);
   const double since_y = (now - last_y_).toSec();  // < 0 after ROS time went back
   if (y_count_ == 0 || std::abs(since_y) > kStaleSeconds)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no y samples");

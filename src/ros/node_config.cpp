@@ -123,6 +123,8 @@ NodeConfig parseNodeConfig(const YAML::Node& params) {
     config.input_queue_size = readQueueSize(queues, "input", path, config.input_queue_size);
     config.output_queue_size = readQueueSize(queues, "output", path, config.output_queue_size);
   }
+  config.u_sources = parseInputSources(root, "u_sources", config.observer.plant.q(), AssemblyRule::kUpdate);
+  config.y_sources = parseInputSources(root, "y_sources", config.observer.plant.p(), AssemblyRule::kTrigger);
   config.tf = parseTf(root, n);
   config.markers = parseMarkers(root, n);
   config.markers.jump_F = config.observer.reset.F;

@@ -94,8 +94,14 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   // wall time: diagnostics go on whatever ROS time does (EstimatorDiagnostics::update)
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
   const auto hints = ros::TransportHints().tcpNoDelay();
-  u_sub_ = nh_.subscribe<Signal>("u", in_queue, &ResetUioNode::onU, this, hints);
-  y_sub_ = nh_.subscribe("y", in_queue, &ResetUioNode::onYEvent, this, hints);
+  if (config_.u_sources.empty())
+    u_sub_ = nh_.subscribe<Signal>("u", in_queue, &ResetUioNode::onU, this, hints);
+  else  // standard messages (input_sources.h)
+    u_sources_ = std::make_unique<InputSources>(nh_, config_.u_sources, in_queue, sourceSinks(false));
+  if (config_.y_sources.empty())
+    y_sub_ = nh_.subscribe("y", in_queue, &ResetUioNode::onYEvent, this, hints);
+  else
+    y_sources_ = std::make_unique<InputSources>(nh_, config_.y_sources, in_queue, sourceSinks(true));
   ROS_INFO_STREAM("reset_uio_node: n=" << estimator_.n() << " p=" << estimator_.p() << " q="
                   << estimator_.q() << ", law " << describe(config_.estimator.supervisor.law)
                   << ", epsilon " << config_.estimator.supervisor.epsilon << ", x_hat0 "
@@ -103,7 +109,8 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
                           ? std::string("from_output (x_hat(0) and the vertices from the first y)")
                           : std::to_string(InitialBox{config_.estimator.box_lower, config_.estimator.box_upper}
                                                .vertexCount()) + " box corners")
-                  << "; listening on " << y_sub_.getTopic() << " and " << u_sub_.getTopic()
+                  << "; listening on " << (y_sources_ ? y_sources_->topics() : y_sub_.getTopic()) << " and "
+                  << (u_sources_ ? u_sources_->topics() : u_sub_.getTopic())
                   << (kalman_ ? "; Kalman baselines on ~kalman_estimate, ~gdm_estimate" : ""));
 }
 
@@ -143,6 +150,18 @@ void ResetUioNode::onU(const Signal::ConstPtr& msg) {
 }
 void ResetUioNode::onY(const Signal::ConstPtr& msg) {
   guarded("y callback", [&] { handleY(stampOf(*msg), toVector(msg->data)); });
+}
+
+SourceSinks ResetUioNode::sourceSinks(bool is_y) {
+  SourceSinks sinks;
+  if (is_y)
+    sinks.sample = [this](double t, const Vector& y) { guarded("y callback", [&] { handleY(t, y); }); };
+  else
+    sinks.sample = [this](double t, const Vector& u) { guarded("u callback", [&] { handleU(t, u); }); };
+  sinks.reject = [this, is_y](const EstimatorStep& step) { reject(step, is_y ? "y" : "u"); };
+  sinks.stamped_on_arrival = [this] { diagnostics_.countStampedOnArrival(); };
+  sinks.wait_timed_out = [this] { diagnostics_.countSourceTimeout(); };
+  return sinks;
 }
 
 void ResetUioNode::handleU(double t, const Vector& u) {

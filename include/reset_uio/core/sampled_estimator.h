@@ -81,6 +81,8 @@ enum class RejectReason {
   kInputMissing,      // B ≠ 0 and no u held over the interval (the caller's HeldInput)
   kInputStampNotIncreasing,  // a u stamp not after the newest held one (set by the caller:
                              // HeldInput::push refused it)
+  kSourceMissing,     // a standard-message source gave no value: a field absent from its
+                      // message, or no sample at the y stamp (set by the caller: input_sources.h)
   kStampNonFinite,    // t is NaN/Inf
   kStampNotIncreasing,// t ≤ the last accepted t
   kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)

@@ -4,7 +4,8 @@
 // for the default name):
 //   "reset_uio: inputs"    y and u rates (Hz, ROS time), rejected samples by reason
 //                          (RejectReason names, plus time_jump_back), "y dropped" (holes in
-//                          header.seq: lost before the callback, sequence_gaps.h); WARN
+//                          header.seq: lost before the callback, sequence_gaps.h),
+//                          stamped_on_arrival, source_wait_timeouts (input_sources.h); WARN
 //                          while samples are being rejected or dropped or no y arrived for
 //                          2 s, OK otherwise
 //   "reset_uio: observer"  initialised, reset count, time since last reset, law, epsilon
@@ -37,6 +38,9 @@ class EstimatorDiagnostics {
   void countU() { ++u_count_; }
   void countRejected(RejectReason reason) { ++rejected_[static_cast<int>(reason)]; }
   void countTimeJumpBack() { ++time_jumps_back_; }
+  // input_sources.h: samples stamped with their arrival time, y waits that timed out
+  void countStampedOnArrival() { ++stamped_on_arrival_; }
+  void countSourceTimeout() { ++source_timeouts_; }
   // Holes in y's header.seq, per publishing node (MessageEvent::getPublisherName).
   void countSequence(const std::string& publisher, uint32_t seq) { y_gaps_.observe(publisher, seq); }
   void setDesignCheckFailures(const std::string& failures) { design_check_failures_ = failures; }
@@ -55,6 +59,7 @@ class EstimatorDiagnostics {
   diagnostic_updater::Updater updater_;
   std::array<int, kRejectReasonCount> rejected_{};
   int time_jumps_back_ = 0;
+  long stamped_on_arrival_ = 0, source_timeouts_ = 0;
   long y_count_ = 0, u_count_ = 0, y_count_prev_ = 0, u_count_prev_ = 0;
   int rejected_total_prev_ = 0;
   SequenceGaps y_gaps_;

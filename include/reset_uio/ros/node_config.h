@@ -27,6 +27,8 @@
 //   allow_unchecked_design: false  the observer sections must pass `ruio_design check`
 //                                  (checkObserverDesign, design_check.h) or the node refuses
 //                                  to start; true: it runs, with an ERROR diagnostic
+//   y_sources, u_sources: []       y, u from standard messages (input_sources.h,
+//   source_timeout: 0.05           doc/input_sources.md); absent: the Signal topics y, u
 // Errors are reset_uio::Error naming the key ("~tf/position_indices").
 #include <string>
 #include <vector>
@@ -37,6 +39,7 @@
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/ros/input_sources.h"
 
 namespace reset_uio::ros_io {
 
@@ -79,6 +82,7 @@ struct NodeConfig {
   int output_queue_size = 1000;   // per-sample publishers
   TfOptions tf;
   MarkerOptions markers;
+  InputSourcesConfig u_sources, y_sources;  // empty: the Signal topics u, y
   bool allow_unchecked_design = false;
   std::string design_check_failures;  // failedChecks() of the observer; empty: all hold
 };

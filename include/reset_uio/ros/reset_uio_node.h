@@ -15,6 +15,7 @@
 // also while ROS time is 0: stamp_check.h),
 // ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
 // advance (input_stamp_not_increasing); a zero stamp means "now". Time is ROS time (/use_sim_time works).
+// y and u may come from standard messages instead (y_sources, u_sources: input_sources.h).
 // y lost before the callback shows as "y dropped" (header.seq holes); /diagnostics keeps
 // coming when ROS time goes back; a refused dynamic_reconfigure field keeps its effective
 // value (reconfigure_guard.h).
@@ -32,6 +33,7 @@
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/ros/estimator_diagnostics.h"
+#include "reset_uio/ros/input_sources.h"
 #include "reset_uio/ros/node_config.h"
 #include "reset_uio/ros/state_transform.h"
 #include "reset_uio/ros/vertex_markers.h"
@@ -55,6 +57,7 @@ class ResetUioNode {
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);
   void onYEvent(const ros::MessageEvent<const Signal>& event);  // counts seq holes, then onY
+  SourceSinks sourceSinks(bool is_y);  // y_sources/u_sources → handleY/handleU, reject, counts
 
   double stampOf(const Signal& msg) const;       // seconds; zero stamp → now
   bool stampInFuture(double t, const char* topic);
@@ -85,6 +88,7 @@ class ResetUioNode {
   ros::Publisher kalman_pub_, gdm_pub_;
   ros::Publisher unknown_input_pub_, residual_pub_, fault_pub_;
   ros::Subscriber u_sub_, y_sub_;
+  std::unique_ptr<InputSources> u_sources_, y_sources_;  // instead of u_sub_, y_sub_ (input_sources.h)
   ros::ServiceServer reinit_srv_;
   ros::Timer marker_timer_;
   ros::WallTimer diagnostics_timer_;

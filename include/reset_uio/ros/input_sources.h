@@ -1,0 +1,84 @@
+#pragma once
+// y and u of reset_uio_node from standard messages (doc/input_sources.md), by the params
+//   y_sources: [{topic: odom, type: nav_msgs/Odometry, fields: [twist.twist.linear.x]},
+//               {topic: joint_states, type: sensor_msgs/JointState, fields: [velocity.wheel]}]
+//   u_sources: [...]            absent (or []): the reset_uio/Signal topic y (u) as before
+//   source_timeout: 0.05        s (wall time) a y sample waits for the other sources
+// Each entry: topic (resolved in the node's namespace, as y and u), type (message_fields.h),
+// fields (dotted paths, message_fields.h), trigger (bool, at most one), wait (bool, default
+// true). The fields of all entries, in order, are the entries of y (p in all) or u (q).
+// Assembly (source_assembly.h): y by the trigger rule, the trigger the entry with
+// trigger: true, else the first; u by the update rule, or the trigger rule when an entry
+// has trigger: true. A zero header stamp, and the types without a header
+// (Float64MultiArray, Twist), take the arrival ROS time: counted (stamped on arrival).
+// Errors: reset_uio::Error naming the key, "~y_sources[1]/fields[0]: unknown field ...".
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <yaml-cpp/yaml.h>
+
+#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/source_assembly.h"
+#include "reset_uio/ros/message_fields.h"
+
+namespace reset_uio::ros_io {
+
+struct SourceSpec {
+  std::string key;                  // "~y_sources[1]": names the entry in messages
+  std::string topic;
+  MessageType type = MessageType::kSignal;
+  std::vector<std::string> fields;  // dotted paths, checked
+  bool trigger = false;
+  bool wait = true;
+};
+
+struct InputSourcesConfig {
+  std::vector<SourceSpec> sources;  // empty: the Signal topic
+  AssemblyRule rule = AssemblyRule::kTrigger;
+  int trigger = 0;                  // kTrigger: the trigger's index
+  double timeout = kDefaultSourceTimeout;
+  bool empty() const { return sources.empty(); }
+};
+
+// The list root[key] ("y_sources", "u_sources") for a vector of `size` entries (p, q);
+// default_rule: kTrigger for y, kUpdate for u (kTrigger if an entry says trigger: true).
+// Error(kConfig/kSize) naming the key: not a list, an unknown key in an entry, no topic, an
+// unknown type or field, two triggers, fields giving other than `size` entries.
+InputSourcesConfig parseInputSources(const YAML::Node& root, const std::string& key, int size,
+                                     AssemblyRule default_rule);
+
+// What the sources feed: the node's handleU/handleY, its reject path, its diagnostics.
+struct SourceSinks {
+  std::function<void(double t, const Vector& value)> sample;
+  std::function<void(const EstimatorStep& step)> reject;  // kSourceMissing, with a detail
+  std::function<void()> stamped_on_arrival;
+  std::function<void()> wait_timed_out;
+};
+
+// The subscriptions of one InputSourcesConfig (TransportHints().tcpNoDelay(), queue_size
+// each) and their assembly; a wall timer sends out samples whose wait timed out. Callbacks
+// on nh's queue (the node's spinner): no locking.
+class InputSources {
+ public:
+  InputSources(ros::NodeHandle nh, const InputSourcesConfig& config, int queue_size, SourceSinks sinks);
+  std::string topics() const;  // "/odom (nav_msgs/Odometry), ..." for the start-up log
+
+ private:
+  template <class M>
+  void subscribe(int index, const SourceSpec& spec, int queue_size);
+  void deliver(int index, double t, const Vector& values);
+  void flush();
+  void sourceMissing(const SourceSpec& spec, const std::string& detail);
+
+  InputSourcesConfig config_;
+  SourceSinks sinks_;
+  SourceAssembler assembler_;
+  std::vector<ros::Subscriber> subscribers_;
+  ros::NodeHandle nh_;
+  ros::WallTimer timer_;
+};
+
+}  // namespace reset_uio::ros_io

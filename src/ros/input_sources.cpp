@@ -1,0 +1,177 @@
+#include "reset_uio/ros/input_sources.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <ros/message_traits.h>
+
+#include "reset_uio/core/errors.h"
+#include "reset_uio/core/yaml_fields.h"
+
+namespace reset_uio::ros_io {
+
+namespace {
+
+constexpr double kLogPeriod = 2.0;  // s between throttled errors
+const KnownKeys kEntryKeys = {"topic", "type", "fields", "trigger", "wait"};
+
+std::vector<std::string> readFieldPaths(const YAML::Node& entry, const std::string& at) {
+  const YAML::Node list = entry["fields"];
+  const std::string path = at + "/fields";
+  if (!list) throw Error(ErrorKind::kConfig, path, "missing: the list of field paths");
+  if (!list.IsSequence() || list.size() == 0)
+    throw Error(ErrorKind::kConfig, path, "expected a non-empty list of field paths");
+  std::vector<std::string> fields;
+  for (size_t j = 0; j < list.size(); ++j) {
+    if (!list[j].IsScalar())
+      throw Error(ErrorKind::kConfig, path + "[" + std::to_string(j) + "]", "expected a field path");
+    fields.push_back(list[j].as<std::string>());
+  }
+  return fields;
+}
+
+SourceSpec parseEntry(const YAML::Node& entry, const std::string& at) {
+  if (!entry.IsMap()) throw Error(ErrorKind::kConfig, at, "expected a map {topic, type, fields}");
+  rejectUnknownKeys(entry, at, kEntryKeys);
+  SourceSpec spec;
+  spec.key = at;
+  spec.topic = readString(entry, "topic", at, "");
+  if (spec.topic.empty()) throw Error(ErrorKind::kConfig, at + "/topic", "missing: the topic to subscribe");
+  const std::string type = readString(entry, "type", at, "");
+  const std::optional<MessageType> parsed = parseMessageType(type);
+  if (!parsed)
+    throw Error(ErrorKind::kConfig, at + "/type",
+                (type.empty() ? std::string("missing") : "unknown type '" + type + "'") +
+                    "; valid: " + messageTypeNames());
+  spec.type = *parsed;
+  spec.fields = readFieldPaths(entry, at);
+  checkFields(spec.type, spec.fields, at + "/fields");
+  spec.trigger = readBool(entry, "trigger", at, false);
+  spec.wait = readBool(entry, "wait", at, true);
+  return spec;
+}
+
+std::vector<AssemblySource> assemblySources(const InputSourcesConfig& config) {
+  std::vector<AssemblySource> sources;
+  for (const SourceSpec& spec : config.sources)
+    sources.push_back({static_cast<int>(spec.fields.size()), spec.wait});
+  if (sources.empty()) sources.push_back({1, true});  // unused: the node takes Signal then
+  return sources;
+}
+
+}  // namespace
+
+InputSourcesConfig parseInputSources(const YAML::Node& root, const std::string& key, int size,
+                                     AssemblyRule default_rule) {
+  InputSourcesConfig config;
+  config.rule = default_rule;
+  config.timeout = readDouble(root, "source_timeout", "~", config.timeout);
+  if (!std::isfinite(config.timeout) || config.timeout < 0.0 || config.timeout > 10.0)
+    throw Error(ErrorKind::kConfig, "~source_timeout", "must be in [0, 10] s");
+  const std::string path = joinPath("~", key);
+  const YAML::Node list = root[key];
+  if (!list || list.IsNull()) return config;
+  if (!list.IsSequence())
+    throw Error(ErrorKind::kConfig, path, "expected a list of {topic, type, fields}");
+  int entries = 0, triggers = 0;
+  for (size_t i = 0; i < list.size(); ++i) {
+    config.sources.push_back(parseEntry(list[i], path + "[" + std::to_string(i) + "]"));
+    entries += static_cast<int>(config.sources.back().fields.size());
+    if (config.sources.back().trigger) {
+      ++triggers;
+      config.trigger = static_cast<int>(i);
+      config.rule = AssemblyRule::kTrigger;
+    }
+  }
+  if (triggers > 1) throw Error(ErrorKind::kConfig, path, "at most one entry may have trigger: true");
+  const bool is_y = !key.empty() && key[0] == 'y';
+  if (!config.sources.empty() && entries != size)
+    throw Error(ErrorKind::kSize, path,
+                "the fields give " + std::to_string(entries) + " entries; the observer's " +
+                    (is_y ? "y has p = " : "u has q = ") + std::to_string(size));
+  return config;
+}
+
+InputSources::InputSources(ros::NodeHandle nh, const InputSourcesConfig& config, int queue_size,
+                           SourceSinks sinks)
+    : config_(config),
+      sinks_(std::move(sinks)),
+      assembler_(assemblySources(config), config.rule, config.trigger, config.timeout,
+                 static_cast<std::size_t>(std::max(queue_size, 1))),
+      nh_(nh) {
+  for (size_t i = 0; i < config_.sources.size(); ++i)
+    visitMessageType(config_.sources[i].type, [&](auto tag) {
+      subscribe<typename decltype(tag)::type>(static_cast<int>(i), config_.sources[i], queue_size);
+    });
+  // a sample waiting for another source goes out when its wait times out, even if no
+  // message arrives then
+  if (config_.rule == AssemblyRule::kTrigger && config_.sources.size() > 1 && config_.timeout > 0.0)
+    timer_ = nh_.createWallTimer(ros::WallDuration(std::max(config_.timeout / 4.0, 1e-3)),
+                                 [this](const ros::WallTimerEvent&) { flush(); });
+}
+
+template <class M>
+void InputSources::subscribe(int index, const SourceSpec& spec, int queue_size) {
+  auto reader = std::make_shared<const FieldReader<M>>(spec.fields, spec.key + "/fields");
+  const boost::function<void(const boost::shared_ptr<const M>&)> callback =
+      [this, index, reader](const boost::shared_ptr<const M>& msg) {
+        try {
+          double t = 0.0;
+          bool has_stamp = false;
+          if constexpr (ros::message_traits::HasHeader<M>::value) {
+            has_stamp = !msg->header.stamp.isZero();
+            if (has_stamp) t = msg->header.stamp.toSec();
+          }
+          if (!has_stamp) {  // no header (Float64MultiArray, Twist) or a zero stamp
+            t = ros::Time::now().toSec();
+            sinks_.stamped_on_arrival();
+          }
+          Vector values(reader->size());
+          std::string missing;
+          if (!reader->read(*msg, values, missing))
+            return sourceMissing(config_.sources[index], "has no field '" + missing + "'");
+          deliver(index, t, values);
+        } catch (const std::exception& err) {  // nothing may leave a callback (the node's rule)
+          ROS_ERROR_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: input source " << config_.sources[index].key
+                                    << " failed: " << err.what());
+        }
+      };
+  subscribers_.push_back(nh_.subscribe<M>(spec.topic, queue_size, callback, ros::VoidConstPtr(),
+                                          ros::TransportHints().tcpNoDelay()));
+}
+
+void InputSources::deliver(int index, double t, const Vector& values) {
+  assembler_.add(index, t, values, ros::WallTime::now().toSec());
+  flush();
+}
+
+void InputSources::flush() {
+  for (const AssembledSample& s : assembler_.poll(ros::WallTime::now().toSec())) {
+    if (s.status == AssembledStatus::kMissing) {
+      std::ostringstream detail;
+      detail.precision(15);
+      detail << "has no sample at or before t = " << s.t << " s";
+      sourceMissing(config_.sources[s.missing_source], detail.str());
+      continue;
+    }
+    if (s.status == AssembledStatus::kTimedOut) sinks_.wait_timed_out();
+    sinks_.sample(s.t, s.value);
+  }
+}
+
+void InputSources::sourceMissing(const SourceSpec& spec, const std::string& detail) {
+  EstimatorStep step;
+  step.reason = RejectReason::kSourceMissing;
+  step.detail = spec.topic + " (" + toString(spec.type) + ", " + spec.key + ") " + detail;
+  sinks_.reject(step);
+}
+
+std::string InputSources::topics() const {
+  std::string out;
+  for (size_t i = 0; i < subscribers_.size(); ++i)
+    out += (i ? ", " : "") + subscribers_[i].getTopic() + " (" + toString(config_.sources[i].type) + ")";
+  return out;
+}
+
+}  // namespace reset_uio::ros_io
