@@ -3,8 +3,8 @@
 // x̂ per stamp (1e-12) and the same number of estimates as the node fed reset_uio/Signal.
 // The two messages of each sample go out in alternating order (the assembly waits for the
 // JointState at the Odometry's stamp, so the order must not matter), the joint among others
-// in a changing order. Then a JointState without the joint is rejected, counted in
-// /diagnostics as "rejected source_missing".
+// in a changing order. Then the wait's timeout, a JointState without the joint and one with
+// a zero stamp, counted in /diagnostics.
 #include <gtest/gtest.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <nav_msgs/Odometry.h>
@@ -63,13 +63,12 @@ TEST(StandardInputs, OdometryAndJointStateGiveTheSignalEstimate) {
       [&](const reset_uio::StateEstimate::ConstPtr& m) { from_signal[m->header.stamp.toNSec()] = m->x_hat; });
   auto std_sub = nh.subscribe<reset_uio::StateEstimate>("/ruio_std/estimate", 2000,
       [&](const reset_uio::StateEstimate::ConstPtr& m) { from_std[m->header.stamp.toNSec()] = m->x_hat; });
-  std::string missing_count;
+  std::map<std::string, std::string> diagnostics;  // ruio_std's "inputs" status
   auto diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 100,
       [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         for (const auto& status : m->status)
           if (status.name.find("ruio_std") != std::string::npos && status.name.find("inputs") != std::string::npos)
-            for (const auto& kv : status.values)
-              if (kv.key == "rejected source_missing") missing_count = kv.value;
+            for (const auto& kv : status.values) diagnostics[kv.key] = kv.value;
       });
   ASSERT_TRUE(reset_uio::test::spinUntil([&] {
     return u_pub.getNumSubscribers() >= 2 && y_pub.getNumSubscribers() >= 1 && odom_pub.getNumSubscribers() >= 1 &&
@@ -117,22 +116,34 @@ TEST(StandardInputs, OdometryAndJointStateGiveTheSignalEstimate) {
   }
   EXPECT_LE(worst, 1e-12);
 
-  // A JointState without the joint: rejected (source_missing), counted in /diagnostics.
-  const ros::Time t_bad(kT0 + kTEnd + 0.5);
-  sensor_msgs::JointState bad;
-  bad.header.stamp = t_bad;
-  bad.name = {"other"};
-  bad.position = {0.0};
+  // An Odometry with no JointState at its stamp: sent on the wait's timeout (1 s), with the
+  // JointState held from before; a JointState without the joint: rejected (source_missing);
+  // one with a zero stamp: stamped on arrival. All three counted in /diagnostics.
+  const ros::Time t_late(kT0 + kTEnd + 0.25);
+  clock.clock = t_late;
+  clock_pub.publish(clock);
+  nav_msgs::Odometry late;
+  late.header.stamp = t_late;
+  odom_pub.publish(late);
+  EXPECT_TRUE(reset_uio::test::spinUntil([&] { return from_std.count(t_late.toNSec()) > 0; }, 5.0))
+      << "no estimate after the wait for the JointState timed out";
+  sensor_msgs::JointState bad = joints(ros::Time(kT0 + kTEnd + 0.5), 0.0, 0);
+  bad.name[1] = "not_y2";
   joint_pub.publish(bad);
-  double sim = t_bad.toSec();
+  joint_pub.publish(joints(ros::Time(), 0.0, 0));
+  double sim = t_late.toSec();
+  const auto counted = [&](const char* key) { return diagnostics.count(key) && diagnostics[key] != "0"; };
   EXPECT_TRUE(reset_uio::test::spinUntil([&] {
     sim += 0.05;  // diagnostic_updater publishes on ROS time: keep it going
     clock.clock = ros::Time(sim);
     clock_pub.publish(clock);
-    return !missing_count.empty() && missing_count != "0";
-  }, 10.0)) << "rejected source_missing: '" << missing_count << "'";
+    return counted("rejected source_missing") && counted("source_wait_timeouts") && counted("stamped_on_arrival");
+  }, 10.0)) << "rejected source_missing '" << diagnostics["rejected source_missing"] << "', source_wait_timeouts '"
+            << diagnostics["source_wait_timeouts"] << "', stamped_on_arrival '" << diagnostics["stamped_on_arrival"] << "'";
   ROS_INFO("standard_inputs: %zu estimates from each node, max |x_hat(Odometry + JointState) - "
-           "x_hat(Signal)| = %.3g; rejected source_missing %s", from_std.size(), worst, missing_count.c_str());
+           "x_hat(Signal)| = %.3g; rejected source_missing %s, source_wait_timeouts %s, stamped_on_arrival %s",
+           from_signal.size(), worst, diagnostics["rejected source_missing"].c_str(),
+           diagnostics["source_wait_timeouts"].c_str(), diagnostics["stamped_on_arrival"].c_str());
 }
 
 }  // namespace
