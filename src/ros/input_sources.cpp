@@ -114,14 +114,18 @@ InputSources::InputSources(ros::NodeHandle nh, const InputSourcesConfig& config,
 template <class M>
 void InputSources::subscribe(int index, const SourceSpec& spec, int queue_size) {
   auto reader = std::make_shared<const FieldReader<M>>(spec.fields, spec.key + "/fields");
-  const boost::function<void(const boost::shared_ptr<const M>&)> callback =
-      [this, index, reader](const boost::shared_ptr<const M>& msg) {
+  const boost::function<void(const ros::MessageEvent<const M>&)> callback =
+      [this, index, reader](const ros::MessageEvent<const M>& event) {
         try {
+          const boost::shared_ptr<const M>& msg = event.getConstMessage();
           double t = 0.0;
           bool has_stamp = false;
           if constexpr (ros::message_traits::HasHeader<M>::value) {
             has_stamp = !msg->header.stamp.isZero();
             if (has_stamp) t = msg->header.stamp.toSec();
+            // holes in header.seq per publisher and topic: messages lost before this callback
+            if (sinks_.sequence)
+              sinks_.sequence(event.getPublisherName() + " " + config_.sources[index].topic, msg->header.seq);
           }
           if (!has_stamp) {  // no header (Float64MultiArray, Twist) or a zero stamp
             t = ros::Time::now().toSec();
@@ -137,8 +141,8 @@ void InputSources::subscribe(int index, const SourceSpec& spec, int queue_size) 
                                     << " failed: " << err.what());
         }
       };
-  subscribers_.push_back(nh_.subscribe<M>(spec.topic, queue_size, callback, ros::VoidConstPtr(),
-                                          ros::TransportHints().tcpNoDelay()));
+  subscribers_.push_back(nh_.subscribe<M, const ros::MessageEvent<const M>&>(
+      spec.topic, queue_size, callback, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
 }
 
 void InputSources::deliver(int index, double t, const Vector& values) {

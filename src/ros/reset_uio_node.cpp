@@ -161,6 +161,8 @@ SourceSinks ResetUioNode::sourceSinks(bool is_y) {
   sinks.reject = [this, is_y](const EstimatorStep& step) { reject(step, is_y ? "y" : "u"); };
   sinks.stamped_on_arrival = [this] { diagnostics_.countStampedOnArrival(); };
   sinks.wait_timed_out = [this] { diagnostics_.countSourceTimeout(); };
+  if (is_y)  // "y dropped", as for the Signal y (onYEvent)
+    sinks.sequence = [this](const std::string& key, uint32_t seq) { diagnostics_.countSequence(key, seq); };
   return sinks;
 }
 

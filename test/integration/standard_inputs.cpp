@@ -140,6 +140,7 @@ TEST(StandardInputs, OdometryAndJointStateGiveTheSignalEstimate) {
     return counted("rejected source_missing") && counted("source_wait_timeouts") && counted("stamped_on_arrival");
   }, 10.0)) << "rejected source_missing '" << diagnostics["rejected source_missing"] << "', source_wait_timeouts '"
             << diagnostics["source_wait_timeouts"] << "', stamped_on_arrival '" << diagnostics["stamped_on_arrival"] << "'";
+  EXPECT_EQ(diagnostics["y dropped"], "0");  // header.seq per publisher and topic: no hole
   ROS_INFO("standard_inputs: %zu estimates from each node, max |x_hat(Odometry + JointState) - "
            "x_hat(Signal)| = %.3g; rejected source_missing %s, source_wait_timeouts %s, stamped_on_arrival %s",
            from_signal.size(), worst, diagnostics["rejected source_missing"].c_str(),

@@ -12,6 +12,7 @@
 // has trigger: true. A zero header stamp, and the types without a header
 // (Float64MultiArray, Twist), take the arrival ROS time: counted (stamped on arrival).
 // Errors: reset_uio::Error naming the key, "~y_sources[1]/fields[0]: unknown field ...".
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -56,6 +57,8 @@ struct SourceSinks {
   std::function<void(const EstimatorStep& step)> reject;  // kSourceMissing, with a detail
   std::function<void()> stamped_on_arrival;
   std::function<void()> wait_timed_out;
+  // header.seq of each stamped message, keyed "publisher topic" (null: not counted)
+  std::function<void(const std::string& key, uint32_t seq)> sequence;
 };
 
 // The subscriptions of one InputSourcesConfig (TransportHints().tcpNoDelay(), queue_size
