@@ -139,6 +139,8 @@ NodeConfig parseNodeConfig(const YAML::Node& params, const std::string& node_fra
     config.input_queue_size = readQueueSize(queues, "input", path, config.input_queue_size);
     config.output_queue_size = readQueueSize(queues, "output", path, config.output_queue_size);
   }
+  config.u_sources = parseInputSources(root, "u_sources", config.observer.plant.q(), AssemblyRule::kUpdate);
+  config.y_sources = parseInputSources(root, "y_sources", config.observer.plant.p(), AssemblyRule::kTrigger);
   config.tf = parseTf(root, n, node_frame);
   config.frame_id = readFrame(root, "frame_id", kRoot, config.tf.parent_frame);  // REP 105: x̂ is in odom
   config.markers = parseMarkers(root, n, node_frame);
