@@ -25,6 +25,7 @@ reset_floor_kappa: 1.0
 min_reset_interval: 0.0     # s between resets (0 = the paper)
 max_future: 0.5             # s a stamp may lead ROS time
 input_history: 5.0          # s of u samples kept
+sync_timeout: 0.05          # wall s a y waits for the u in force at its t_{k-1} (doc/input_sync.md)
 queue_size:                 # roscpp queues: 1 s at 1 kHz (a stalled reader loses nothing)
   input: 1000               # u, y subscribers
   output: 1000              # ~estimate, ~baseline_estimate, ~lyapunov, ~reset_events

@@ -5,10 +5,6 @@
 
 namespace reset_uio {
 
-namespace {
-constexpr double kStampTolerance = 1e-9;  // seconds: equal stamps of u and y match
-}
-
 bool HeldInput::push(double t, const Vector& u) {
   if (!std::isfinite(t) || (!samples_.empty() && !(t > samples_.back().t))) return false;
   samples_.push_back(Stamped{t, u});
@@ -20,10 +16,10 @@ bool HeldInput::push(double t, const Vector& u) {
 
 std::optional<Vector> HeldInput::heldOver(double t_start, double t_end) const {
   // The last u stamped at or before t_start (binary search: the history may hold thousands).
-  const auto after = std::upper_bound(samples_.begin(), samples_.end(), t_start + kStampTolerance,
+  const auto after = std::upper_bound(samples_.begin(), samples_.end(), t_start + kInputStampTolerance,
                                       [](double s, const Stamped& x) { return s < x.t; });
   if (after != samples_.begin()) return std::prev(after)->u;
-  if (!samples_.empty() && samples_.front().t <= t_end + kStampTolerance)
+  if (!samples_.empty() && samples_.front().t <= t_end + kInputStampTolerance)
     return samples_.front().u;
   return std::nullopt;
 }

@@ -50,6 +50,8 @@ void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& s
     status.add(std::string("rejected ") + toString(static_cast<RejectReason>(r)), rejected_[r]);
   status.add("rejected time_jump_back", time_jumps_back_);
   status.add("y dropped", y_gaps_.dropped());
+  status.add("late_input", late_input_);
+  status.add("y held for u", held_outputs_);
   const double since_y = (now - last_y_).toSec();  // < 0 after ROS time went back
   if (y_count_ == 0 || std::abs(since_y) > kStaleSeconds)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no y samples");
@@ -58,12 +60,16 @@ void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& s
   else if (y_gaps_.dropped() > y_dropped_prev_)
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
                    "y samples lost before the node (header.seq gaps: see y dropped)");
+  else if (late_input_ > late_input_prev_)
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "u later than sync_timeout: y flowed with the u held so far (see late_input)");
   else
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "receiving samples");
   y_count_prev_ = y_count_;
   u_count_prev_ = u_count_;
   rejected_total_prev_ = total;
   y_dropped_prev_ = y_gaps_.dropped();
+  late_input_prev_ = late_input_;
   last_report_ = now;
 }
 

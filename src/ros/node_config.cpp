@@ -113,6 +113,10 @@ NodeConfig parseNodeConfig(const YAML::Node& params) {
   config.frame_id = readString(root, "frame_id", kRoot, config.frame_id);
   config.max_future = readPositive(root, "max_future", kRoot, config.max_future);
   config.input_history = readPositive(root, "input_history", kRoot, config.input_history);
+  config.sync_timeout = readDouble(root, "sync_timeout", kRoot, config.sync_timeout);
+  if (!std::isfinite(config.sync_timeout) || config.sync_timeout < 0.0)
+    throw Error(ErrorKind::kConfig, std::string(kRoot) + "sync_timeout",
+                "must be finite and >= 0 (seconds of wall time; 0: no wait for u)");
   config.publish_baseline = readBool(root, "publish_baseline", kRoot, config.publish_baseline);
   config.kalman.mode = readBool(root, "kalman", kRoot, false) ? KalmanMode::kBoth : KalmanMode::kNone;
   config.kalman.q_v = readPositive(root, "kalman_q_v", kRoot, config.kalman.q_v);

@@ -20,6 +20,9 @@ constexpr double kLogPeriod = 2.0;           // s between throttled warnings
 // Resets are DEBUG (law 3 resets hundreds of times a second: one INFO line each flooded
 // /rosout); an INFO summary at most every kResetSummaryPeriod wall seconds, the first at once.
 constexpr double kResetSummaryPeriod = 10.0;
+constexpr double kMinSyncTimerWait = 1e-4;  // s: a timer that fired early re-arms, never spins
+
+double steadyNow() { return ros::SteadyTime::now().toSec(); }  // sync_timeout's clock
 
 Vector toVector(const std::vector<double>& data) {
   return Eigen::Map<const Vector>(data.data(), static_cast<long>(data.size()));
@@ -124,8 +127,11 @@ void ResetUioNode::checkTimeJump() {
     ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
                     << last_now_.toSec() << " to " << now.toSec() << " s: reinitialising at the next y");
     diagnostics_.countTimeJumpBack();
+    sync_.flush(steadyNow(), released_);  // the old time line's y's, with its u's
+    processReleased();
     estimator_.reinitialize();
     held_input_.clear();
+    sync_.restart();
     restartViews();
   }
   last_now_ = now;
@@ -162,17 +168,67 @@ void ResetUioNode::handleU(double t, const Vector& u) {
   if (!held_input_.push(t, u)) {  // a duplicate or older u stamp
     bad.reason = RejectReason::kInputStampNotIncreasing;
     bad.detail = "u stamp " + std::to_string(t) + " s is not after the last u";
-    reject(bad, "u");
+    return reject(bad, "u");
   }
+  sync_.onU(t, steadyNow(), released_);  // the y's that waited for this u
+  processReleased();
 }
 
 void ResetUioNode::handleY(double t, const Vector& y) {
   checkTimeJump();
   diagnostics_.countY(ros::Time::now());
+  if (stampInFuture(t, "y")) return;
+  sync_.push(t, y, steadyNow(), released_);
+  processReleased();
+}
+
+void ResetUioNode::processReleased() {
+  std::vector<ReleasedOutput> ready;
+  ready.swap(released_);  // processY cannot touch what is being walked
+  for (const ReleasedOutput& r : ready) {
+    if (r.late()) {
+      diagnostics_.countLateInput();
+      ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: y at %.6f s waited %.3f s for its u on %s (%s): "
+                        "flowed with the u held so far [late_input in /diagnostics]",
+                        r.t, r.waited, u_sub_.getTopic().c_str(), toString(r.reason));
+    }
+    guarded("y sample", [&] { processY(r.t, r.y); });
+  }
+  ready.clear();
+  released_.swap(ready);  // keep the capacity
+  diagnostics_.setHeldOutputs(sync_.held());
+  armSyncTimer();
+}
+
+void ResetUioNode::armSyncTimer() {
+  const std::optional<double> deadline = sync_.nextDeadline();
+  if (!deadline) {
+    if (sync_timer_) sync_timer_.stop();
+    sync_timer_deadline_ = -1.0;
+    return;
+  }
+  if (*deadline == sync_timer_deadline_) return;  // already armed for it
+  if (!sync_timer_)
+    sync_timer_ = nh_.createSteadyTimer(ros::WallDuration(config_.sync_timeout), &ResetUioNode::onSyncTimer,
+                                        this, true, false);  // one-shot, not yet started
+  sync_timer_.stop();
+  sync_timer_.setPeriod(ros::WallDuration(std::max(*deadline - steadyNow(), kMinSyncTimerWait)));
+  sync_timer_.start();
+  sync_timer_deadline_ = *deadline;
+}
+
+void ResetUioNode::onSyncTimer(const ros::SteadyTimerEvent&) {
+  sync_timer_deadline_ = -1.0;  // fired: the next arm restarts it
+  guarded("sync timer", [&] {
+    sync_.poll(steadyNow(), released_);
+    processReleased();
+  });
+}
+
+void ResetUioNode::processY(double t, const Vector& y) {
   Sample sample;
   sample.t = t;
   sample.y = y;
-  if (stampInFuture(sample.t, "y")) return;
   if (estimator_.initialized())
     sample.u = held_input_.heldOver(estimator_.lastTime(), sample.t).value_or(Vector());
   const double t_prev = estimator_.lastTime();  // t_{k-1} (before this sample moves it)

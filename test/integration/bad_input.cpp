@@ -86,6 +86,9 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
   const std::vector<double> y{-5.0, 10.0}, u{0.0};
   send(y_pub_, t0, y);                                   // initialises (no u needed)
   send(y_pub_, t0 + h, y);                               // B ≠ 0 and no u yet: input_missing
+  // y(1) waits up to sync_timeout for a u at t0 (input_sync.h); none comes, so it flows
+  // late and is refused. Sent before that, u(0) would make it flow (doc/input_sync.md).
+  waitFor([this] { return count("input_missing") >= 1; });
   for (int k = 0; k <= 20; ++k) {                        // good samples
     send(u_pub_, t0 + k * h, u);
     // u and y are two connections, so the node may take y(1) before u(0) when it is slow
@@ -124,6 +127,7 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
   EXPECT_EQ(count("stamp_not_increasing"), 1);
   EXPECT_EQ(count("stamp_in_future"), 1);
   EXPECT_EQ(count("gap"), 1);
+  EXPECT_GE(std::stoi(counts_["late_input"]), 1);        // y(1), which waited for u(0) in vain
   EXPECT_TRUE(ros::service::exists("/reset_uio/reinitialize", false)) << "the node must still be up";
 }
 

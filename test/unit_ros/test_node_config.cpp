@@ -47,6 +47,7 @@ TEST(NodeConfig, PaperParamsParse) {
   EXPECT_EQ(c.input_queue_size, 1000);
   EXPECT_EQ(c.output_queue_size, 1000);
   EXPECT_DOUBLE_EQ(c.max_future, 0.5);
+  EXPECT_DOUBLE_EQ(c.sync_timeout, 0.05);
   EXPECT_TRUE(c.markers.enabled);
   EXPECT_DOUBLE_EQ(c.markers.scale, 0.2);
   EXPECT_EQ(c.markers.jump_F.rows(), 3);
@@ -114,6 +115,14 @@ TEST(NodeConfig, OtherBadKeysNameTheKey) {
   p = paperParams();
   p["max_future"] = ".nan";
   EXPECT_EQ(errorKey(p), "~max_future");
+  for (const char* bad : {"-0.01", ".inf", ".nan", "soon"}) {
+    p = paperParams();
+    p["sync_timeout"] = bad;
+    EXPECT_EQ(errorKey(p), "~sync_timeout") << bad;
+  }
+  p = paperParams();
+  p["sync_timeout"] = 0.0;  // no wait for u
+  EXPECT_DOUBLE_EQ(parseNodeConfig(p).sync_timeout, 0.0);
   p = paperParams();
   p["publish_baseline"] = "sometimes";
   EXPECT_EQ(errorKey(p), "~publish_baseline");

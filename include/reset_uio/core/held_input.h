@@ -16,6 +16,7 @@ namespace reset_uio {
 // 20 000 samples: 4 s of u at 5 kHz, about 1 MB at q = 1 (the node's RSS grew by 55 bytes
 // per held sample when stamps did not advance).
 constexpr std::size_t kDefaultHeldInputSamples = 20000;
+constexpr double kInputStampTolerance = 1e-9;  // seconds: equal stamps of u and y match
 
 class HeldInput {
  public:

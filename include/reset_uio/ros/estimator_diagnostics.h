@@ -6,7 +6,9 @@
 //                          (RejectReason names, plus time_jump_back), "y dropped" (holes in
 //                          header.seq: lost before the callback, sequence_gaps.h); WARN
 //                          while samples are being rejected or dropped or no y arrived for
-//                          2 s, OK otherwise
+//                          2 s, OK otherwise; late_input (y's that flowed after waiting
+//                          sync_timeout for their u: WARN while it grows) and "y held for
+//                          u" (waiting now), input_sync.h
 //   "reset_uio: observer"  initialised, reset count, time since last reset, law, epsilon
 //   "reset_uio: design"    lambda_f, lambda_j, tau_j, margin, max Re eig(N), vertex count;
 //                          ERROR naming the failed checks when the observer fails
@@ -37,6 +39,9 @@ class EstimatorDiagnostics {
   void countU() { ++u_count_; }
   void countRejected(RejectReason reason) { ++rejected_[static_cast<int>(reason)]; }
   void countTimeJumpBack() { ++time_jumps_back_; }
+  void countLateInput() { ++late_input_; }
+  void setHeldOutputs(std::size_t held) { held_outputs_ = static_cast<long>(held); }
+  long lateInput() const { return late_input_; }
   // Holes in y's header.seq, per publishing node (MessageEvent::getPublisherName).
   void countSequence(const std::string& publisher, uint32_t seq) { y_gaps_.observe(publisher, seq); }
   void setDesignCheckFailures(const std::string& failures) { design_check_failures_ = failures; }
@@ -55,6 +60,7 @@ class EstimatorDiagnostics {
   diagnostic_updater::Updater updater_;
   std::array<int, kRejectReasonCount> rejected_{};
   int time_jumps_back_ = 0;
+  long late_input_ = 0, late_input_prev_ = 0, held_outputs_ = 0;
   long y_count_ = 0, u_count_ = 0, y_count_prev_ = 0, u_count_prev_ = 0;
   int rejected_total_prev_ = 0;
   SequenceGaps y_gaps_;

@@ -9,6 +9,8 @@
 //   kalman_q_v: 1.0                (units of v)²/s, v's random-walk intensity in the
 //                                  augmented Kalman filter (kDefaultKalmanQv)
 //   input_history: 5.0             s of u samples kept to pick the held u (held_input.h)
+//   sync_timeout: 0.05             wall s a y waits for the u in force at its t_{k-1}
+//                                  (input_sync.h, doc/input_sync.md); 0 = no wait
 //   queue_size: {input: 1000, output: 1000}   roscpp queues of u, y (subscribers) and of
 //                                  ~estimate, ~baseline_estimate, ~lyapunov, ~reset_events
 //                                  (publishers): 1 s at 1 kHz, so a subscriber or the node
@@ -34,6 +36,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reset_uio/core/diagnosis_outputs.h"
+#include "reset_uio/core/input_sync.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/sampled_estimator.h"
@@ -72,6 +75,7 @@ struct NodeConfig {
   std::string frame_id = "reset_uio";
   double max_future = 0.5;
   double input_history = 5.0;
+  double sync_timeout = kDefaultSyncTimeout;  // wall s; finite >= 0
   bool publish_baseline = true;
   KalmanOptions kalman;           // mode both with `kalman: true`, none otherwise
   DiagnosisOptions diagnosis;     // v̂'s filter, the residual detector (diagnosis_outputs.h)

@@ -15,6 +15,12 @@
 // also while ROS time is 0: stamp_check.h),
 // ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
 // advance (input_stamp_not_increasing); a zero stamp means "now". Time is ROS time (/use_sim_time works).
+// u/y synchronisation (input_sync.h, doc/input_sync.md): the flow over [t_{k-1}, t_k] needs
+// the u in force at t_{k-1}, known only once a u stamped at or after t_{k-1} has arrived, so
+// each y waits for it, in arrival order, at most `sync_timeout` wall seconds (default 0.05;
+// a steady clock, whatever ROS time does); then it flows with the u held so far and counts
+// as late_input on /diagnostics ("y held for u": how many wait now). No wait when B = 0 or
+// sync_timeout is 0. The estimate then does not depend on which topic arrived first.
 // y lost before the callback shows as "y dropped" (header.seq holes); /diagnostics keeps
 // coming when ROS time goes back; a refused dynamic_reconfigure field keeps its effective
 // value (reconfigure_guard.h).
@@ -29,6 +35,7 @@
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/held_input.h"
+#include "reset_uio/core/input_sync.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/ros/estimator_diagnostics.h"
@@ -50,7 +57,11 @@ class ResetUioNode {
   void onY(const Signal::ConstPtr& msg);      // exception leaves a callback)
   // t: the sample's stamp in seconds (stampOf: a zero stamp is the arrival time)
   void handleU(double t, const Vector& u);
-  void handleY(double t, const Vector& y);
+  void handleY(double t, const Vector& y);    // checks, then into sync_ (processReleased)
+  void processY(double t, const Vector& y);   // one y through the estimator and out
+  void processReleased();                     // every y sync_ released, in order
+  void armSyncTimer();                        // one-shot at sync_'s next deadline
+  void onSyncTimer(const ros::SteadyTimerEvent&);
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);
@@ -74,6 +85,11 @@ class ResetUioNode {
   bool fault_published_ = false, fault_published_active_ = false;  // the last ~fault sent
   std::unique_ptr<KalmanBaselines> kalman_;  // null unless `kalman: true`
   HeldInput held_input_;
+  // y's waiting for their u (declared after config_, estimator_: built from them here)
+  InputSynchronizer sync_{estimator_.needsInput(), config_.sync_timeout};
+  std::vector<ReleasedOutput> released_;  // sync_'s output, reused
+  ros::SteadyTimer sync_timer_;           // created at the first wait
+  double sync_timer_deadline_ = -1.0;     // steady s the timer is armed for; < 0: none
   bool publish_baseline_;
   ros::Time last_now_;
   int resets_since_summary_ = 0;     // resets since the last INFO summary
