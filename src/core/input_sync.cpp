@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "reset_uio/core/held_input.h"
 
@@ -32,7 +33,7 @@ void InputSynchronizer::push(double t, const Vector& y, double arrival,
     last_y_ = t;
   }
   if (!waits_) {
-    released.push_back(e.out);
+    released.push_back(std::move(e.out));
     return;
   }
   if (queue_.size() >= max_held_) releaseFront(arrival, ReleaseReason::kQueueFull, released);

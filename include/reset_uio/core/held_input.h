@@ -2,7 +2,8 @@
 // The known input u as a sampled-data system sees it: every u sample holds from its stamp
 // on (zero-order hold), so the flow over [t_{k-1}, t_k] uses the u in force at t_{k-1}.
 // Samples arrive stamped (seconds, any clock) and possibly out of order with y; this keeps
-// a short history so the choice does not depend on which topic arrived first.
+// a short history so the choice does not depend on which topic arrived first, as long as
+// the u in force at t_{k-1} has arrived: InputSynchronizer (input_sync.h) holds y until then.
 // The history is bounded twice: by time (history_seconds behind the newest stamp) and by
 // count (max_samples), so no stream of stamps can grow it without limit.
 #include <cstddef>
