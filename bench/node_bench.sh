@@ -7,13 +7,17 @@
 # node / relay = Δ(utime+stime) of /proc/PID/stat over the phase's wall time.
 #   bench/node_bench.sh            (RUIO_WS = catkin workspace, default <repo>/build)
 # Env: RUIO_NODE_BENCH_PORT (default 11611), RUIO_NODE_BENCH_SPEC ("rate:count ...", default
-# "100:1000 1000:5000 5000:5000"). Writes the "Node end to end" section of bench/RESULTS.md.
+# "100:1000 1000:5000 5000:5000"), RUIO_NODE_BENCH_RUNS (default 3: the p99 swings from run to
+# run, so each goal is judged over the runs), RUIO_NODE_BENCH_BEFORE (rows of an earlier run,
+# summarised beside: cp build/bench_results/node_bench/rows first). Writes the "Node end to end" section of
+# bench/RESULTS.md.
 set -eo pipefail
 # shellcheck source=bench/ros/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/ros/common.sh"
 need_bench_nodes relay_node latency_probe signal_publisher
 PORT="${RUIO_NODE_BENCH_PORT:-11611}"
 SPEC="${RUIO_NODE_BENCH_SPEC:-100:1000 1000:5000 5000:5000}"
+RUNS="${RUIO_NODE_BENCH_RUNS:-3}"
 OUT="$WS/bench_results/node_bench"
 rm -rf "$OUT"; mkdir -p "$OUT"
 trap cleanup EXIT
@@ -28,65 +32,43 @@ RELAY_PID=$!; PIDS+=("$RELAY_PID")
 sleep 2
 kill -0 "$NODE_PID" || { cat "$OUT/node.log"; exit 1; }
 
-phase() {  # phase WHO RATE COUNT -> one row in $OUT/rows
-  local who="$1" rate="$2" count="$3" topic type ns pid min_u
+phase() {  # phase RUN WHO RATE COUNT -> one row in $OUT/rows
+  local run="$1" who="$2" rate="$3" count="$4" topic type ns pid min_u
   if [ "$who" = node ]; then topic=/reset_uio/estimate type=estimate ns=/node_in pid=$NODE_PID min_u=1
   else topic=/relay/y type=signal ns=/relay_in pid=$RELAY_PID min_u=0; fi
   local timeout; timeout=$(awk -v c="$count" -v r="$rate" 'BEGIN{print c / r + 40}')
   "$BIN/latency_probe" __name:=probe _topic:="$topic" _type:="$type" _count:="$count" \
-    _timeout:="$timeout" >"$OUT/probe_${who}_$rate.log" 2>&1 &
+    _timeout:="$timeout" >"$OUT/probe_${run}_${who}_$rate.log" 2>&1 &
   local probe=$!
   local c0 w0 c1 w1
   c0=$(cpu_ticks "$pid"); w0=$(date +%s.%N)
   "$BIN/signal_publisher" __name:=pub _rate:="$rate" _count:="$count" _ns:="$ns" \
     _min_u_subscribers:="$min_u" _plant_file:="$REPO/config/paper_example_plant.yaml" \
-    >"$OUT/pub_${who}_$rate.log" 2>&1 || { cat "$OUT/pub_${who}_$rate.log"; return 1; }
+    >"$OUT/pub_${run}_${who}_$rate.log" 2>&1 || { cat "$OUT/pub_${run}_${who}_$rate.log"; return 1; }
   wait "$probe" || true
   c1=$(cpu_ticks "$pid"); w1=$(date +%s.%N)
-  local pl pr; pl="$(grep '^PUBLISHER' "$OUT/pub_${who}_$rate.log")"; pr="$(grep '^PROBE' "$OUT/probe_${who}_$rate.log")"
+  local pl pr; pl="$(grep '^PUBLISHER' "$OUT/pub_${run}_${who}_$rate.log")"; pr="$(grep '^PROBE' "$OUT/probe_${run}_${who}_$rate.log")"
   local sent recv cpu
   sent=$(kv "$pl" sent); recv=$(kv "$pr" unique)
   # CPU share over the stream's own wall time (publisher wall_s), ticks from the whole phase.
   cpu=$(awk -v a="$c0" -v b="$c1" -v hz="$HZ" -v w="$(kv "$pl" wall_s)" 'BEGIN{printf "%.1f", 100 * (b - a) / hz / w}')
-  echo "$who $rate $sent $recv $((sent - recv)) $(kv "$pr" p50_us) $(kv "$pr" p99_us) $(kv "$pr" max_us) $cpu $(kv "$pl" late_p99_us) $(kv "$pr" out_of_order)" >>"$OUT/rows"
-  echo "  $who @ $rate Hz: $pl | $pr | cpu ${cpu}%"
+  echo "$run $who $rate $sent $recv $((sent - recv)) $(kv "$pr" p50_us) $(kv "$pr" p99_us) $(kv "$pr" max_us) $cpu $(kv "$pl" late_p99_us) $(kv "$pr" out_of_order)" >>"$OUT/rows"
+  echo "  run $run: $who @ $rate Hz: $pl | $pr | cpu ${cpu}%"
   sleep 1.5   # > max_gap: the node reinitialises on the next phase's first y
 }
 
-for rc in $SPEC; do
-  rate="${rc%%:*}" count="${rc##*:}"
-  phase node "$rate" "$count"
-  phase relay "$rate" "$count"
+for run in $(seq "$RUNS"); do
+  for rc in $SPEC; do
+    rate="${rc%%:*}" count="${rc##*:}"
+    phase "$run" node "$rate" "$count"
+    phase "$run" relay "$rate" "$count"
+  done
 done
 kill -0 "$NODE_PID" || echo "reset_uio_node died during the run" >&2
 
-python3 - "$OUT/rows" "$MACHINE" "$HZ" >"$OUT/section.md" <<'PY'
-import sys
-rows = [l.split() for l in open(sys.argv[1])]
-by = {(r[0], int(r[1])): r for r in rows}
-print("Written by `bench/node_bench.sh` (measured; node and relay in the same run, one after the other per rate).\n")
-print(f"- machine: {sys.argv[2]}")
-print("- stream: signal_publisher sends u, y of the paper example (true x on /bench/true_state) at the nominal")
-print("  stamps t0 + k/rate on the wall clock; latency = wall-clock arrival at latency_probe − y stamp")
-print("  (includes the publisher's wake-up lateness, the same for both pipelines)")
-print("- node: reset_uio_node with config/paper_example_observer.yaml + config/paper_example_node.yaml")
-print("  (baseline, lyapunov, markers as configured); relay: relay_node (subscribe y, publish it)")
-print("- CPU = Δ(utime+stime) of /proc/PID/stat over the stream's wall time (100 % = one core)\n")
-print("| rate | pipeline | sent | received | dropped | p50 | p99 | max | p99 / relay p99 | CPU | publisher late p99 |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
-for r in rows:
-    who, rate = r[0], int(r[1])
-    rel = by.get(("relay", rate))
-    ratio = f"{float(r[6]) / float(rel[6]):.2f}×" if who == "node" and rel else "–"
-    print(f"| {rate} Hz | {who} | {r[2]} | {r[3]} | {r[4]} | {float(r[5]):.0f} µs | {float(r[6]):.0f} µs | "
-          f"{float(r[7]):.0f} µs | {ratio} | {r[8]} % | {float(r[9]):.0f} µs |")
-n1, r1 = by.get(("node", 1000)), by.get(("relay", 1000))
-if n1 and r1:
-    ok_drop = int(n1[4]) == 0
-    ratio = float(n1[6]) / float(r1[6])
-    print(f"\nGoal at 1 kHz: 0 drops → {'met' if ok_drop else 'NOT met'} ({n1[4]} dropped); "
-          f"p99 ≤ 1.5× relay → {'met' if ratio <= 1.5 else 'NOT met'} ({ratio:.2f}×); node CPU {n1[8]} %.")
-PY
+before=()   # RUIO_NODE_BENCH_BEFORE=ROWS [RUIO_NODE_BENCH_BEFORE_LABEL]: an earlier build's rows beside
+[ -n "${RUIO_NODE_BENCH_BEFORE:-}" ] && before=("$RUIO_NODE_BENCH_BEFORE" "${RUIO_NODE_BENCH_BEFORE_LABEL:-Before}")
+python3 "$REPO/bench/ros/node_bench_section.py" "$OUT/rows" "$MACHINE" "${before[@]}" >"$OUT/section.md"
 echo; cat "$OUT/section.md"
 python3 "$REPO/bench/ros/results_section.py" "$RESULTS" "Node end to end" "$OUT/section.md"
 echo "wrote the 'Node end to end' section of $(rel "$RESULTS")"

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iomanip>
 
+#include <boost/make_shared.hpp>
+
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/number_text.h"
@@ -89,10 +91,7 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   design_pub_ = pnh_.advertise<DesignSummary>("design", 1, true);
   reinit_srv_ = pnh_.advertiseService("reinitialize", &ResetUioNode::onReinitialize, this);
   publishDesign();
-  if (config_.markers.enabled)
-    marker_timer_ = nh_.createTimer(ros::Duration(config_.markers.period), &ResetUioNode::onMarkerTimer, this);
-  // wall time: diagnostics go on whatever ROS time does (EstimatorDiagnostics::update)
-  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
+  startTimers();
   const auto hints = ros::TransportHints().tcpNoDelay();
   u_sub_ = nh_.subscribe<Signal>("u", in_queue, &ResetUioNode::onU, this, hints);
   y_sub_ = nh_.subscribe("y", in_queue, &ResetUioNode::onYEvent, this, hints);
@@ -105,6 +104,21 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
                                                .vertexCount()) + " box corners")
                   << "; listening on " << y_sub_.getTopic() << " and " << u_sub_.getTopic()
                   << (kalman_ ? "; Kalman baselines on ~kalman_estimate, ~gdm_estimate" : ""));
+}
+
+ResetUioNode::~ResetUioNode() {
+  if (timer_spinner_) timer_spinner_->stop();
+}
+
+void ResetUioNode::startTimers() {
+  ros::NodeHandle timer_nh(nh_);
+  timer_nh.setCallbackQueue(&timer_queue_);
+  if (config_.markers.enabled)
+    marker_timer_ = timer_nh.createTimer(ros::Duration(config_.markers.period), &ResetUioNode::onMarkerTimer, this);
+  // wall time: diagnostics go on whatever ROS time does (EstimatorDiagnostics::update)
+  diagnostics_timer_ = timer_nh.createWallTimer(ros::WallDuration(0.1), &ResetUioNode::onDiagnosticsTimer, this);
+  timer_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &timer_queue_);
+  timer_spinner_->start();
 }
 
 double ResetUioNode::stampOf(const Signal& msg) const {
@@ -139,6 +153,7 @@ void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
 }
 
 void ResetUioNode::onU(const Signal::ConstPtr& msg) {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   guarded("u callback", [&] { handleU(stampOf(*msg), toVector(msg->data)); });
 }
 void ResetUioNode::onY(const Signal::ConstPtr& msg) {
@@ -177,8 +192,6 @@ void ResetUioNode::handleY(double t, const Vector& y) {
     sample.u = held_input_.heldOver(estimator_.lastTime(), sample.t).value_or(Vector());
   const double t_prev = estimator_.lastTime();  // t_{k-1} (before this sample moves it)
   const EstimatorStep step = estimator_.process(sample);
-  if (kalman_) kalman_->follow(estimator_, sample, step);  // the same accepted samples
-  diagnosis_.follow(estimator_, sample, step);
   t_prev_ = t_prev;
   if (step.status == SampleStatus::kRejected) {
     if (step.reason == RejectReason::kInputMissing)
@@ -189,7 +202,7 @@ void ResetUioNode::handleY(double t, const Vector& y) {
     diagnostics_.countRejected(step.reason);
     ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << step.detail << ": reinitialised");
   }
-  publish(step, rosTime(sample.t));
+  publish(step, sample);
 }
 
 void ResetUioNode::logResetSummary(const ResetRecord& last, int new_resets) {
@@ -205,10 +218,17 @@ void ResetUioNode::logResetSummary(const ResetRecord& last, int new_resets) {
   last_reset_summary_ = now;
 }
 
-void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
+void ResetUioNode::publish(const EstimatorStep& step, const Sample& sample) {
+  const ros::Time stamp = rosTime(sample.t);
   std_msgs::Header header;
   header.stamp = stamp;
   header.frame_id = config_.frame_id;
+  // First, before anything else is built: the output the node's latency is about. A shared
+  // pointer, so an intra-process (nodelet) subscriber gets it without a copy.
+  estimate_pub_.publish(boost::make_shared<StateEstimate>(toEstimateMsg(estimator_, header)));
+  // The followers read the estimator only: after the step, in any order (rejected: no-ops)
+  if (kalman_) kalman_->follow(estimator_, sample, step);  // the same accepted samples
+  diagnosis_.follow(estimator_, sample, step);
   if (step.status == SampleStatus::kInitialized) {
     restartViews();
     const InitialVertexSet& start = estimator_.initialSet();
@@ -218,6 +238,21 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
                     << start.vertices.cols() << " vertices");
     if (!start.note.empty()) ROS_WARN_STREAM("reset_uio_node: " << start.note);
   }
+  publishResets(step, header);
+  // Not latched: a message nobody subscribes is dropped by publish(), so it is not built
+  if (publish_baseline_ && baseline_pub_.getNumSubscribers() > 0)
+    baseline_pub_.publish(toBaselineMsg(estimator_, header));
+  if (kalman_ && kalman_->augmented() && kalman_pub_.getNumSubscribers() > 0)
+    kalman_pub_.publish(toFilterMsg(kalman_->augmented()->estimate(), estimator_, header));
+  if (kalman_ && kalman_->gdm() && gdm_pub_.getNumSubscribers() > 0)
+    gdm_pub_.publish(toFilterMsg(kalman_->gdm()->estimate(), estimator_, header));
+  if (lyapunov_pub_.getNumSubscribers() > 0) lyapunov_pub_.publish(toLyapunovMsg(estimator_, header));
+  publishDiagnosis(step, header);
+  tf_.publish(estimator_.estimate(), stamp);
+  if (config_.markers.enabled) markers_.add(stamp, estimator_.supervisor().vertices());
+}
+
+void ResetUioNode::publishResets(const EstimatorStep& step, const std_msgs::Header& header) {
   for (size_t j = 0; j < step.resets.size(); ++j) {
     const ResetRecord& r = step.resets[j];
     std_msgs::Header at_reset = header;
@@ -228,16 +263,6 @@ void ResetUioNode::publish(const EstimatorStep& step, const ros::Time& stamp) {
                      << " s since start, max V " << r.V_before.maxCoeff() << " -> " << r.V_after.maxCoeff());
   }
   if (!step.resets.empty()) logResetSummary(step.resets.back(), static_cast<int>(step.resets.size()));
-  estimate_pub_.publish(toEstimateMsg(estimator_, header));
-  if (publish_baseline_) baseline_pub_.publish(toBaselineMsg(estimator_, header));
-  if (kalman_ && kalman_->augmented())
-    kalman_pub_.publish(toFilterMsg(kalman_->augmented()->estimate(), estimator_, header));
-  if (kalman_ && kalman_->gdm())
-    gdm_pub_.publish(toFilterMsg(kalman_->gdm()->estimate(), estimator_, header));
-  lyapunov_pub_.publish(toLyapunovMsg(estimator_, header));
-  publishDiagnosis(step, header);
-  tf_.publish(estimator_.estimate(), stamp);
-  if (config_.markers.enabled) markers_.add(stamp, estimator_.supervisor().vertices());
 }
 
 void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header) {
@@ -271,12 +296,24 @@ void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::H
 void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
   if (marker_pub_.getNumSubscribers() == 0) return;
   guarded("markers", [&] {
-    if (estimator_.initialized()) markers_.setInterval(estimator_.interval());  // at the marker rate
-    marker_pub_.publish(markers_.build(ros::Time::now()));
+    auto array = boost::make_shared<visualization_msgs::MarkerArray>();
+    {
+      const std::lock_guard<std::mutex> lock(state_mutex_);
+      if (estimator_.initialized()) markers_.setInterval(estimator_.interval());  // at the marker rate
+      *array = markers_.build(ros::Time::now());
+    }
+    marker_pub_.publish(array);  // serialised and sent outside the lock: y waits for none of it
   });
 }
 
+void ResetUioNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  guarded("diagnostics", [&] { diagnostics_.update(); });
+}
+
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
+  // (also called from the constructor, in setCallback: the timer thread has not started)
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   // A refused field keeps its effective value in c, which the server then publishes back.
   for (const std::string& refusal : applyReconfigure(c, estimator_))
     ROS_WARN_STREAM("reset_uio_node: reconfigure: " << refusal);
@@ -292,6 +329,7 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
 }
 
 bool ResetUioNode::onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res) {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   try {
     estimator_.reinitialize(toVector(req.x_hat0), toVector(req.box_lower), toVector(req.box_upper));
   } catch (const std::exception& err) {  // Error naming the field; nothing may leave a callback
@@ -318,6 +356,7 @@ void ResetUioNode::restartViews() {
 }
 
 void ResetUioNode::onYEvent(const ros::MessageEvent<const Signal>& event) {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   // roscpp numbers header.seq per publisher: a hole is a y lost before this callback
   diagnostics_.countSequence(event.getPublisherName(), event.getMessage()->header.seq);
   onY(event.getMessage());

@@ -18,10 +18,20 @@
 // y lost before the callback shows as "y dropped" (header.seq holes); /diagnostics keeps
 // coming when ROS time goes back; a refused dynamic_reconfigure field keeps its effective
 // value (reconfigure_guard.h).
+// Latency (issue 17 item 5): on each y, ~estimate goes out first, right after the estimator
+// step; the diagnosis and Kalman followers, the other messages (each built only for a
+// subscriber, ~fault also on a change), tf and the marker history come after it. The
+// ~markers and /diagnostics timers run on their own callback queue and thread, so they never
+// sit in front of a y callback; state_mutex_ serialises them with the callbacks that change
+// the estimator (u, y, ~reinitialize, dynamic_reconfigure), and ~markers is serialised and
+// sent outside it.
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include <dynamic_reconfigure/server.h>
+#include <ros/callback_queue.h>
+#include <ros/spinner.h>
 #include <ros/ros.h>
 
 #include "reset_uio/Reinitialize.h"
@@ -44,6 +54,7 @@ class ResetUioNode {
   // (unless allow_unchecked_design); throws reset_uio::Error naming the key, before any
   // topic is subscribed or advertised.
   ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~ResetUioNode();  // stops the timer thread before the members it reads go
 
  private:
   void onU(const Signal::ConstPtr& msg);      // handleU/handleY inside a catch-all (no
@@ -53,14 +64,18 @@ class ResetUioNode {
   void handleY(double t, const Vector& y);
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
-  void onMarkerTimer(const ros::TimerEvent&);
+  void onMarkerTimer(const ros::TimerEvent&);          // timer thread
+  void onDiagnosticsTimer(const ros::WallTimerEvent&);  // timer thread
+  void startTimers();
   void onYEvent(const ros::MessageEvent<const Signal>& event);  // counts seq holes, then onY
 
   double stampOf(const Signal& msg) const;       // seconds; zero stamp → now
   bool stampInFuture(double t, const char* topic);
   void checkTimeJump();
   void reject(const EstimatorStep& step, const char* topic);
-  void publish(const EstimatorStep& step, const ros::Time& stamp);
+  // ~estimate first, then the followers (diagnosis, Kalman) and every other output
+  void publish(const EstimatorStep& step, const Sample& sample);
+  void publishResets(const EstimatorStep& step, const std_msgs::Header& header);  // ~reset_events
   void publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header);
   void logResetSummary(const ResetRecord& last, int new_resets);  // throttled INFO
   void publishDesign();
@@ -86,9 +101,14 @@ class ResetUioNode {
   ros::Publisher unknown_input_pub_, residual_pub_, fault_pub_;
   ros::Subscriber u_sub_, y_sub_;
   ros::ServiceServer reinit_srv_;
+  std::unique_ptr<dynamic_reconfigure::Server<ResetUIOConfig>> reconfigure_;
+  // Declared last, destroyed first: the thread stops before the timers, the queue and the
+  // state it reads.
+  std::mutex state_mutex_;  // estimator, diagnosis, diagnostics counters, markers
+  ros::CallbackQueue timer_queue_;
   ros::Timer marker_timer_;
   ros::WallTimer diagnostics_timer_;
-  std::unique_ptr<dynamic_reconfigure::Server<ResetUIOConfig>> reconfigure_;
+  std::unique_ptr<ros::AsyncSpinner> timer_spinner_;
 };
 
 }  // namespace reset_uio::ros_io
