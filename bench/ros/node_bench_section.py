@@ -69,7 +69,8 @@ def main():
     print("  (includes the publisher's wake-up lateness, the same for both pipelines)")
     print("- node: reset_uio_node with config/paper_example_observer.yaml + config/paper_example_node.yaml")
     print("  (baseline, lyapunov, markers as configured); relay: relay_node (subscribe y, publish it)")
-    print("- CPU = Δ(utime+stime) of /proc/PID/stat over the stream's wall time (100 % = one core)\n")
+    print("- CPU = Δ(utime+stime) of /proc/PID/stat over the stream's wall time (100 % = one core)")
+    print("- where the node's time goes (in-callback profile), and how far the noise goes: doc/latency.md\n")
     print("| run | rate | pipeline | sent | received | dropped | p50 | p99 | max | CPU | publisher late p99 |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for (run, who, rate), r in sorted(by.items()):
