@@ -45,6 +45,13 @@ void guarded(const char* what, Body body) {
     ROS_ERROR_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << what << " failed: " << err.what());
   }
 }
+
+// guarded() holding the node's state mutex (the timers' thread reads the same state)
+template <class Body>
+void lockedGuarded(std::mutex& mutex, const char* what, Body body) {
+  const std::lock_guard<std::mutex> lock(mutex);
+  guarded(what, body);
+}
 }  // namespace
 
 ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
@@ -114,8 +121,7 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
                           ? std::string("from_output (x_hat(0) and the vertices from the first y)")
                           : std::to_string(InitialBox{config_.estimator.box_lower, config_.estimator.box_upper}
                                                .vertexCount()) + " box corners")
-                  << "; listening on " << (y_sources_ ? y_sources_->topics() : y_sub_.getTopic()) << " and "
-                  << (u_sources_ ? u_sources_->topics() : u_sub_.getTopic())
+                  << "; listening on " << yTopics() << " and " << uTopics()
                   << (kalman_ ? "; Kalman baselines on ~kalman_estimate, ~gdm_estimate" : ""));
 }
 
@@ -133,6 +139,9 @@ void ResetUioNode::startTimers() {
   timer_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &timer_queue_);
   timer_spinner_->start();
 }
+
+std::string ResetUioNode::uTopics() const { return u_sources_ ? u_sources_->topics() : u_sub_.getTopic(); }
+std::string ResetUioNode::yTopics() const { return y_sources_ ? y_sources_->topics() : y_sub_.getTopic(); }
 
 double ResetUioNode::stampOf(const Signal& msg) const {
   return msg.header.stamp.isZero() ? ros::Time::now().toSec() : msg.header.stamp.toSec();
@@ -177,16 +186,20 @@ void ResetUioNode::onY(const Signal::ConstPtr& msg) {
 }
 
 SourceSinks ResetUioNode::sourceSinks(bool is_y) {
+  // Each sink takes state_mutex_ as onU/onYEvent do: the marker and diagnostics timers run on
+  // their own thread (startTimers) and read the estimator and the counters.
   SourceSinks sinks;
   if (is_y)
-    sinks.sample = [this](double t, const Vector& y) { guarded("y callback", [&] { handleY(t, y); }); };
+    sinks.sample = [this](double t, const Vector& y) { lockedGuarded(state_mutex_, "y callback", [&] { handleY(t, y); }); };
   else
-    sinks.sample = [this](double t, const Vector& u) { guarded("u callback", [&] { handleU(t, u); }); };
-  sinks.reject = [this, is_y](const EstimatorStep& step) { reject(step, is_y ? "y" : "u"); };
-  sinks.stamped_on_arrival = [this] { diagnostics_.countStampedOnArrival(); };
-  sinks.wait_timed_out = [this] { diagnostics_.countSourceTimeout(); };
+    sinks.sample = [this](double t, const Vector& u) { lockedGuarded(state_mutex_, "u callback", [&] { handleU(t, u); }); };
+  sinks.reject = [this, is_y](const EstimatorStep& step) { lockedGuarded(state_mutex_, "reject", [&] { reject(step, is_y ? "y" : "u"); }); };
+  sinks.stamped_on_arrival = [this] { lockedGuarded(state_mutex_, "count", [&] { diagnostics_.countStampedOnArrival(); }); };
+  sinks.wait_timed_out = [this] { lockedGuarded(state_mutex_, "count", [&] { diagnostics_.countSourceTimeout(); }); };
   if (is_y)  // "y dropped", as for the Signal y (onYEvent)
-    sinks.sequence = [this](const std::string& key, uint32_t seq) { diagnostics_.countSequence(key, seq); };
+    sinks.sequence = [this](const std::string& key, uint32_t seq) {
+      lockedGuarded(state_mutex_, "count", [&] { diagnostics_.countSequence(key, seq); });
+    };
   return sinks;
 }
 
@@ -229,7 +242,7 @@ void ResetUioNode::processReleased() {
       diagnostics_.countLateInput();
       ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: y at %.6f s waited %.3f s for its u on %s (%s): "
                         "flowed with the u held so far [late_input in /diagnostics]",
-                        r.t, r.waited, u_sub_.getTopic().c_str(), toString(r.reason));
+                        r.t, r.waited, uTopics().c_str(), toString(r.reason));
     }
     guarded("y sample", [&] { processY(r.t, r.y); });
   }
@@ -257,6 +270,7 @@ void ResetUioNode::armSyncTimer() {
 }
 
 void ResetUioNode::onSyncTimer(const ros::SteadyTimerEvent&) {
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   sync_timer_deadline_ = -1.0;  // fired: the next arm restarts it
   guarded("sync timer", [&] {
     sync_.poll(steadyNow(), released_);
@@ -275,7 +289,7 @@ void ResetUioNode::processY(double t, const Vector& y) {
   t_prev_ = t_prev;
   if (step.status == SampleStatus::kRejected) {
     if (step.reason == RejectReason::kInputMissing)
-      ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: waiting for u on %s (B != 0)", u_sub_.getTopic().c_str());
+      ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: waiting for u on %s (B != 0)", uTopics().c_str());
     return reject(step, "y");
   }
   if (step.reason == RejectReason::kGap) {

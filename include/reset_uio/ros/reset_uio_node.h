@@ -85,6 +85,8 @@ class ResetUioNode {
   void onYEvent(const ros::MessageEvent<const Signal>& event);  // counts seq holes, then onY
   SourceSinks sourceSinks(bool is_y);  // y_sources/u_sources → handleY/handleU, reject, counts
 
+  std::string uTopics() const;  // the u (y) topic, or the source topics (for log lines)
+  std::string yTopics() const;
   double stampOf(const Signal& msg) const;       // seconds; zero stamp → now
   bool stampInFuture(double t, const char* topic);
   void checkTimeJump();
