@@ -1,4 +1,8 @@
 # One gtest binary per file in test/unit (core only, no ROS master needed).
+# ruio_unit_tests builds them all: one goal, so make -jN runs its compiles in parallel (CMake's
+# top-level Makefile is .NOTPARALLEL: goals named one by one on the command line are built one
+# after the other, and each test is a single file, so scripts/sanitize_tests.sh used 1 core).
+add_custom_target(ruio_unit_tests)
 set(RUIO_UNIT_TESTS "")
 if(RESET_UIO_UNIT_TESTS)
   file(GLOB RUIO_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
@@ -13,6 +17,7 @@ foreach(test_src ${RUIO_UNIT_TESTS})
     RUIO_DESIGN_EXE="$<TARGET_FILE:ruio_design>")
   add_dependencies(${test_name} ruio_design)
   ruio_share_precompiled(${test_name} RUIO_UNIT_TEST_PCH ${RUIO_PCH_UNIT_TEST})
+  add_dependencies(ruio_unit_tests ${test_name})
 endforeach()
 
 # One gtest binary per file in test/unit_ros: the ROS wrapper's ROS-free parts (param

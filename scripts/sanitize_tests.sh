@@ -34,9 +34,11 @@ SAN_FLAGS="-O1"
 if [ "${RUIO_SAN_DEBUG:-0}" = 1 ]; then SAN_FLAGS="-O1 -g1"; fi
 start=$SECONDS
 log "building reset_uio_core, ruio_design and ${#TESTS[@]} unit tests in $WS (log: $WS/build.log)"
-# catkin_make configures the workspace, then makes only the named targets.
+# catkin_make configures the workspace, then makes only ruio_unit_tests (cmake/tests.cmake: every
+# unit test, hence the core and ruio_design). One goal: make -j parallelises across the tests
+# (listed one by one they were built one after the other: CMake's Makefile is .NOTPARALLEL).
 (cd "$WS" && catkin_make --source "$SRC" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$SAN_FLAGS" -DRUIO_SANITIZE=ON -j"$JOBS" reset_uio_core ruio_design "${TESTS[@]}" >"$WS/build.log" 2>&1) || {
+   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$SAN_FLAGS" -DRUIO_SANITIZE=ON -j"$JOBS" ruio_unit_tests >"$WS/build.log" 2>&1) || {
   tail -n 40 "$WS/build.log" >&2; log "build failed"; exit 2; }
 log "build: $((SECONDS - start)) s"
 

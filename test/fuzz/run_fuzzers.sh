@@ -19,10 +19,14 @@ JOBS="${RUIO_JOBS:-2}"
 CXX="${CXX_FUZZ:-clang++-14}"
 mkdir -p "$OUT/obj" "$HERE/regressions"
 
-FLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
+# No -g by default: line tables cost about a fifth of the compile (as in scripts/sanitize_tests.sh)
+# and this build is part of the test command; a report still names the functions, and
+# RUIO_FUZZ_DEBUG=1 adds -g for file:line.
+FLAGS=(-std=c++17 -O1 -fno-omit-frame-pointer -fsanitize=address,undefined
        -fno-sanitize-recover=undefined -fsanitize-coverage-ignorelist="$HERE/coverage_ignorelist.txt"
        -DRUIO_SOURCE_DIR="\"$REPO\""
        -I"$REPO/include" -isystem /usr/include/eigen3 -isystem /usr/include/csdp)
+[ "${RUIO_FUZZ_DEBUG:-0}" = 1 ] && FLAGS+=(-g)
 LIBS=(-lyaml-cpp -lglog -lpthread -lslicot -llapack -lblas -lgfortran)  # SLICOT: the auto reset floor's Lyapunov solve
 
 # The core files each target needs (the YAML parsers need no solver; the estimator no design).
