@@ -29,12 +29,17 @@ start_master "$PORT" "$OUT"
 start_node "$OUT" y:=/node_in/y u:=/node_in/u
 "$BIN/relay_node" __name:=relay y:=/relay_in/y >"$OUT/relay.log" 2>&1 &
 RELAY_PID=$!; PIDS+=("$RELAY_PID")
+# relay_uy: the same relay also subscribing u (and dropping it), fed u and y as the node is:
+# beside the goals, which are against the bare relay, the floor of a process with two inputs.
+"$BIN/relay_node" __name:=relay_uy _subscribe_u:=true y:=/relay_uy_in/y u:=/relay_uy_in/u >"$OUT/relay_uy.log" 2>&1 &
+RELAY_UY_PID=$!; PIDS+=("$RELAY_UY_PID")
 sleep 2
 kill -0 "$NODE_PID" || { cat "$OUT/node.log"; exit 1; }
 
 phase() {  # phase RUN WHO RATE COUNT -> one row in $OUT/rows
   local run="$1" who="$2" rate="$3" count="$4" topic type ns pid min_u
   if [ "$who" = node ]; then topic=/reset_uio/estimate type=estimate ns=/node_in pid=$NODE_PID min_u=1
+  elif [ "$who" = relay_uy ]; then topic=/relay_uy/y type=signal ns=/relay_uy_in pid=$RELAY_UY_PID min_u=1
   else topic=/relay/y type=signal ns=/relay_in pid=$RELAY_PID min_u=0; fi
   local timeout; timeout=$(awk -v c="$count" -v r="$rate" 'BEGIN{print c / r + 40}')
   "$BIN/latency_probe" __name:=probe _topic:="$topic" _type:="$type" _count:="$count" \
@@ -62,6 +67,7 @@ for run in $(seq "$RUNS"); do
     rate="${rc%%:*}" count="${rc##*:}"
     phase "$run" node "$rate" "$count"
     phase "$run" relay "$rate" "$count"
+    phase "$run" relay_uy "$rate" "$count"
   done
 done
 kill -0 "$NODE_PID" || echo "reset_uio_node died during the run" >&2

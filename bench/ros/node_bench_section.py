@@ -16,21 +16,21 @@ def load(path):
     return {(int(r[0]), r[1], int(r[2])): r for r in rows}
 
 
-def pairs(by):
-    """-> {rate: [(run, node_row, relay_row)]} for the phases with both pipelines."""
+def pairs(by, baseline="relay"):
+    """-> {rate: [(run, node_row, baseline_row)]} for the phases with both pipelines."""
     out = {}
     for (run, who, rate), node in sorted(by.items()):
-        relay = by.get((run, "relay", rate))
+        relay = by.get((run, baseline, rate))
         if who == "node" and relay:
             out.setdefault(rate, []).append((run, node, relay))
     return out
 
 
-def summary(by, title):
+def summary(by, title, baseline="relay"):
     print(f"{title}\n")
-    print("| rate | run | p50 added (node − relay) | p99 node / relay | CPU node / relay | dropped (node, relay) |")
+    print(f"| rate | run | p50 added (node − {baseline}) | p99 node / {baseline} | CPU node / {baseline} | dropped (node, {baseline}) |")
     print("|---|---|---|---|---|---|")
-    for rate, runs in pairs(by).items():
+    for rate, runs in pairs(by, baseline).items():
         for run, n, r in runs:
             added = float(n[6]) - float(r[6])
             print(f"| {rate} Hz | {run} | {added:+.0f} µs ({float(n[6]):.0f} − {float(r[6]):.0f}) | "
@@ -68,7 +68,8 @@ def main():
     print("  stamps t0 + k/rate on the wall clock; latency = wall-clock arrival at latency_probe − y stamp")
     print("  (includes the publisher's wake-up lateness, the same for both pipelines)")
     print("- node: reset_uio_node with config/paper_example_observer.yaml + config/paper_example_node.yaml")
-    print("  (baseline, lyapunov, markers as configured); relay: relay_node (subscribe y, publish it)")
+    print("  (baseline, lyapunov, markers as configured); relay: relay_node (subscribe y, publish it);")
+    print("  relay_uy: the same relay also subscribing u (dropped), fed u and y as the node is")
     print("- CPU = Δ(utime+stime) of /proc/PID/stat over the stream's wall time (100 % = one core)")
     print("- where the node's time goes (in-callback profile), and how far the noise goes: doc/latency.md\n")
     print("| run | rate | pipeline | sent | received | dropped | p50 | p99 | max | CPU | publisher late p99 |")
@@ -80,6 +81,10 @@ def main():
     summary(by, "Node against the relay, per run:")
     print("Goals (issue 17 item 5):\n")
     print("\n".join(goals(by)))
+    if any(who == "relay_uy" for (_, who, _) in by):
+        print()
+        summary(by, "For information, the node against relay_uy (two inputs, as the node; the goals above "
+                "are against the bare relay), per run:", "relay_uy")
     if len(sys.argv) > 4:
         before = load(sys.argv[3])
         print()
