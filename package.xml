@@ -26,7 +26,8 @@
   <build_depend>boost</build_depend>
   <!-- Linked by reset_uio_core: Ceres (gain optimiser) with glog (Ceres's logging, linked
        through it), CSDP and DSDP (the two SDP solvers of the Theorem 1 LMIs, CMake
-       RESET_UIO_SDP; Ubuntu 20.04 has DSDP only: skip the key libsdp-dev there, doc/install.md),
+       RESET_UIO_SDP=auto builds those found; Ubuntu 20.04 ships DSDP only, so libsdp-dev's
+       rule there installs nothing, doc/install.md "rosdep"),
        SLICOT (CARE/Lyapunov), BLAS/LAPACK under them.
        libsdp-dev, libdsdp-dev and libslicot-dev: rosdep/reset_uio.yaml (no upstream rule). -->
   <depend>libceres-dev</depend>

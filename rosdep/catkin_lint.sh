@@ -24,14 +24,6 @@ export ROSDISTRO_INDEX_URL="file://$HERE/upstream/index-v4.yaml" ROS_DISTRO=noet
 rosdep update --rosdistro noetic >"$DB/rosdep_update.log" 2>&1 || {
   cat "$DB/rosdep_update.log" >&2; echo "catkin_lint.sh: rosdep update failed" >&2; exit 2; }
 cd "$DB"   # nothing else reads the cwd
-rc=0
-catkin_lint --disable-cache --rosdistro noetic "$@" "$PKG" || rc=$?
-# catkin_lint checks that a key exists; rosdep, that it resolves to a package on the platform
-# the keys are written for: Ubuntu 20.04 (Noetic's), with libsdp-dev the one known gap there
-# (README, "rosdep"). On Debian rosdep knows no ROS 1 packages (they are Debian's own).
-if ! rosdep install --from-paths "$PKG" --ignore-src --simulate -y --os=ubuntu:focal \
-     --skip-keys libsdp-dev >"$DB/rosdep_focal.log" 2>&1; then
-  echo "catkin_lint.sh: keys that do not resolve on ubuntu:focal:" >&2
-  cat "$DB/rosdep_focal.log" >&2; rc=1
-fi
-exit $rc
+# catkin_lint checks that each key exists; whether it resolves on ubuntu:focal and
+# debian:bookworm is rosdep/resolve_keys.py (the test command's rosdep_keys_resolve case).
+exec catkin_lint --disable-cache --rosdistro noetic "$@" "$PKG"
