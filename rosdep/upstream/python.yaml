@@ -1,6 +1,7 @@
 # Subset of the upstream rosdistro file rosdep/python.yaml (github.com/ros/rosdistro,
 # as of late 2026): the same entries, re-serialised, for reset_uio's package.xml keys only, so
-# that the test command's catkin_lint resolves them with no network (rosdep/catkin_lint.sh).
+# that the test command's catkin_lint and key resolution (rosdep/catkin_lint.sh,
+# rosdep/resolve_keys.py) run with no network.
 # reset_uio's own rules, for the keys upstream lacks, are in rosdep/reset_uio.yaml.
 python3-matplotlib:
   alpine: [py3-matplotlib]
