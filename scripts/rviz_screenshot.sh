@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Screenshot of rviz on the live paper example (doc/rviz.png): starts Xvfb on a free
+# Screenshot of rviz on the live paper example (doc/img/rviz.png): starts Xvfb on a free
 # display, roslaunch reset_uio paper_example.launch rviz:=true (software GL) on a free
 # ROS master port, waits, grabs the root window with ImageMagick `import`, cleans up.
-#   scripts/rviz_screenshot.sh [OUTPUT.png] [WAIT_SECONDS]     (default doc/rviz.png, 10)
+#   scripts/rviz_screenshot.sh [OUTPUT.png] [WAIT_SECONDS]     (default doc/img/rviz.png, 10)
 # Needs the workspace sourced (source devel/setup.bash), Xvfb and imagemagick.
 set -euo pipefail
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-OUT="$(realpath -m "${1:-$REPO/doc/rviz.png}")"
+OUT="$(realpath -m "${1:-$REPO/doc/img/rviz.png}")"
 WAIT="${2:-10}"
 for tool in Xvfb import roslaunch; do
   command -v "$tool" >/dev/null || { echo "rviz_screenshot: $tool not found" >&2; exit 2; }
