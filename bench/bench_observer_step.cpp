@@ -388,7 +388,7 @@ void BM_SampledEstimatorProcess(benchmark::State& state) {
 }
 BENCHMARK(BM_SampledEstimatorProcess);
 
-// The same sample with everything else the node computes from the estimator per y (issue 15):
+// The same sample with everything else the node computes from the estimator per y (the interval, v̂, residual and alarm):
 // the two certified intervals (interval_inflation.h) and the fault-diagnosis outputs
 // (diagnosis_outputs.h: v̂, r and the detector). Against BM_SampledEstimatorProcess: their cost.
 void BM_SampledEstimatorWithOutputs(benchmark::State& state) {

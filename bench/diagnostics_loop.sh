@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# /diagnostics of reset_uio_node under `rosbag play --clock --loop` (issue 14 item 6: the
+# /diagnostics of reset_uio_node under `rosbag play --clock --loop` (the diagnostics after a time jump: the
 # updater, scheduled by ROS time, went silent after the first pass: 11 messages in 45 s).
 #   bench/diagnostics_loop.sh [BAG_SECONDS=10] [PLAY_SECONDS=45] [OUT_DIR=/tmp/ruio_diag_loop]
 # Records BAG_SECONDS of the paper example's y, u (plant_sim_node, 100 Hz), then plays the

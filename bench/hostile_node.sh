@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The reliability attacks of issue 14, items 1-4, against a live reset_uio_node (paper example
+# The hostile-publisher attacks (stamps, restarts, huge values) against a live reset_uio_node (paper example
 # configs), each on a fresh master and node; writes the "Reliability" section of bench/RESULTS.md.
 #   bench/hostile_node.sh [OUT_DIR=/tmp/ruio_hostile] [--no-write]
 # RUIO_NODE_LIB=DIR runs the node with DIR first on LD_LIBRARY_PATH (e.g. an older build's
@@ -42,14 +42,14 @@ run_attack() {  # run_attack NAME SIM_TIME(true|false)
   sleep 1.5
 }
 
-run_attack stamp_max true       # item 1
-run_attack stamp_1e9 true       # item 2
-run_attack restart_1e308 false  # item 3
-run_attack reinit_1e160 false   # item 4
-run_attack y_1e300 false        # item 4
+run_attack stamp_max true       # the largest ros::Time stamp
+run_attack stamp_1e9 true       # a far-future stamp at ROS time 0
+run_attack restart_1e308 false  # a restart that overflows
+run_attack reinit_1e160 false   # a huge box through ~reinitialize
+run_attack y_1e300 false        # huge y values
 
 {
-  echo "Written by \`bench/hostile_node.sh\` (measured; issue 14 items 1-4)."
+  echo "Written by \`bench/hostile_node.sh\` (measured; the hardening of stamps, restarts and magnitudes)."
   echo
   echo "- $(machine_line)"
   echo "- reset_uio_node with the paper example configs, a fresh master and node per attack"

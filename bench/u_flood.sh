@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Floods reset_uio_node's u topic and reports its RSS before and after (issue 14 item 5: u
+# Floods reset_uio_node's u topic and reports its RSS before and after (the u history bound: u
 # stamps that did not advance were all kept, RSS 18.5 -> 51.9 MB after 600 000 of them).
 #   bench/u_flood.sh [MESSAGES=600000] [MODE=same|advancing] [OUT_DIR=/tmp/ruio_u_flood]
 # same: every u stamped t = 1000 s (one accepted, the rest input_stamp_not_increasing);

@@ -1,4 +1,4 @@
-# ruio_design benchmark config/benchmark.yaml --report=doc/benchmark.md (issue 18): the
+# ruio_design benchmark config/benchmark.yaml --report=doc/benchmark.md (which estimator for which plant): the
 # C-UIO, the R-UIO (design's pick, the auto reset floor of each sigma) and the Kalman
 # baselines on the same sampled, noisy runs. Per plant: the plant YAML (its monte_carlo:
 # box, the uncertain set and half_width of x_hat0: zero, slab_k), the observer design wrote

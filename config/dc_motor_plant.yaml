@@ -1,4 +1,4 @@
-# A DC motor with an unknown load torque (issue 18's benchmark plant), the armature-controlled
+# A DC motor with an unknown load torque (a plant of the estimator benchmark), the armature-controlled
 # motor of "Control Tutorials for MATLAB and Simulink" (CTMS, W. Messner and D. Tilbury,
 # University of Michigan / Carnegie Mellon; the "DC Motor Speed: System Modeling" page):
 #   J = 0.01 kg m^2 (rotor inertia), b = 0.1 N m s (viscous friction),

@@ -1,4 +1,4 @@
-# A car's lateral dynamics with an unknown crosswind (issue 18's benchmark plant): the
+# A car's lateral dynamics with an unknown crosswind (a plant of the estimator benchmark): the
 # single-track (bicycle) model in the lane-error coordinates of R. Rajamani, "Vehicle
 # Dynamics and Control", 2nd ed., Springer 2012, Sec. 2.5 (eq. 2.45, straight road), with
 # the passenger-car parameters of its Chapter 3 lateral-control simulations as widely

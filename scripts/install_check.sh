@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# reset_uio as a user gets it from `catkin_make install`, and nothing else (issue 16, item 4):
+# reset_uio as a user gets it from `catkin_make install`, and nothing else (the install-space check):
 #   scripts/install_check.sh WS SRC [PREFIX]
 # WS: a built catkin workspace (scripts/ruio's build/), SRC its source space, PREFIX the
 # install prefix (default: a new temporary folder, removed at the end).

@@ -2,7 +2,7 @@
 """The "Node end to end" section of bench/RESULTS.md from bench/node_bench.sh's rows.
    node_bench_section.py ROWS MACHINE [BEFORE_ROWS BEFORE_LABEL]
 ROWS: one line per phase, "run who rate sent received dropped p50 p99 max cpu late_p99 ooo".
-The goals of issue 17 item 5, judged per rate over the runs: p50 added latency (node - relay,
+The latency goals, judged per rate over the runs: p50 added latency (node - relay,
 same run) <= 50 us in every run; p99 <= 1.5x the relay's in at least two of three runs; node
 CPU <= 1.5x the relay's at 1 kHz; 0 drops. BEFORE_ROWS: the same rows of an earlier build,
 summarised beside (e.g. before a change)."""
@@ -79,7 +79,7 @@ def main():
               f"{float(r[8]):.0f} µs | {r[9]} % | {float(r[10]):.0f} µs |")
     print()
     summary(by, "Node against the relay, per run:")
-    print("Goals (issue 17 item 5):\n")
+    print("Goals (latency):\n")
     print("\n".join(goals(by)))
     if any(who == "relay_uy" for (_, who, _) in by):
         print()

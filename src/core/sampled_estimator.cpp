@@ -290,7 +290,7 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
     set.note = std::string("x_hat0 from_output refused (") + err.what() +
                "): the box corners, x_hat(0) = the box centre";
   }
-  // Every path that sets x̂ checks it (issue 14, item 3): Z(0) = x̂(0) - E y(0) overflows for
+  // Every path that sets x̂ checks it (the hardening of restarts): Z(0) = x̂(0) - E y(0) overflows for
   // y(0) = [1e308, -1e308] and x̂ = Z + E y is then NaN. The restart stays pending; x̂ and
   // the vertex set keep their values (the observers are initialised again at the next start).
   const Matrix errors = set.vertexErrors();

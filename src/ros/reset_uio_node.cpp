@@ -34,7 +34,7 @@ Vector toVector(const std::vector<double>& data) {
 // the clamp keeps derived times (t_0 + t_j) from ever throwing on rounding.
 ros::Time rosTime(double t) { return ros::Time(std::clamp(t, 0.0, kMaxStampSeconds)); }
 
-// No exception may leave a callback (issue 14, item 1): roscpp would end the node, and
+// No exception may leave a callback (the hardening of stamps): roscpp would end the node, and
 // observer.launch marks it required. Everything the callbacks call reports by value;
 // this is the last line, logged, the node carries on.
 template <class Body>

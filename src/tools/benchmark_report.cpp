@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kKalmanFactor = 2.0;  // issue 18's goal: R-UIO within 2x of the better Kalman baseline
+constexpr double kKalmanFactor = 2.0;  // the benchmark's goal: R-UIO within 2x of the better Kalman baseline
 
 std::string number(double v) { return std::isfinite(v) ? formatShort(v) : "-"; }
 

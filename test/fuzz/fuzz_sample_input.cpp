@@ -4,10 +4,10 @@
 // Checked: process() never throws; an accepted sample (not kRejected) leaves finite
 // estimate(), baselineEstimate(), vertex errors and V_i, and (bound on) no y entry beyond
 // kMaxAutoValue; a rejected one leaves them untouched. With the clock option (the node's
-// path, issue 14 items 1-2) each sample also carries a ROS time that only moves forward
+// path, the hardening of stamps) each sample also carries a ROS time that only moves forward
 // (0 until the first step, as before /clock) and goes through checkStamp first: an accepted
 // stamp fits ros::Time, and the estimator is never ahead of that clock by more than
-// max_future (one far-future stamp would wedge it). Seeds: test/fuzz/seeds/fuzz_sample_input/issue14_*.
+// max_future (one far-future stamp would wedge it). Seeds: test/fuzz/seeds/fuzz_sample_input/hostile_*.
 // At exit it prints "[fuzz_sample_input] messages M (accepted A, rejected R)": the count of
 // samples (one u, y message pair each) that went through process() in the whole run.
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 14, items 1-2 (bad_clock.test): stamps at ROS time 0 (/use_sim_time, no /clock yet).
+// The hardening of stamps (bad_clock.test): stamps at ROS time 0 (/use_sim_time, no /clock yet).
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -62,8 +62,8 @@ TEST(BadClock, StampsAtRosTimeZeroNeitherCrashNorWedgeTheNode) {
   ros::Time last;
   last.sec = 4294967295u;
   last.nsec = 999999999u;
-  send(y_pub, last, y);                         // item 1: used to abort the node
-  send(y_pub, ros::Time(1e9), y);               // item 2: used to be trusted, then wedge
+  send(y_pub, last, y);                         // the largest stamp: used to abort the node
+  send(y_pub, ros::Time(1e9), y);               // a far-future stamp: used to be trusted, then wedge
   ros::WallDuration(0.5).sleep();
   ASSERT_TRUE(ros::service::exists("/reset_uio/reinitialize", false)) << "the node died on the stamp";
   clock(100.0);                                 // the node sees ROS time 100 s before the first y

@@ -1,6 +1,6 @@
 // #3: a publisher sends every kind of bad sample; the node survives, never publishes a
 // non-finite number (~estimate, ~baseline_estimate, ~lyapunov), and /diagnostics counts each
-// rejection reason; huge finite values (issue 14, item 4) are refused and counted too.
+// rejection reason; huge finite values (max_abs_value) are refused and counted too.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -133,7 +133,7 @@ TEST_F(BadInput, EveryReasonIsCountedAndNothingNonFiniteIsPublished) {
 
 }  // namespace
 
-// Issue 14, item 4: |v| ~ 1e160 through ~reinitialize is refused naming the field, and three
+// Huge values: |v| ~ 1e160 through ~reinitialize is refused naming the field, and three
 // y of [1e300, 1e300] (which corrupted both estimates for minutes) are counted output_too_large.
 TEST_F(BadInput, HugeFiniteValuesAreRefusedAndCounted) {
   reset_uio::Reinitialize srv;

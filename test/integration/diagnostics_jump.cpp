@@ -1,4 +1,4 @@
-// Issue 14 item 6. (a) diagnostic_updater schedules by ROS time: after /clock went back
+// Diagnostics after a time jump. (a) diagnostic_updater schedules by ROS time: after /clock went back
 // 90 s it published nothing until the clock caught up again (rosbag play --clock --loop:
 // 11 messages in 45 s), so time_jump_back was never seen. Now at least one message per
 // second of ROS time after the jump, with the jump counted. (b) y lost in roscpp's queues

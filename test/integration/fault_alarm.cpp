@@ -1,6 +1,6 @@
 // Residuals and fault alarms on the live node (fault_alarm.test, fault_alarm_noisy.test): the
 // paper example with v a sine and plant_sim's sensor bias of 0.5 on y_1 from t_f = 20 s (t
-// since the plant's first sample). Asserted, as issue 15 asks: ~fault off on every sample of
+// since the plant's first sample). Asserted: ~fault off on every sample of
 // [8 s, t_f), on within 1 s after t_f and on at every sample after it (the fault lasts);
 // ~fault_active of plant_sim is the truth. Also: ~residual, ~unknown_input_estimate and the
 // estimates' x_lower/x_upper arrive, and before the fault the truth lies in the R-UIO's

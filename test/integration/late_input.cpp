@@ -1,4 +1,4 @@
-// Issue 17 item 2: u arriving after its y (5 ms, 20 ms of wall time) leaves reset_uio_node's
+// The u/y wait: u arriving after its y (5 ms, 20 ms of wall time) leaves reset_uio_node's
 // x̂ equal to an offline SampledEstimator run on the same samples in order (1e-9), and a u
 // that stops costs each later y at most sync_timeout: it is processed, counted late_input.
 #include <diagnostic_msgs/DiagnosticArray.h>

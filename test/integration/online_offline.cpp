@@ -161,7 +161,7 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
     ros::WallDuration(0.05).sleep();
   ASSERT_GT(y_pub.getNumSubscribers(), 0u);
   // The clock first, as rosbag play --clock does: until the node has a /clock, ROS time is 0
-  // and stamps beyond max_future are refused (issue 14 item 2), so a u_0 that overtook the
+  // and stamps beyond max_future are refused (the hardening of stamps), so a u_0 that overtook the
   // first /clock was dropped and the first flow took u_1 (x_hat off by 2.5e-4, seen once).
   rosgraph_msgs::Clock start;
   start.clock = ros::Time(stream.t[0]);

@@ -1,4 +1,4 @@
-// Issue 14 item 8: dynamic_reconfigure used to clamp reset_law 0/5/-1 and epsilon -1/0/1/2/Inf
+// Reconfigure refusal: dynamic_reconfigure used to clamp reset_law 0/5/-1 and epsilon -1/0/1/2/Inf
 // silently (cfg ranges) and to report NaN it had refused. Now each bad field is refused
 // with a warning on /rosout naming it, the service answers with the effective config, and
 // ~parameter_updates, the param server and ~design agree with it; a valid field in the

@@ -1,4 +1,4 @@
-// Issue 14 item 7: the node ran observer files that `ruio_design check` rejects (with L = 0
+// The design check at start-up: the node ran observer files that `ruio_design check` rejects (with L = 0
 // the error was still ~1 after 15 s and diagnostics said OK). Now the node without the
 // opt-out never comes up, and the one with allow_unchecked_design: true runs with an ERROR
 // design diagnostic that names the failing check.

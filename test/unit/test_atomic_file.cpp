@@ -1,4 +1,4 @@
-// writeFileAtomically / requireWritable (atomic_file.h, issue 14 item 10), called directly.
+// writeFileAtomically / requireWritable (atomic_file.h: all-or-nothing writes), called directly.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// ruio_design and its files (issue 14 items 9, 10): the documented exit codes, unknown keys
+// ruio_design and its files (exit codes, strict keys, atomic writes): the documented exit codes, unknown keys
 // named, output paths checked before the work, temporaries that nothing else can redirect.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -42,7 +42,7 @@ void expectError(const ToolRun& r, int code, const std::string& text) {
 
 }  // namespace
 
-// Item 9: 4 = I/O, 2 = bad arguments, 3 = bad file content, for every subcommand.
+// Exit codes: 4 = I/O, 2 = bad arguments, 3 = bad file content, for every subcommand.
 TEST(CliExitCodes, AsDocumented) {
   TempDir dir;
   const std::string missing = dir.file("missing.yaml");
@@ -74,7 +74,7 @@ TEST(CliExitCodes, AsDocumented) {
   EXPECT_FALSE(std::ifstream(dir.file("o.yaml")).good());
 }
 
-// Item 9: an unknown key in a plant or observer file is an error naming it (it was ignored).
+// Strict keys: an unknown key in a plant or observer file is an error naming it (it was ignored).
 TEST(CliUnknownKeys, NamedWithTheNearestKnownKey) {
   TempDir dir;
   std::string plant = changedYaml(dir, kPaperPlant, "p1.yaml", [](YAML::Node& r) { r["noise_sigm"] = 0.1; });
@@ -105,7 +105,7 @@ TEST(CliUnknownKeys, NamedWithTheNearestKnownKey) {
   EXPECT_EQ(ok.code, 0) << ok.err;
 }
 
-// Item 10: `design -o OK --report=BAD` wrote the observer and then failed on the report.
+// Atomic writes: `design -o OK --report=BAD` wrote the observer and then failed on the report.
 TEST(CliOutputFiles, EveryOutputPathIsCheckedBeforeAnyIsWritten) {
   TempDir dir;
   const std::string plant = onePointPlant(dir), obs = dir.file("observer.yaml");
@@ -116,7 +116,7 @@ TEST(CliOutputFiles, EveryOutputPathIsCheckedBeforeAnyIsWritten) {
   EXPECT_EQ(dir.entries(), std::set<std::string>{"plant.yaml"});
 }
 
-// Item 10: a symlink planted at FILE.tmp redirected the write into its target.
+// Atomic writes: a symlink planted at FILE.tmp redirected the write into its target.
 TEST(CliOutputFiles, APlantedTemporarySymlinkIsNotWrittenThrough) {
   TempDir dir;
   const std::string plant = onePointPlant(dir), obs = dir.file("observer.yaml");
@@ -137,7 +137,7 @@ TEST(CliOutputFiles, APlantedTemporarySymlinkIsNotWrittenThrough) {
                                                  "r.md", "r.md.tmp", "r_data"}));
 }
 
-// Item 10: a file-size limit killed the tool (SIGXFSZ) mid-write and left FILE.tmp behind.
+// Atomic writes: a file-size limit killed the tool (SIGXFSZ) mid-write and left FILE.tmp behind.
 TEST(CliOutputFiles, AFileSizeLimitFailsTheWriteAndLeavesNothing) {
   TempDir dir;
   const std::string plant = onePointPlant(dir), obs = dir.file("observer.yaml");

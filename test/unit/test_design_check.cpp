@@ -1,5 +1,5 @@
 // checkObserverDesign (design_check.h), the checks of `ruio_design check` and of the node's
-// start-up: the paper's file passes every one; each broken file of issue 14 item 7 (L = 0,
+// start-up: the paper's file passes every one; each broken file the node once ran (L = 0,
 // N != MA - KC, F definite, tau_j < 0) fails the check that names its fault, with the
 // residual or margin recomputed here from the matrices.
 #include <gtest/gtest.h>

@@ -202,7 +202,7 @@ TEST(DesignReport, FailedPicturesAreAWarning) {
     expectReportKept(ruio(args, dir), "cannot run " + dir.file("no_python3"));
   }
   // A report in a folder that does not exist is still an I/O error (exit 4), found before the
-  // design runs: nothing is written (issue 14 item 10, all or nothing).
+  // design runs: nothing is written (all or nothing).
   const ToolRun r = ruio("design '" + plant + "' -o '" + dir.file("obs2.yaml") + "' --report='" +
                              dir.file("nowhere/design.md") + "' --trials=5 --quiet",
                          dir);

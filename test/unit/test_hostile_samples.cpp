@@ -1,4 +1,4 @@
-// Issue 14, items 1-4: the stamps, restarts and magnitudes a hostile publisher used to crash,
+// The hardening of stamps, restarts and magnitudes: the stamps, restarts and magnitudes a hostile publisher used to crash,
 // wedge or poison the node with, on the core classes the node runs (checkStamp,
 // SampledEstimator, KalmanBaselines). Each test fails on the code before the fix.
 #include <gtest/gtest.h>
@@ -31,7 +31,7 @@ bool allFinite(const SampledEstimator& est) {
          est.supervisor().vertices().allFinite() && est.supervisor().lyapunov().allFinite();
 }
 
-// Item 1: the stamp (2^32 - 1 s, 999999999 ns) is 4294967296.0 s as a double; ros::Time(double)
+// The largest stamp: the stamp (2^32 - 1 s, 999999999 ns) is 4294967296.0 s as a double; ros::Time(double)
 // threw on it. Refused whatever the clock and max_future say; the last representable second is not.
 TEST(StampCheck, RefusesStampsBeyondRosTimeWhateverMaxFuture) {
   const double last = 4294967295.0 + 999999999e-9;
@@ -46,7 +46,7 @@ TEST(StampCheck, RefusesStampsBeyondRosTimeWhateverMaxFuture) {
   EXPECT_TRUE(checkStamp(std::nan(""), 0.0, 0.5).has_value());
 }
 
-// Item 2: ROS time 0 (use_sim_time before /clock) is a clock like any other: a stamp more than
+// A far-future stamp: ROS time 0 (use_sim_time before /clock) is a clock like any other: a stamp more than
 // max_future ahead of it is refused (it used to be trusted), one within it is taken.
 TEST(StampCheck, RosTimeZeroIsAClockToo) {
   const auto bad = checkStamp(1e9, 0.0, 0.5);
@@ -58,7 +58,7 @@ TEST(StampCheck, RosTimeZeroIsAClockToo) {
   EXPECT_TRUE(checkStamp(100.6, 100.0, 0.5).has_value());
 }
 
-// Item 2 end to end as the node runs it: one y stamped 1e9 s at ROS time 0, then 300 valid y
+// The far-future stamp end to end as the node runs it: one y stamped 1e9 s at ROS time 0, then 300 valid y
 // at 100 Hz from clock 100 s. Before the fix: 1e9 accepted, all 300 stamp_not_increasing.
 TEST(StampCheck, OneFarFutureStampAtClockZeroDoesNotWedgeTheEstimator) {
   SampledEstimator est(paperObserver(), paperOptions());
@@ -88,7 +88,7 @@ SampledEstimator boundOffAfterNumerical() {
   return est;
 }
 
-// Item 3: the restart right after a numerical rejection had no finiteness check: y(0) =
+// A restart that overflows: the restart right after a numerical rejection had no finiteness check: y(0) =
 // [1e308, -1e308] gave Z(0) = x̂(0) - E y(0) = Inf and x̂ = NaN, published as accepted.
 TEST(SampledEstimatorRestart, ANonFiniteRestartIsRejectedAndTheEstimateKept) {
   SampledEstimator est = boundOffAfterNumerical();
@@ -106,7 +106,7 @@ TEST(SampledEstimatorRestart, ANonFiniteRestartIsRejectedAndTheEstimateKept) {
   EXPECT_LT(est.estimate().cwiseAbs().maxCoeff(), 1e-12);  // x̂ = Z(0) + E y(0) = x̂(0) = 0
 }
 
-// Item 3 for the Kalman baselines on the same samples: they never see the refused restart
+// The overflowing restart for the Kalman baselines on the same samples: they never see the refused restart
 // and run on from the next accepted one with finite estimates.
 TEST(SampledEstimatorRestart, KalmanBaselinesStayFiniteOnTheSameStream) {
   EstimatorOptions o = paperOptions();
@@ -128,7 +128,7 @@ TEST(SampledEstimatorRestart, KalmanBaselinesStayFiniteOnTheSameStream) {
   EXPECT_NEAR(kalman.augmented()->lastTime(), 0.04, 1e-12);
 }
 
-// Item 4, the auto bound of value_bound.h on the paper's box: b = (5, 5, 10), |C| b = (5, 10),
+// Huge values, the auto bound of value_bound.h on the paper's box: b = (5, 5, 10), |C| b = (5, 10),
 // S = 10, M = 1e6 S = 1e7.
 TEST(MaxAbsValue, AutoIsAMillionTimesTheBoxScale) {
   EXPECT_DOUBLE_EQ(designValueScale(paperObserver().plant.C, paperOptions().box_lower, paperOptions().box_upper), 10.0);
@@ -145,7 +145,7 @@ TEST(MaxAbsValue, AutoIsAMillionTimesTheBoxScale) {
   EXPECT_DOUBLE_EQ(SampledEstimator(paperObserver(), huge).maxAbsValue(), 1e96);
 }
 
-// Item 4: |v| ≈ 1e160 in x_hat0, the box or ~reinitialize: refused naming the field, nothing changed.
+// Huge values: |v| ≈ 1e160 in x_hat0, the box or ~reinitialize: refused naming the field, nothing changed.
 TEST(MaxAbsValue, HugeXHat0AndBoxesAreRefusedNamingTheField) {
   EstimatorOptions o = paperOptions();
   o.x_hat0 = Vector::Constant(3, 1e160);
@@ -171,7 +171,7 @@ TEST(MaxAbsValue, HugeXHat0AndBoxesAreRefusedNamingTheField) {
   EXPECT_TRUE(allFinite(est));
 }
 
-// Item 4: three y of [1e300, 1e300] were accepted (both estimates ~1e300 for minutes,
+// Huge values: three y of [1e300, 1e300] were accepted (both estimates ~1e300 for minutes,
 // diagnostics OK). Now output_too_large, the estimates untouched; u likewise input_too_large.
 TEST(MaxAbsValue, HugeSamplesAreRejectedWithACountedReason) {
   SampledEstimator est(paperObserver(), paperOptions());
@@ -196,7 +196,7 @@ TEST(MaxAbsValue, HugeSamplesAreRejectedWithACountedReason) {
   EXPECT_FALSE(fresh.initialized());
 }
 
-// Item 4, "and of the recent outputs": an output growing 10x per sample is followed to
+// Huge values, "and of the recent outputs": an output growing 10x per sample is followed to
 // 1e6 × its last value, never beyond kMaxAutoValue; a given number is a fixed bound.
 TEST(MaxAbsValue, AutoFollowsGrowingOutputsUpToTheCeiling) {
   SampledEstimator est(paperObserver(), paperOptions());

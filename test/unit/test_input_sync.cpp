@@ -1,4 +1,4 @@
-// InputSynchronizer (issue 17 item 2): y held until the u in force at t_{k-1} has arrived
+// InputSynchronizer (the u/y wait): y held until the u in force at t_{k-1} has arrived
 // or sync_timeout passed, in order, bounded; and on the paper example at 100 Hz, a
 // SampledEstimator fed through it with u arriving late equals in-order delivery.
 #include <gtest/gtest.h>
@@ -135,7 +135,7 @@ TEST(InputSynchronizer, StampsThatDoNotAdvanceWaitOnlyInLineAndRestartForgets) {
 }
 
 // The node's path (reset_uio_node.cpp handleU/handleY) on simulated arrivals: HeldInput,
-// the synchronizer (or none: the node before issue 17), SampledEstimator.
+// the synchronizer (or none: the node before the u/y wait), SampledEstimator.
 struct Delivery {
   double h = 0.01;          // y and u period (stamps), s
   double speed = 1.0;       // wall seconds per stamp second = 1 / speed (rosbag play -r)

@@ -282,7 +282,7 @@ TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
   EXPECT_EQ(implied, 6 + 9);
 }
 
-// Issue 16: the DSDP backend (Ubuntu 20.04 has no CSDP library) gives CSDP's verdict at every
+// The DSDP backend (Ubuntu 20.04 has no CSDP library) gives CSDP's verdict at every
 // point of the default grid, as the design runs it (skip_implied, both: 325 points solved).
 // Measured on this machine: 225 feasible and 79 with F indefinite on both, no point differs;
 // on the feasible points |t_csdp - t_dsdp| ≤ 1.1e-6 and the re-checked margins.min() the same

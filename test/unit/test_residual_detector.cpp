@@ -1,4 +1,4 @@
-// ResidualDetector and the simulator's fault injection (issue 15 item 3), on the paper's
+// ResidualDetector and the simulator's fault injection, on the paper's
 // example (Section Simulation) sampled at 100 Hz as plant_sim_node runs it: x(0) = (-5, -5, 10),
 // x2 ∈ [-5, 5], u = sin t, v = 0.5 sin 2t + 0.2 (never seen by the observer).
 // r = y - C x̂ of the R-UIO; the scenarios run DiagnosisOutputs (diagnosis_outputs.h), as the

@@ -250,7 +250,7 @@ TEST(HeldInput, PicksTheInputInForceAtTheStartOfTheInterval) {
   EXPECT_DOUBLE_EQ(held.heldOver(1.5, 2.0)->coeff(0), 3.0);
 }
 
-// Issue 14 item 5: u stamps that do not advance were all kept (RSS 18.5 -> 51.9 MB after
+// The u history bound: u stamps that do not advance were all kept (RSS 18.5 -> 51.9 MB after
 // 600 000 of them); now they are refused (counted by the caller) and the count is bounded.
 TEST(HeldInput, RefusesStampsThatDoNotAdvanceAndBoundsTheCount) {
   HeldInput held(5.0, 100);

@@ -102,7 +102,7 @@ TEST(PlantYaml, NamesMissingKeyBadShapeAndNaN) {
   EXPECT_NE(gain.find("uio/gain/method"), std::string::npos) << gain;
 }
 
-// Issue 14 item 9: the file loaders name an unknown key (a typo was silently ignored); the
+// Strict keys: the file loaders name an unknown key (a typo was silently ignored); the
 // node's param tree (parse*, kAllow) shares its namespace with node keys and passes.
 TEST(ConfigYaml, UnknownKeysAreNamedByTheLoadersOnly) {
   const ObserverConfig cfg = test::paperObserver();

@@ -196,7 +196,7 @@ TEST(NodeConfig, ReconfigureDefaultsAreTheCoresDefaults) {
   EXPECT_EQ(reset_uio::ResetUIOConfig::__getMax__().epsilon, std::numeric_limits<double>::infinity());
 }
 
-// Issue 14 item 7: an observer that `ruio_design check` rejects stops the node at start-up
+// The design check at start-up: an observer that `ruio_design check` rejects stops the node at start-up
 // (the Error names the opt-out), unless allow_unchecked_design: true, which keeps the
 // failed checks for the ERROR diagnostic.
 TEST(NodeConfig, ObserverFailingTheCheckIsRefused) {
@@ -227,7 +227,7 @@ TEST(NodeConfig, ObserverFailingTheCheckIsRefused) {
   EXPECT_EQ(errorKey(p), "~allow_unchecked_design");
 }
 
-// Issue 16 item 7: rosrun without a launch file: _observer_file:= and _params_file:= give the
+// rosrun with YAML files: rosrun without a launch file: _observer_file:= and _params_file:= give the
 // node the files' keys; params on the server win over both, params_file over observer_file.
 TEST(NodeConfig, ObserverAndParamsFilesFillWhatTheServerLacks) {
   YAML::Node p(YAML::NodeType::Map);

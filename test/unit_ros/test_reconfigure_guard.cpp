@@ -1,4 +1,4 @@
-// applyReconfigure (reconfigure_guard.h), issue 14 item 8: an out-of-range or non-finite
+// applyReconfigure (reconfigure_guard.h), the reconfigure refusal: an out-of-range or non-finite
 // dynamic_reconfigure value is refused with a message naming the field, the request is left
 // holding the effective value (what the server then publishes back), the estimator keeps
 // running with it, and the valid fields of the same request still apply. No ROS master.

@@ -1,5 +1,5 @@
 #pragma once
-// The estimator benchmark of issue 18 (`ruio_design benchmark`): which estimator a plant
+// The estimator benchmark (`ruio_design benchmark`): which estimator a plant
 // with an unknown input wants. Per plant, per unknown input v (a signal of
 // signal_generator.h) and per noise σ, `trials` runs of the node's sampled path
 // (sampled_simulation.h): the plant sampled exactly at its rate by SampledPlant (u = 0, v

@@ -1,6 +1,6 @@
 #pragma once
 // What the residual r = y - C x̂ of the C-UIO (uio_design.h) can see of an additive fault
-// (issue 15, item 3; Chen & Patton ch. 3). With e = x̂ - x and ε = Z - M x:
+// (the fault alarm's reach; Chen & Patton ch. 3). With e = x̂ - x and ε = Z - M x:
 //   actuator fault f on u_j, x' = A x + B (u + e_j f) + D v:
 //     ε' = N ε - M B_j f  (LC - MA = -NM, MD = 0),  e = ε,  r = -C ε
 //     r(s) = C (sI - N)⁻¹ M B_j f(s),            DC gain  -C N⁻¹ M B_j;

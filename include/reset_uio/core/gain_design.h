@@ -1,5 +1,5 @@
 #pragma once
-// The C-UIO gain K chosen with the reset design (issue 18 item 4, `design --gain=...`):
+// The C-UIO gain K chosen with the reset design (`design --gain=...`):
 //   declared  the plant's uio: gain (designObserver as it is)
 //   lqr       LQR on the dual with uio/gain's Q, R (identity by default)
 //   optimal   the Ceres gain of gain_optimizer.h, J(K) = trace(X W₀) + w trace Σ, at the

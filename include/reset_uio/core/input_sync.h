@@ -1,6 +1,6 @@
 #pragma once
 // Which y samples may be processed now, so that the estimate does not depend on whether u
-// or y arrived first (issue 17, doc/input_sync.md). The flow over [t_{k-1}, t_k] uses the u
+// or y arrived first (the u/y wait, doc/input_sync.md). The flow over [t_{k-1}, t_k] uses the u
 // in force at t_{k-1} (HeldInput::heldOver: ZOH from each u's stamp). u stamps only advance
 // (HeldInput refuses the others) and one topic keeps its order (TCP), so once a u stamped at
 // or after t_{k-1} has arrived no later u can change that choice: y_k is ready then. Until

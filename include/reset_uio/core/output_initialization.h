@@ -2,7 +2,7 @@
 // The start of the observer: x̂(0) and the vertex set v_i of Theorem 3 (e_vi(0) = x̂(0) - v_i,
 // the true error stays in their hull while x(0) ∈ conv{v_i}). Two ways:
 //   given        x̂(0) as configured (the paper: 0) and the v_i = the corners of the box of x(0)
-//   from_output  x̂(0) consistent with the first measurement y(0) (issue 18):
+//   from_output  x̂(0) consistent with the first measurement y(0):
 //                  x̂(0) = c + C⁺ (y(0) - C c),   c = the box centre, C⁺ the pseudo-inverse
 //                (the least-norm move of c onto the measurement: y(0) in the measured directions,
 //                the centre in the others), and the v_i = the vertices of the box cut by the

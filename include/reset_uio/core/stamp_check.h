@@ -1,6 +1,6 @@
 #pragma once
 // A receiver's check of a sample stamp t (seconds) against its own clock `now` (the node's
-// ROS time), before SampledEstimator::process (issue 14, items 1-2):
+// ROS time), before SampledEstimator::process (the hardening of stamps):
 //   t is rejected (kStampInFuture) when t > now + max_future, also while now = 0 (ROS time
 //   under /use_sim_time before the first /clock): a stamp no clock has reached is not
 //   trusted, or one y stamped 1e9 s would be accepted and every later y refused as

@@ -1,5 +1,5 @@
 #pragma once
-// The unknown input v reconstructed from the state estimate (issue 15, item 2). Over one
+// The unknown input v reconstructed from the state estimate (v̂). Over one
 // sample interval [t_{k-1}, t_k] with u and v held (ZOH, as SampledPlant discretises):
 //   x_k = Φ x_{k-1} + Γ_u u_{k-1} + Γ_v v_{k-1},   [Γ_u Γ_v] = ∫₀ʰ e^{Aσ} dσ [B D],  Φ = e^{Ah},
 // so with x̂ in place of x

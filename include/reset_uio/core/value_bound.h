@@ -1,5 +1,5 @@
 #pragma once
-// The plausibility bound on magnitudes, `max_abs_value` (issue 14, item 4): every entry of
+// The plausibility bound on magnitudes, `max_abs_value` (the hardening against huge values): every entry of
 // y, u, x̂(0) and the box must satisfy |v| ≤ M. Huge but finite numbers are no data: with
 // |e| ≈ 1e160, V = eᵀPe overflows to Inf, and a y of 1e300 takes ln(1e300) ≈ 690 time
 // constants of N to forget. The rule (doc/robustness.md):

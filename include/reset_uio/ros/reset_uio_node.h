@@ -27,7 +27,7 @@
 // y lost before the callback shows as "y dropped" (header.seq holes); /diagnostics keeps
 // coming when ROS time goes back; a refused dynamic_reconfigure field keeps its effective
 // value (reconfigure_guard.h).
-// Latency (issue 17 item 5): on each y, ~estimate goes out first, right after the estimator
+// Latency (doc/latency.md): on each y, ~estimate goes out first, right after the estimator
 // step; the diagnosis and Kalman followers, the other messages (each built only for a
 // subscriber, ~fault also on a change), tf and the marker history come after it. The
 // ~markers and /diagnostics timers run on their own callback queue and thread, so they never
