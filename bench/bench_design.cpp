@@ -1,4 +1,4 @@
-// Offline design speed for the paper example (issue #3 targets on the 2-core machine):
+// Offline design speed for the paper example (the design-speed targets on the 2-core machine):
 //   BM_LmiGrid/jobs        the 1000-point default grid of Theorem 1 on CSDP   (≤ 2 s)
 //   BM_MonteCarlo/jobs     1000 trials of law 1 on the paper's printed design (≤ 1 s)
 //   BM_SingleSdp           one grid point (the SDP + re-check + LMI-stab3 + sector)

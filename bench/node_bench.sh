@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Node end to end benchmark (issue #7): signal_publisher sends the paper example u, y at
+# Node end to end benchmark: signal_publisher sends the paper example u, y at
 # 100 Hz, 1 kHz, 5 kHz to reset_uio_node (config/paper_example_observer.yaml +
 # config/paper_example_node.yaml, as launch/observer.launch loads them) and, in the same run,
 # to relay_node (bare roscpp: subscribe y, publish it). latency_probe measures drops and the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak (issue #7): reset_uio_node (paper example configs) fed the paper example stream at
+# Soak: reset_uio_node (paper example configs) fed the paper example stream at
 # 1 kHz for DURATION s in identical episodes of RUIO_SOAK_EPISODE s (default 30): after each
 # the plant restarts at x(0) behind a 1.5 s pause (> max_gap), so the node reinitialises and
 # every episode must reset the same way. Samples the node's VmRSS every RUIO_SOAK_SAMPLE s.

@@ -1,4 +1,4 @@
-// #3: a publisher sends every kind of bad sample; the node survives, never publishes a
+// Bad input: a publisher sends every kind of bad sample; the node survives, never publishes a
 // non-finite number (~estimate, ~baseline_estimate, ~lyapunov), and /diagnostics counts each
 // rejection reason; huge finite values (max_abs_value) are refused and counted too.
 #include <diagnostic_msgs/DiagnosticArray.h>

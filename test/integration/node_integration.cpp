@@ -1,4 +1,4 @@
-// #1: on the paper example the node's R-UIO converges (‖x̂ - x‖ < 0.05 after 8 s of ROS
+// Convergence: on the paper example the node's R-UIO converges (‖x̂ - x‖ < 0.05 after 8 s of ROS
 // time), resets at least once, lowers every vertex V_i at every reset, and its ‖e‖₂ is
 // below the C-UIO baseline's on the same samples.
 #include <gtest/gtest.h>

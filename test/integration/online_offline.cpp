@@ -1,4 +1,4 @@
-// #2 online = offline: the node's x̂ and reset instants on a synthetic stream equal those
+// Online = offline: the node's x̂ and reset instants on a synthetic stream equal those
 // of `ruio_design replay` on the same samples (same SampledEstimator: x̂ to 1e-6, reset
 // stamps identical), and its reset instants are within one sample period of the exact
 // `ruio_design simulate` (events located inside a step). The node's Kalman baselines

@@ -1,4 +1,4 @@
-// #4: dynamic_reconfigure switches the reset law at run time (~design and ~reset_events
+// Reconfigure and reinitialize: dynamic_reconfigure switches the reset law at run time (~design and ~reset_events
 // report it), ~reinitialize restarts the observer and its vertex set (reset_count 0, the
 // initial V_i again), and the tf2 transform world → reset_uio_estimate carries x̂.
 #include <dynamic_reconfigure/client.h>

@@ -1,4 +1,4 @@
-// Ceres-optimised C-UIO gain (issue #6): J₀ = trace(X W₀) and trace Σ against independent
+// Ceres-optimised C-UIO gain: J₀ = trace(X W₀) and trace Σ against independent
 // computations (Van Loan Gramian + exact quadrature over the box), the adjoint gradient
 // against finite differences, the Hurwitz guard, the paper example (Table tble-ISE set),
 // the weight sweep, the noise-free gain directions, and a second plant (n=4, p=3, m=2).

@@ -1,4 +1,4 @@
-// Numerical robustness of the design tool (issue #7): ill-conditioned but valid plants,
+// Numerical robustness of the design tool: ill-conditioned but valid plants,
 // a near-singular CD, a nearly singular P. Each must give a correct design, a warning
 // with the number, or a refusal naming the field: never a silently wrong observer.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Optimal C-UIO gain K (issue #6): the gain that minimises the expected estimation-error
+// Optimal C-UIO gain K: the gain that minimises the expected estimation-error
 // energy over the user's initial set, plus a measurement-noise penalty that keeps K bounded.
 // For N(K) = MA - KC Hurwitz and L(K) = K S - MAE, S = I + CE (UIO-Cond):
 //   J₀(K) = E ∫₀^∞ eᵀe dt = trace(X W₀),          NᵀX + XN + I = 0,   W₀ = E[e(0)e(0)ᵀ]

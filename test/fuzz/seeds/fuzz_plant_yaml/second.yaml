@@ -1,4 +1,4 @@
-# A second plant for the gain optimiser tests (issue #6): n = 4 states, p = 3 outputs,
+# A second plant for the gain optimiser tests: n = 4 states, p = 3 outputs,
 # m = 2 unknown inputs, q = 2 known inputs (the paper's example has n = 3, p = 2, m = 1).
 # x' = A x + B u + D v, y = C x; x4 is not measured, the unknown inputs act on x1 and x3.
 # (UIO-Cond): D full column rank, rank(CD) = rank(D) = 2; (C, MA) detectable.
