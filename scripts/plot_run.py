@@ -22,7 +22,7 @@ The Kalman baselines (doc/kalman.md) are drawn and summarised beside them when t
 them: the CSV columns x_hat_kf_1.. and x_hat_gdm_1.. (`simulate --sample-rate`), or the
 node's ~kalman_estimate and ~gdm_estimate topics in the bag.
 
-The CSV columns are those of README "CSV files": t, x_1.., x_hat_1.., x_hat_baseline_1..,
+The CSV columns are those of doc/design.md, "CSV files": t, x_1.., x_hat_1.., x_hat_baseline_1..,
 e_1.., V_1.., s_1.., e_v<j>_<i> (the older names x1, xhat1, ev1_1 are read too), and the
 certified intervals x_lower_*, x_upper_* (R-UIO), x_lower_baseline_*, x_upper_baseline_*
 (C-UIO) when present, shaded behind the states; v_hat_1.., v_1.., residual_1.., fault for fdi.png.
@@ -81,7 +81,7 @@ def fail(message):
     sys.exit(2)
 
 
-# Names `ruio_design simulate --csv` wrote before the x_1, x_hat_1, e_v1_1 convention (README, CSV files).
+# Names `ruio_design simulate --csv` wrote before the x_1, x_hat_1, e_v1_1 convention (doc/design.md, CSV files).
 LEGACY_COLUMNS = [(re.compile(r"^xhat_baseline(\d+)$"), r"x_hat_baseline_\1"), (re.compile(r"^xhat(\d+)$"), r"x_hat_\1"),
                   (re.compile(r"^ev(\d+)_(\d+)$"), r"e_v\1_\2"), (re.compile(r"^([xeVs])(\d+)$"), r"\1_\2")]
 

@@ -14,7 +14,7 @@ const char* kUsage =
     "usage: rosrun reset_uio reset_uio_node _observer_file:=observer.yaml [_params_file:=node.yaml]\n"
     "                                       [_NAME:=VALUE ...] [u:=TOPIC] [y:=TOPIC]\n"
     "       roslaunch reset_uio observer.launch observer:=observer.yaml params:=node.yaml\n"
-    "The R-UIO estimator node (README \"The ROS node\"). It subscribes u and y (reset_uio/Signal)\n"
+    "The R-UIO estimator node (doc/ros_interface.md, doc/parameters.md). It subscribes u and y (reset_uio/Signal)\n"
     "and publishes ~estimate, ~baseline_estimate, ~reset_events, ~lyapunov, ~design (latched),\n"
     "~markers, /diagnostics; service ~reinitialize; dynamic_reconfigure on ~.\n"
     "The observer (plant, uio, reset: the YAML `ruio_design design` writes) comes from the\n"

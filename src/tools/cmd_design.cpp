@@ -64,7 +64,7 @@ const char* kUsage =
     "   gain won. optimal and joint need the noisy Monte Carlo (sample_rate, noise_sigma > 0).\n"
     "4. The best is written to OBSERVER.yaml (atomically) with its lambda's, margins, LMI-stab3\n"
     "   verdict and Monte Carlo summary; the feasible-point table goes to stdout (--json: the\n"
-    "   JSON of README), the Markdown report to --report. Progress on stderr (--quiet: none).\n"
+    "   JSON of doc/design_tool.md), the Markdown report to --report. Progress on stderr (--quiet: none).\n"
     "5. --report=FILE.md also writes FILE_data/ (grid.csv, mc_runs.csv, run.csv, summary.json)\n"
     "   and, by scripts/plot_design.py (python3 + matplotlib; RUIO_PLOT_DESIGN=path overrides,\n"
     "   RUIO_PYTHON the interpreter), FILE_map.png, FILE_mc.png, FILE_run.png, linked from the\n"

@@ -1,5 +1,5 @@
 #pragma once
-// The CSV of one recorded run (README "CSV files"), as `simulate --csv` and the design
+// The CSV of one recorded run (doc/design.md, "CSV files"), as `simulate --csv` and the design
 // report's noisy run write it: per step t, x_1..x_n, x_hat_1.., x_hat_baseline_1.., e_1..,
 // V_1..V_Nv, s_1..s_Nv, the vertex errors e_v<j>_<i> (vertex j, component i; 1-based) and,
 // when the sampled run had the Kalman baselines, x_hat_kf_*, x_hat_gdm_*, v_hat_gdm_*; on the

@@ -73,7 +73,7 @@ void writeCsv(const Stream& s, const std::string& path) {
     out << s.t[k] << "," << s.u[k](0) << "," << s.y[k](0) << "," << s.y[k](1) << "\n";
 }
 
-// The replay CSV's columns named `prefix`1..count (README "CSV files", 1-based), by the
+// The replay CSV's columns named `prefix`1..count (doc/design.md "CSV files", 1-based), by the
 // row's stamp in ns; v_hat_ (the unknown input over the row's interval [t_{k-1}, t_k]) by
 // the previous row's stamp, as the node stamps ~unknown_input_estimate. Empty fields (v̂
 // not yet known) leave the row out.

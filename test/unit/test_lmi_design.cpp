@@ -81,7 +81,7 @@ TEST(LmiDesign, FeasibleCountOnDefaultGrid) {
     indefinite += s.feasible && s.f_indefinite;
   }
   // Every point with λ_f ≤ 1.1 (200), and 25 with λ_f = 2.1; none beyond. The paper's
-  // coarser solver reported 22 (see README, "Why 225 and not 22").
+  // coarser solver reported 22 (see doc/design_tool.md, "Feasibility: 225 points, not the paper's 22").
   EXPECT_EQ(feasible, 225);
   EXPECT_EQ(indefinite, 79);
   // Beyond λ_f = 2.1 the best margin is 0 up to solver accuracy (the non-strict LMIs hold

@@ -20,7 +20,7 @@ namespace {
 // 16 points by default; `small` keeps 4 (for the second criterion: the run under ASan is long).
 DesignOptions smallPaperDesign(RankCriterion criterion, bool small = false) {
   DesignOptions o = parseDesignOptions(test::paperPlant());
-  o.lmi.grid.lambda_f = {0.1, 1.1, 2.1, 6.1};  // 6.1: beyond the feasible range (README)
+  o.lmi.grid.lambda_f = {0.1, 1.1, 2.1, 6.1};  // 6.1: beyond the feasible range (doc/design_tool.md)
   o.lmi.grid.lambda_j = {0.5, 1.0};
   o.lmi.grid.tau_j = {1.0, 5.0};
   if (small) {

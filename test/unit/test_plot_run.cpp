@@ -53,7 +53,7 @@ TEST_F(PlotRun, WritesFiguresAndSummaryFromSimulateCsv) {
                 " --x0=-5,-5,10 --box-lower=-5,-5,10 --box-upper=-5,5,10 --xhat0=0,0,0 --csv=" + csv.string())
                 .code, 0);
   std::string header;
-  std::getline(std::ifstream(csv), header);  // the CSV convention (README "CSV files"), 1-based
+  std::getline(std::ifstream(csv), header);  // the CSV convention (doc/design.md "CSV files"), 1-based
   EXPECT_EQ(header.rfind("t,x_1,x_2,x_3,x_hat_1,x_hat_2,x_hat_3,x_hat_baseline_1,", 0), 0u) << header;
   EXPECT_NE(header.find(",e_3,V_1,V_2,s_1,s_2,e_v1_1,"), std::string::npos) << header;
   EXPECT_NE(header.find(",e_v2_3,x_lower_1,"), std::string::npos) << header;
