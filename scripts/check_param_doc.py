@@ -16,7 +16,8 @@ from cfg/ResetUIO.cfg (`gen.add("name", ...)`); the page marks them "yes" in its
 `reconfigure` column.
 
 The page: under `## reset_uio_node` and `## plant_sim_node`, a table whose first cell holds the
-param names in backticks, `a/{b, c}` meaning a/b and a/c.
+param names in backticks, `a/{b, c}` meaning a/b and a/c. Other pages may repeat a few params
+for their topic in a table headed `| param | ...`: each name there must be a key the node reads.
 """
 import pathlib
 import re
@@ -218,6 +219,30 @@ def doc_tables(page):
     return tables
 
 
+def copies(repo, page_path):
+    """[(page, line, key)] of the param tables elsewhere in doc/ (a table whose first header
+    cell is `param`): context for one topic, each key must still be one the node reads."""
+    found = []
+    for page in sorted((repo / "doc").rglob("*.md")):
+        if page.resolve() == page_path.resolve():
+            continue
+        in_table = False
+        for number, line in enumerate(page.read_text(errors="replace").split("\n"), 1):
+            if not line.startswith("|"):
+                in_table = False
+                continue
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if not in_table:
+                in_table = cells[0].lower() == "param"
+                header_line = number
+                continue
+            if set(line) <= set("|-: ") or number == header_line:
+                continue
+            for tok in re.findall(r"`([^`]+)`", cells[0]):
+                found += [(page.relative_to(repo), number, k) for k in expand(tok)]
+    return found
+
+
 def main():
     repo = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent)
     page_path = repo / "doc" / "parameters.md"
@@ -249,6 +274,10 @@ def main():
                 failures.append(f"{node}: `{k}` is marked reconfigure: yes but not in cfg/ResetUIO.cfg")
             for k in sorted(cfg - keys):
                 failures.append(f"{node}: `{k}` is in cfg/ResetUIO.cfg but the node does not read it at start-up")
+    node_keys = found["reset_uio_node"][0]
+    for page, number, k in copies(repo, page_path):
+        if k not in node_keys:
+            failures.append(f"{page}:{number}: `{k}` is no param of reset_uio_node")
     for line in failures:
         print("check_param_doc: " + line)
     counts = ", ".join(f"{node} {len(k)} keys" for node, (k, _) in found.items())
