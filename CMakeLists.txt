@@ -1,4 +1,4 @@
-# 3.16: Ubuntu 20.04's (Noetic). Nothing newer is used: README, "Supported platforms".
+# 3.16: Ubuntu 20.04's (Noetic). Nothing newer is used: doc/install.md, "Supported platforms".
 cmake_minimum_required(VERSION 3.13)
 project(reset_uio)
 
