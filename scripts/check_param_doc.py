@@ -8,8 +8,8 @@ The keys are taken from the C++ readers, not from a list kept here: the function
 node's private params (found by name anywhere under src/, so a file move does not matter) are
 scanned for `readX(node, "key", ...)`, `node["key"]`, `requireKey(node, "key", ...)`,
 `parseX(node, "key", ...)`, the literal key lists of `withParamFiles(params, {...})` and
-`for (... : {"a", "b"}) ... node[key]` and the KnownKeys table a `rejectUnknownKeys` names; a YAML variable assigned from `root["tf"]` reads
-`tf/...`. What this script knows is only which functions read a node's params (READERS) and
+`for (... : {"a", "b"}) ... node[key]`, and the KnownKeys table a `rejectUnknownKeys` names;
+a YAML variable assigned from `root["tf"]` reads `tf/...`. What this script knows is only which functions read a node's params (READERS) and
 where nested entries sit (ENTRY_PREFIX); a new reader called from the node's parser on its
 param tree and not listed here is an error too ("not scanned"). dynamic_reconfigure's names come
 from cfg/ResetUIO.cfg (`gen.add("name", ...)`); the page marks them "yes" in its
@@ -142,11 +142,10 @@ def keys_of(signature, body, prefix, file_text=""):
         keys.add(prefix + key)
     for var, lst in re.findall(r"withParamFiles\(\s*[\w()]*?(\w+)\)?\s*,\s*\{([^}]*)\}", body):
         keys.update(prefix + k for k in re.findall(r"\"([^\"]+)\"", lst))
-    for lst, loop_var in [(m.group(1), m.group(0)) for m in re.finditer(r"for\s*\([^:;]*:\s*\{([^}]*)\}\s*\)", body)]:
-        del loop_var
-        tail = body[body.find(lst):]
-        if re.search(r"\b(\w+)\s*\[\s*key\s*\]", tail):
-            keys.update(prefix + k for k in re.findall(r"\"([^\"]+)\"", lst))
+    # for (const char* key : {"plant", "uio"}) ... root[key]
+    for m in re.finditer(r"for\s*\([^:;]*:\s*\{([^}]*)\}\s*\)", body):
+        if re.search(r"\b\w+\s*\[\s*key\s*\]", body[m.end():]):
+            keys.update(prefix + k for k in re.findall(r"\"([^\"]+)\"", m.group(1)))
     # a node read from a key and then read by key is a map of params: keep its children only
     parents = {prefixes[v].rstrip("/") for v in assigned_from}
     return {k for k in keys if not (k in parents and any(o.startswith(k + "/") for o in keys))}
