@@ -1,4 +1,4 @@
-// #2 online = offline: the node's x̂ and reset instants on a synthetic stream equal those
+// Online = offline: the node's x̂ and reset instants on a synthetic stream equal those
 // of `ruio_design replay` on the same samples (same SampledEstimator: x̂ to 1e-6, reset
 // stamps identical), and its reset instants are within one sample period of the exact
 // `ruio_design simulate` (events located inside a step). The node's Kalman baselines
@@ -73,7 +73,7 @@ void writeCsv(const Stream& s, const std::string& path) {
     out << s.t[k] << "," << s.u[k](0) << "," << s.y[k](0) << "," << s.y[k](1) << "\n";
 }
 
-// The replay CSV's columns named `prefix`1..count (README "CSV files", 1-based), by the
+// The replay CSV's columns named `prefix`1..count (doc/design.md "CSV files", 1-based), by the
 // row's stamp in ns; v_hat_ (the unknown input over the row's interval [t_{k-1}, t_k]) by
 // the previous row's stamp, as the node stamps ~unknown_input_estimate. Empty fields (v̂
 // not yet known) leave the row out.
@@ -161,7 +161,7 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
     ros::WallDuration(0.05).sleep();
   ASSERT_GT(y_pub.getNumSubscribers(), 0u);
   // The clock first, as rosbag play --clock does: until the node has a /clock, ROS time is 0
-  // and stamps beyond max_future are refused (issue 14 item 2), so a u_0 that overtook the
+  // and stamps beyond max_future are refused (the hardening of stamps), so a u_0 that overtook the
   // first /clock was dropped and the first flow took u_1 (x_hat off by 2.5e-4, seen once).
   rosgraph_msgs::Clock start;
   start.clock = ros::Time(stream.t[0]);

@@ -81,7 +81,7 @@ TEST(LmiDesign, FeasibleCountOnDefaultGrid) {
     indefinite += s.feasible && s.f_indefinite;
   }
   // Every point with λ_f ≤ 1.1 (200), and 25 with λ_f = 2.1; none beyond. The paper's
-  // coarser solver reported 22 (see README, "Why 225 and not 22").
+  // coarser solver reported 22 (see doc/design_tool.md, "Feasibility: 225 points, not the paper's 22").
   EXPECT_EQ(feasible, 225);
   EXPECT_EQ(indefinite, 79);
   // Beyond λ_f = 2.1 the best margin is 0 up to solver accuracy (the non-strict LMIs hold
@@ -282,7 +282,7 @@ TEST(LmiDesign, ImpliedInfeasibilityAgreesWithFullSolve) {
   EXPECT_EQ(implied, 6 + 9);
 }
 
-// Issue 16: the DSDP backend (Ubuntu 20.04 has no CSDP library) gives CSDP's verdict at every
+// The DSDP backend (Ubuntu 20.04 has no CSDP library) gives CSDP's verdict at every
 // point of the default grid, as the design runs it (skip_implied, both: 325 points solved).
 // Measured on this machine: 225 feasible and 79 with F indefinite on both, no point differs;
 // on the feasible points |t_csdp - t_dsdp| ≤ 1.1e-6 and the re-checked margins.min() the same
