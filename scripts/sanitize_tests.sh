@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds reset_uio_core, ruio_design and the unit gtests (test/unit/*.cpp) with
+# Builds reset_uio_core, ruio_design and the unit gtests (test/unit/**/*.cpp) with
 # AddressSanitizer + UndefinedBehaviorSanitizer (CMake option RUIO_SANITIZE) in a workspace
 # of their own and runs every unit gtest, one JUnit XML per binary in OUT_DIR.
 #   scripts/sanitize_tests.sh OUT_DIR            (workspace: $RUIO_SAN_WS, default /tmp/ruio_ws_san)
@@ -9,7 +9,8 @@
 # file:line in the reports (-O2 -g took 4x as long to compile, 37 min here).
 # `./scripts/ruio test` runs it with OUT_DIR in its test_results, so every sanitized gtest
 # case is counted in the final `N passed, N failed` beside the normal runs.
-# Exit code: 0 all pass, 1 a test failed or a sanitizer reported, 2 bad usage / build failure.
+# Exit code: 0 all pass, 1 a test failed or a sanitizer reported (also in a child process: the
+# report files of OUT_DIR/sanitizer_logs/, exit code 86), 2 bad usage / build failure.
 # Only the core and the unit tests are built (no ROS nodes, rostests or benchmarks); the
 # tests that run ruio_design (test_cli_design, test_paper_scenario, ...) run the sanitized one.
 set -eo pipefail
@@ -29,7 +30,8 @@ if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.
 # shellcheck source=scripts/source_space.sh
 source "$REPO/scripts/source_space.sh"
 SRC="$(ruio_source_space "$WS" "$REPO")"
-mapfile -t TESTS < <(cd "$REPO/test/unit" && ls -1 *.cpp | sed 's/\.cpp$//')
+# Every test/unit/**/*.cpp, by base name (cmake/tests.cmake: GLOB_RECURSE, names unique).
+mapfile -t TESTS < <(cd "$REPO/test/unit" && find . -name '*.cpp' -printf '%f\n' | sed 's/\.cpp$//' | sort)
 SAN_FLAGS="-O1"
 if [ "${RUIO_SAN_DEBUG:-0}" = 1 ]; then SAN_FLAGS="-O1 -g1"; fi
 start=$SECONDS
@@ -47,27 +49,36 @@ BIN="$WS/devel/lib/reset_uio"
 # workspace's devel/setup.bash sourced, and LD_LIBRARY_PATH beats the binaries' RUNPATH, so the
 # sanitized tests would load the Release core (Eigen then frees with the other allocator).
 export LD_LIBRARY_PATH="$WS/devel/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-# halt_on_error makes a UBSan report fail the test (it only prints by default).
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:${ASAN_OPTIONS:-}"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+# halt_on_error makes a UBSan report fail the test (it only prints by default). Every report,
+# also one of a child process (the ruio_design a test runs, whose stderr it may keep, drop or
+# expect an exit 1 from), goes to a file under $LOGS (log_path, one per process) and exits 86,
+# no exit code a test expects: a test whose processes left such a file fails, naming it.
+LOGS="$OUT/sanitizer_logs"
+rm -rf "$LOGS"; mkdir -p "$LOGS"
+ASAN_BASE="detect_leaks=1:halt_on_error=1:abort_on_error=0:exitcode=86:${ASAN_OPTIONS:-}"
+UBSAN_BASE="print_stacktrace=1:halt_on_error=1:exitcode=86:${UBSAN_OPTIONS:-}"
 failed=0
 run_start=$SECONDS
 for t in "${TESTS[@]}"; do
   t_start=$SECONDS
   rc=0
+  export ASAN_OPTIONS="$ASAN_BASE:log_path=$LOGS/$t.asan" UBSAN_OPTIONS="$UBSAN_BASE:log_path=$LOGS/$t.ubsan"
   (cd "$REPO" && "$BIN/$t" --gtest_output="xml:$OUT/$t.xml") >"$OUT/$t.log" 2>&1 || rc=$?
-  if grep -qE "ERROR: (Address|Leak)Sanitizer|runtime error:" "$OUT/$t.log"; then
-    [ "$rc" -ne 0 ] || rc=99  # a report in a child process (ruio_design) still fails the test
+  reports=("$LOGS/$t".*)
+  [ -e "${reports[0]}" ] || reports=()
+  if [ ${#reports[@]} -gt 0 ] || grep -qE "ERROR: (Address|Leak)Sanitizer|runtime error:" "$OUT/$t.log"; then
+    [ "$rc" -ne 0 ] || rc=99  # a report of a child process: the test itself may have passed
   fi
   if [ "$rc" -ne 0 ]; then
     failed=$((failed + 1))
-    log "FAIL $t (exit $rc, $((SECONDS - t_start)) s), see $OUT/$t.log"
-    # A sanitizer abort before gtest wrote its XML: one failing case so CI still counts it.
-    if [ ! -s "$OUT/$t.xml" ] || [ "$rc" -eq 99 ]; then
-      msg=$(grep -m1 -E "ERROR: |runtime error:" "$OUT/$t.log" | sed 's/[<>&"]/_/g' || true)
+    log "FAIL $t (exit $rc, $((SECONDS - t_start)) s), see $OUT/$t.log${reports:+ and ${reports[*]}}"
+    # A sanitizer report, or an abort before gtest wrote its XML: one failing case naming it.
+    if [ ! -s "$OUT/$t.xml" ] || [ ${#reports[@]} -gt 0 ] || [ "$rc" -eq 99 ]; then
+      msg=$(cat "${reports[@]}" "$OUT/$t.log" 2>/dev/null | grep -m1 -E "ERROR: |runtime error:" | sed 's/[<>&"]/_/g' || true)
+      where="${reports[*]:-$OUT/$t.log}"
       printf '<?xml version="1.0"?>\n<testsuites><testsuite name="%s_sanitizer" tests="1" failures="1">'\
-'<testcase classname="sanitizer" name="%s"><failure message="exit %s: %s"/></testcase>'\
-'</testsuite></testsuites>\n' "$t" "$t" "$rc" "$msg" >"$OUT/${t}_sanitizer.xml"
+'<testcase classname="sanitizer" name="%s"><failure message="exit %s: %s (%s)"/></testcase>'\
+'</testsuite></testsuites>\n' "$t" "$t" "$rc" "$msg" "${where//\"/_}" >"$OUT/${t}_sanitizer.xml"
     fi
   else
     log "ok   $t ($((SECONDS - t_start)) s)"

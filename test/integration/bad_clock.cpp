@@ -79,9 +79,9 @@ TEST(BadClock, StampsAtRosTimeZeroNeitherCrashNorWedgeTheNode) {
     clock(103.0 + 0.01 * k);
     waitFor([] { return false; }, 0.02);
   }
-  // a y may overtake the u before it (two connections): an input_missing, not a wedge
-  EXPECT_GE(estimates, 300 - std::max(0, count("rejected input_missing")));
-  EXPECT_GE(estimates, 295);
+  // every one: a y that overtakes its u (two connections) waits for it (the u/y wait), or
+  // flows after sync_timeout counted late_input; none is rejected
+  EXPECT_EQ(estimates, 300) << count("rejected input_missing") << " rejected input_missing";
   EXPECT_FALSE(non_finite);
   EXPECT_EQ(count("rejected stamp_in_future"), 2);
   EXPECT_EQ(count("rejected stamp_not_increasing"), 0);

@@ -17,6 +17,7 @@
 #include "reset_uio/FaultStatus.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
+#include "spin_until.h"
 
 namespace {
 
@@ -49,6 +50,11 @@ TEST(FaultAlarm, SensorBiasRaisesTheAlarmWithinOneSecondAndNoneBefore) {
       [&](const reset_uio::Signal::ConstPtr& m) { residuals += m->data.size() == 2; });
   auto v_sub = nh.subscribe<reset_uio::Signal>("/reset_uio/unknown_input_estimate", 5000,
       [&](const reset_uio::Signal::ConstPtr& m) { v_hats += m->data.size() == 1 && std::isfinite(m->data[0]); });
+  // the plant waits for the node and this test on /y (wait_for_subscribers: 2): only once every
+  // link above is up
+  ASSERT_TRUE(reset_uio::test::linksUp({&state_sub, &truth_sub, &fault_sub, &est_sub, &r_sub, &v_sub}, 30.0))
+      << "no link to /plant_sim or the node's ~fault, ~estimate, ~residual, ~unknown_input_estimate";
+  auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(70.0);
   while (ros::ok() && ros::WallTime::now() < deadline && !(t_last >= t0 + kEnd)) {
     ros::spinOnce();

@@ -192,7 +192,8 @@ TEST(LateInput, LateUGivesTheInOrderEstimateAndAStoppedUCostsAtMostTheTimeout) {
   std::printf("reset_uio_a after u stopped: late_input %ld (expected >= %zu), longest y delay %.3f s "
               "(sync_timeout %.2f s)\n", nodes[0].late_input, late_expected, max_delay, kSyncTimeout);
   EXPECT_GE(nodes[0].late_input, static_cast<long>(late_expected));
-  EXPECT_LT(max_delay, kSyncTimeout + 5.0);  // processed, not held for ever (no timing claim)
+  // measured 0.307-0.313 s, 0.42 s once under load; this rostest runs alone (cmake/tests.cmake)
+  EXPECT_LT(max_delay, kSyncTimeout + 0.7);
 }
 
 }  // namespace

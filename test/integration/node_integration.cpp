@@ -10,6 +10,7 @@
 #include "reset_uio/ResetEvent.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
+#include "spin_until.h"
 
 namespace {
 
@@ -39,7 +40,10 @@ TEST(NodeIntegration, PaperExampleConvergesResetsAndBeatsTheBaseline) {
       [&](const reset_uio::StateEstimate::ConstPtr& m) { rec.check(m->x_hat); rec.x_hat_baseline[m->header.stamp.toSec()] = m->x_hat; });
   auto reset_sub = nh.subscribe<reset_uio::ResetEvent>("/reset_uio/reset_events", 100,
       [&](const reset_uio::ResetEvent::ConstPtr& m) { rec.resets.push_back(*m); });
-  auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });  // the plant waits for us
+  // the plant waits for the node and this test on /y: only once every link above is up
+  ASSERT_TRUE(reset_uio::test::linksUp({&state_sub, &est_sub, &base_sub, &reset_sub}, 30.0))
+      << "no link to /plant_sim/true_state or the node's estimates";
+  auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });
 
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
   double t_first = NAN;

@@ -20,6 +20,7 @@
 #include "reset_uio/ResetEvent.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
+#include "spin_until.h"
 
 namespace {
 
@@ -67,6 +68,12 @@ TEST(NoiseFloor, NoisyPlantResetsOnlyAboveTheFloorAndCountsTheSuppressed) {
             if (kv.key == "resets suppressed by floor") diagnostics_suppressed = std::stoi(kv.value);
             else if (kv.key == "noise sigma estimate") diagnostics_estimate = kv.value;
       });
+  // the plant waits for the node and this test on /y (wait_for_subscribers: 2): only once every
+  // link above is up
+  ASSERT_TRUE(reset_uio::test::linksUp({&est_sub, &base_sub, &lyap_sub, &reset_sub, &design_sub, &state_sub,
+                                        &diag_sub}, 30.0))
+      << "no link to /plant_sim/true_state, /diagnostics or the node's outputs";
+  auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(70.0);
   while (ros::ok() && ros::WallTime::now() < deadline) {
     ros::spinOnce();

@@ -39,6 +39,9 @@ TEST(ReconfigureReinit, LawChangeReinitializeAndTf) {
       [&](const reset_uio::ResetEvent::ConstPtr& m) { resets.push_back(*m); });
   auto design_sub = nh.subscribe<reset_uio::DesignSummary>("/reset_uio/design", 10,
       [&](const reset_uio::DesignSummary::ConstPtr& m) { design = *m; ++designs; });
+  // the plant waits for the node and this test on /y: only once every link above is up
+  ASSERT_TRUE(reset_uio::test::linksUp({&est_sub, &lyap_sub, &reset_sub, &design_sub}, 30.0))
+      << "no link to the node's ~estimate, ~lyapunov, ~reset_events or ~design";
   auto y_sub = nh.subscribe<reset_uio::Signal>("/y", 10, [&](const reset_uio::Signal::ConstPtr&) { (void)nh; });
   tf2_ros::Buffer tf_buffer;
   tf2_ros::TransformListener tf_listener(tf_buffer);

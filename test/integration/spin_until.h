@@ -3,6 +3,8 @@
 // wall time pass (wall time: the tests also run under /use_sim_time, and under valgrind).
 #include <ros/ros.h>
 
+#include <initializer_list>
+
 namespace reset_uio::test {
 
 template <typename Predicate>
@@ -14,6 +16,17 @@ bool spinUntil(Predicate done, double wall_seconds) {
     ros::WallDuration(0.005).sleep();
   }
   return false;
+}
+
+// The first-sample rostests: true once every subscriber of `links` has its publisher. The
+// plant (wait_for_subscribers: the node and this test on y) starts when the test subscribes to
+// y, so a test subscribes to y only after this: a link made late, under load, lost the start.
+inline bool linksUp(std::initializer_list<const ros::Subscriber*> links, double wall_seconds) {
+  return spinUntil([&] {
+    for (const ros::Subscriber* s : links)
+      if (s->getNumPublishers() == 0) return false;
+    return true;
+  }, wall_seconds);
 }
 
 }  // namespace reset_uio::test

@@ -302,7 +302,8 @@ std::string runTool(const std::string& args, int* status) {
   std::string out;
   char buf[4096];
   while (size_t k = fread(buf, 1, sizeof buf, pipe)) out.append(buf, k);
-  *status = WEXITSTATUS(pclose(pipe));
+  const int wait_status = pclose(pipe);
+  *status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;  // a signal is no exit code
   return out;
 }
 

@@ -34,12 +34,14 @@ TEST(PaperScenario, ConventionalUioMatchesTable) {
 
 TEST(PaperScenario, FirstResetTimesOfTheFourLaws) {
   const double paper[] = {0.236, 0.182, 0.193, 0.148};
-  for (int law = 1; law <= 4; ++law) EXPECT_NEAR(run(law).firstResetTime(), paper[law - 1], 0.002) << "law " << law;
+  // the paper gives 3 decimals; ours are within 0.6 ms of them (README's "to 1 ms")
+  for (int law = 1; law <= 4; ++law) EXPECT_NEAR(run(law).firstResetTime(), paper[law - 1], 0.001) << "law " << law;
 }
 
 TEST(PaperScenario, L2NormsOfLaws1And4) {
-  EXPECT_NEAR(run(1).reset.l2_norm, 5.1992, 5.1992 * 0.005);
-  EXPECT_NEAR(run(4).reset.l2_norm, 4.3270, 4.3270 * 0.005);
+  // ours -0.13 % and +0.01 % off the paper's (README's "to 0.13 %"): asserted to 0.2 %
+  EXPECT_NEAR(run(1).reset.l2_norm, 5.1992, 5.1992 * 0.002);
+  EXPECT_NEAR(run(4).reset.l2_norm, 4.3270, 4.3270 * 0.002);
   for (int law = 1; law <= 4; ++law) {
     const SimulationResult r = run(law);
     EXPECT_LT(r.reset.l2_norm, r.baseline.l2_norm) << "law " << law;
@@ -96,7 +98,7 @@ TEST(SimulateCli, JsonShapeAndExitCodes) {
     EXPECT_NE(out.find(key), std::string::npos) << key;
   const auto code = [](const std::string& args) {
     const int status = std::system((std::string(RUIO_DESIGN_EXE) + " " + args + " >/dev/null 2>&1").c_str());
-    return WEXITSTATUS(status);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // a signal is no exit code
   };
   const std::string obs = test::sourcePath("config/paper_example_observer.yaml");
   EXPECT_EQ(code("simulate " + obs + " --x0=1,2 --box-lower=0,0,0 --box-upper=1,1,1"), 2);

@@ -28,7 +28,8 @@ Output run(const std::string& cmd) {
   FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
   char buf[512];
   while (fgets(buf, sizeof buf, pipe)) out.text += buf;
-  out.code = WEXITSTATUS(pclose(pipe));
+  const int status = pclose(pipe);
+  out.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // a signal is no exit code
   return out;
 }
 
