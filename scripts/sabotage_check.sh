@@ -53,7 +53,7 @@ cp -a "$WS"/devel/lib/libreset_uio_core.so* "$SCRATCH/devel/lib/"
 # The stage as scripts/ruio runs it: make's log and status through junit_case.py.
 mkdir -p "$SCRATCH/results/extra" "$SCRATCH/results/sanitized"
 rc=0
-(cd "$SCRATCH" && catkin_make "${cfg[@]}" -k -j"$JOBS" "$ROSTEST/fast" "$GTEST/fast") \
+(cd "$SCRATCH" && catkin_make "${cfg[@]}" -j"$JOBS" --make-args -k "$ROSTEST/fast" "$GTEST/fast") \
   >"$SCRATCH/ros_tests.log" 2>&1 || rc=$?
 /usr/bin/python3 "$PKG/scripts/junit_case.py" "$SCRATCH/results/extra/ros_tests.xml" ros_tests "$rc" \
   "$((SECONDS - start))" "$SCRATCH/ros_tests.log"
