@@ -63,6 +63,10 @@ endforeach()
 # the results, build every test, run them make -j at a time), then ruio_run_tests_alone, run
 # with -j1: the rostests that hold wall-clock thresholds, each beside no other test.
 add_custom_target(ruio_run_tests_together)
-add_dependencies(ruio_run_tests_together ${RUIO_RUN_TOGETHER})
 add_custom_target(ruio_run_tests_alone)
-add_dependencies(ruio_run_tests_alone ${RUIO_RUN_ALONE})
+if(RUIO_RUN_TOGETHER)
+  add_dependencies(ruio_run_tests_together ${RUIO_RUN_TOGETHER})
+endif()
+if(RUIO_RUN_ALONE)
+  add_dependencies(ruio_run_tests_alone ${RUIO_RUN_ALONE})
+endif()
