@@ -9,8 +9,8 @@ namespace reset_uio {
 namespace {
 
 // The keys of each section (rejectUnknownKeys): extend the table when a reader learns a key.
-// plant.yaml: the top level also holds the sections other modules read (lmi_design.cpp,
-// monte_carlo.cpp) and the sampling keys (sampled_simulation.cpp).
+// plant.yaml: the top level also holds the sections and sampling keys parseDesignOptions
+// reads (design_options_io.cpp).
 const KnownKeys kPlantFileKeys = {"A", "B", "C", "D", "uio", "lmi", "monte_carlo", "sample_rate", "noise_sigma"};
 const KnownKeys kPlantUioKeys = {"Y", "gain"};
 const KnownKeys kGainKeys = {"method", "Q", "R", "K", "weight", "noise_sigma", "initial_state_box",
@@ -30,8 +30,13 @@ GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, Un
   if (!node.IsDefined() || node.IsNull()) return gain;  // LQR with identity weights
   if (!node.IsMap()) throw Error(ErrorKind::kConfig, "uio/gain", "expected a mapping {method, ...}");
   checkKeys(node, "uio/gain", kGainKeys, unknown);
-  if (node["initial_state_box"].IsDefined())  // read here for optimal, by cmd_gain for any method
-    checkKeys(node["initial_state_box"], "uio/gain/initial_state_box", kBoxKeys, unknown);
+  if (node["initial_state_box"].IsDefined()) {  // W₀'s box of x(0): optimal's, and cmd_gain's for any method
+    const YAML::Node box = node["initial_state_box"];
+    checkKeys(box, "uio/gain/initial_state_box", kBoxKeys, unknown);
+    gain.initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
+    gain.initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
+  }
+  if (node["x_hat0"]) gain.x_hat0 = readVector(node, "x_hat0", "uio/gain", n);
   const std::string method = readString(node, "method", "uio/gain", node["K"] ? "given" : "lqr");
   if (method == "lqr") {
     gain.method = GainSpec::Method::kLqr;
@@ -44,10 +49,7 @@ GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, Un
     gain.method = GainSpec::Method::kOptimal;
     gain.weight = readDouble(node, "weight", "uio/gain", gain.weight);
     gain.noise_sigma = readDouble(node, "noise_sigma", "uio/gain", declared_sigma);
-    const YAML::Node box = requireKey(node, "initial_state_box", "uio/gain");  // W₀'s box of x(0)
-    gain.initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
-    gain.initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
-    if (node["x_hat0"]) gain.x_hat0 = readVector(node, "x_hat0", "uio/gain", n);
+    requireKey(node, "initial_state_box", "uio/gain");  // W₀'s box of x(0), read above
     const std::string set = readString(node, "initial_set", "uio/gain", "uniform");
     if (set != "uniform" && set != "vertices")
       throw Error(ErrorKind::kConfig, "uio/gain/initial_set",
@@ -81,7 +83,6 @@ PlantConfig parsePlantConfig(const YAML::Node& root, UnknownKeys unknown) {
   if (!root.IsMap()) throw Error(ErrorKind::kConfig, "<root>", "the plant file must be a mapping");
   checkKeys(root, "", kPlantFileKeys, unknown);
   PlantConfig cfg;
-  cfg.root = root;
   cfg.sys = parseLinearSystem(root, "");
   const YAML::Node uio = root["uio"];
   if (!uio.IsDefined() || uio.IsNull())

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/output_initialization.h"
@@ -373,7 +374,8 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
     p.plant_file = plant_file;
     p.observer_file = observer_file;
     p.observer = loadObserverConfig(observer_file);
-    const PlantConfig plant = loadPlantConfig(plant_file);
+    const YAML::Node plant_root = loadYamlFile(plant_file);
+    const PlantConfig plant = parsePlantConfig(plant_root, UnknownKeys::kReject);  // as loadPlantConfig
     // Sizes first: Eigen's == on matrices of different sizes is an assertion (and reads past
     // the smaller one without NDEBUG's check).
     const auto same = [](const Matrix& a, const Matrix& b) {
@@ -383,8 +385,8 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
         !same(plant.sys.D, p.observer.plant.D))
       throw Error(ErrorKind::kConfig, where + "/observer",
                   observer_file + " was not designed for " + plant_file + " (A, C or D differ)");
-    p.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
-    const SamplingOptions declared = parseSamplingKeys(plant.root);
+    p.monte_carlo = parseMonteCarloSection(plant_root, plant.sys.C);
+    const SamplingOptions declared = parseSamplingKeys(plant_root);
     p.sample_rate = readPositive(node, "sample_rate", where, declared.sampled() ? declared.sample_rate : 100.0);
     p.t_end = readPositive(node, "t_end", where, p.t_end);
     p.transient = readPositive(node, "transient", where, p.transient);

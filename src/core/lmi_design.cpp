@@ -9,7 +9,6 @@
 #include "reset_uio/core/lmi_sdp.h"
 #include "reset_uio/core/number_text.h"
 #include "reset_uio/core/reset_observer.h"
-#include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
 
@@ -43,75 +42,6 @@ void LmiOptions::validate() const {
   if (sector_samples < 1)
     throw Error(ErrorKind::kConfig, "lmi/sector_samples", "must be >= 1");
   if (jobs < 1) throw Error(ErrorKind::kConfig, "jobs", "must be >= 1");
-}
-
-namespace {
-
-// The keys of plant.yaml's lmi: section (rejectUnknownKeys; extend when the reader learns one).
-// Only plant files hold it, so it is always checked.
-const KnownKeys kLmiKeys = {"margin", "sector_samples", "objective", "objective_theta", "grid"};
-const KnownKeys kLmiGridKeys = {"lambda_f", "lambda_j", "tau_j"};
-const KnownKeys kLmiAxisKeys = {"start", "step", "count"};
-
-std::vector<double> readAxis(const YAML::Node& grid, const std::string& key,
-                             const std::vector<double>& fallback) {
-  const std::string path = "lmi/grid";
-  if (!grid.IsMap() || !grid[key].IsDefined() || grid[key].IsNull()) return fallback;
-  const YAML::Node axis = grid[key];
-  std::vector<double> values;
-  if (axis.IsMap()) {  // {start, step, count}
-    const std::string where = path + "/" + key;
-    rejectUnknownKeys(axis, where, kLmiAxisKeys);
-    const double start = readDouble(axis, "start", where);
-    const double step = readDouble(axis, "step", where);
-    const int count = readInt(axis, "count", where, -1);
-    if (count < 0) throw Error(ErrorKind::kConfig, where + "/count", "missing (expected an integer >= 1)");
-    for (int i = 0; i < count; ++i) values.push_back(start + step * i);
-  } else if (axis.IsSequence() && axis.size() == 0) {
-    values.clear();
-  } else {
-    values = readDoubleList(grid, key, path);
-  }
-  if (values.empty())
-    throw Error(ErrorKind::kConfig, path + "/" + key, "has no grid point (a grid of zero points)");
-  for (double v : values)
-    if (!(v > 0.0))
-      throw Error(ErrorKind::kConfig, path + "/" + key,
-                  "every value must be > 0 (Theorem 1), got " + std::to_string(v));
-  if (key == "lambda_j")
-    for (double v : values)
-      if (v > 1.0)
-        throw Error(ErrorKind::kConfig, path + "/lambda_j",
-                    "Theorem 1 needs 0 < lambda_j <= 1, got " + std::to_string(v));
-  return values;
-}
-
-}  // namespace
-
-LmiSection parseLmiSection(const YAML::Node& plant_root) {
-  LmiSection section;
-  section.grid = defaultLmiGrid();
-  if (!plant_root.IsMap() || !plant_root["lmi"].IsDefined() || plant_root["lmi"].IsNull())
-    return section;
-  const YAML::Node lmi = plant_root["lmi"];
-  if (!lmi.IsMap()) throw Error(ErrorKind::kConfig, "lmi", "expected a mapping");
-  rejectUnknownKeys(lmi, "lmi", kLmiKeys);
-  section.options.margin = readDouble(lmi, "margin", "lmi", section.options.margin);
-  section.options.sector_samples = readInt(lmi, "sector_samples", "lmi", section.options.sector_samples);
-  section.options.objective =
-      lmiObjectiveFromString(readString(lmi, "objective", "lmi", toString(section.options.objective)));
-  section.options.objective_theta =
-      readDouble(lmi, "objective_theta", "lmi", section.options.objective_theta);
-  if (lmi["grid"].IsDefined() && !lmi["grid"].IsNull()) {
-    const YAML::Node grid = lmi["grid"];
-    if (!grid.IsMap()) throw Error(ErrorKind::kConfig, "lmi/grid", "expected a mapping with lambda_f, lambda_j, tau_j");
-    rejectUnknownKeys(grid, "lmi/grid", kLmiGridKeys);
-    section.grid.lambda_f = readAxis(grid, "lambda_f", section.grid.lambda_f);
-    section.grid.lambda_j = readAxis(grid, "lambda_j", section.grid.lambda_j);
-    section.grid.tau_j = readAxis(grid, "tau_j", section.grid.tau_j);
-  }
-  section.options.validate();
-  return section;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -10,10 +10,8 @@
 #include <utility>
 
 #include "reset_uio/core/errors.h"
-#include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/number_text.h"
-#include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
 
@@ -59,59 +57,6 @@ std::vector<int> defaultUncertainStates(const Matrix& C) {
     if (!measured) out.push_back(static_cast<int>(i));
   }
   return out;
-}
-
-// The keys of plant.yaml's monte_carlo: section (rejectUnknownKeys; extend when the reader
-// learns one). Only plant files hold it, so it is always checked.
-const KnownKeys kMonteCarloKeys = {"trials", "seed", "initial_state_box", "half_width", "uncertain",
-                                   "t_end", "dt", "epsilon", "law", "x_hat0", "slab_k"};
-const KnownKeys kMonteCarloBoxKeys = {"lower", "upper"};
-
-MonteCarloOptions parseMonteCarloSection(const YAML::Node& root, const Matrix& C) {
-  MonteCarloOptions o;
-  const long n = C.cols();
-  if (!root.IsMap() || !root["monte_carlo"].IsDefined() || root["monte_carlo"].IsNull()) {
-    o.validate(static_cast<int>(n));
-    return o;
-  }
-  const YAML::Node mc = root["monte_carlo"];
-  const std::string path = "monte_carlo";
-  if (!mc.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a mapping");
-  rejectUnknownKeys(mc, path, kMonteCarloKeys);
-  o.trials = readInt(mc, "trials", path, o.trials);
-  const double seed = readDouble(mc, "seed", path, 1.0);
-  if (seed < 0 || seed != std::floor(seed)) throw Error(ErrorKind::kConfig, path + "/seed", "expected an integer >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
-  if (mc["initial_state_box"].IsDefined() && !mc["initial_state_box"].IsNull()) {
-    const YAML::Node box = mc["initial_state_box"];
-    const std::string bp = path + "/initial_state_box";
-    if (!box.IsMap()) throw Error(ErrorKind::kConfig, bp, "expected {lower: [...], upper: [...]}");
-    rejectUnknownKeys(box, bp, kMonteCarloBoxKeys);
-    o.box_lower = readVector(box, "lower", bp, n);
-    o.box_upper = readVector(box, "upper", bp, n);
-  }
-  o.half_width = readDouble(mc, "half_width", path, o.half_width);
-  if (mc["uncertain"].IsDefined() && !mc["uncertain"].IsNull()) {
-    o.uncertain_given = true;
-    if (mc["uncertain"].IsSequence() && mc["uncertain"].size() == 0) {
-      o.uncertain.clear();
-    } else {
-      for (double v : readDoubleList(mc, "uncertain", path)) {
-        if (v != std::floor(v) || v < 1 || v > static_cast<double>(n))
-          throw Error(ErrorKind::kConfig, path + "/uncertain",
-                      "state numbers are 1-based in 1.." + std::to_string(n));
-        o.uncertain.push_back(static_cast<int>(v) - 1);
-      }
-    }
-  }
-  o.t_end = readDouble(mc, "t_end", path, o.t_end);
-  o.dt = readDouble(mc, "dt", path, o.dt);
-  o.supervisor.epsilon = readDouble(mc, "epsilon", path, o.supervisor.epsilon);
-  o.supervisor.law = resetLawFromInt(readInt(mc, "law", path, static_cast<int>(o.supervisor.law)), path + "/law");
-  o.x_hat0_mode = readInitialEstimate(mc, "x_hat0", path, n, &o.x_hat0, o.x_hat0_mode);
-  o.slab_k = readDouble(mc, "slab_k", path, o.slab_k);
-  o.validate(static_cast<int>(n));
-  return o;
 }
 
 int improvementBand(double improvement) {

@@ -10,15 +10,6 @@
 
 namespace reset_uio {
 
-DesignOptions parseDesignOptions(const PlantConfig& plant) {
-  DesignOptions options;
-  options.lmi = parseLmiSection(plant.root);
-  options.monte_carlo = parseMonteCarloSection(plant.root, plant.sys.C);
-  options.monte_carlo.sampling = parseSamplingKeys(plant.root);  // absent: the exact path
-  options.criterion = defaultCriterion(options.monte_carlo.sampling);
-  return options;
-}
-
 void DesignOptions::validate(int n) const {
   lmi.options.validate();
   monte_carlo.validate(n);

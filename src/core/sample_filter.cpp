@@ -2,26 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "reset_uio/core/errors.h"
 
 namespace reset_uio {
 
 namespace {
-
-FilterStep rejected(RejectReason reason, std::string detail) {
-  FilterStep step;
-  step.reason = reason;
-  step.detail = std::move(detail);
-  return step;
-}
-
-std::string sizeDetail(const char* what, long got, long expected) {
-  std::ostringstream out;
-  out << what << " has " << got << " entries, expected " << expected;
-  return out.str();
-}
 
 void checkSigma(double sigma) {
   if (!(std::isfinite(sigma) && sigma >= 0.0))
@@ -75,25 +61,20 @@ void SampleFilter::reset(const Vector& x_hat0, const Matrix& P0) {
 }
 
 FilterStep SampleFilter::step(const Sample& sample) {
-  if (!primed_ && !initialized_) return rejected(RejectReason::kNone, "no prior: reset(x_hat0, P0) first");
-  if (!std::isfinite(sample.t)) return rejected(RejectReason::kStampNonFinite, "stamp is not finite");
-  if (sample.y.size() != plant_.p())
-    return rejected(RejectReason::kOutputSize, sizeDetail("y", sample.y.size(), plant_.p()));
-  if (!sample.y.allFinite()) return rejected(RejectReason::kOutputNonFinite, "y has NaN/Inf");
-  if (initialized_ && sample.t <= t_last_) {
-    std::ostringstream out;
-    out << "stamp " << sample.t << " s is not after the last accepted " << t_last_ << " s";
-    return rejected(RejectReason::kStampNotIncreasing, out.str());
-  }
-  FilterStep step;
-  Vector u = sample.u;
+  if (!primed_ && !initialized_)
+    return rejectedStep<FilterStep>({RejectReason::kNone, "no prior: reset(x_hat0, P0) first"});
+  SampleRules rules;
+  rules.p = plant_.p();
+  if (initialized_) rules.after = t_last_;
   if (!primed_) {  // k ≥ 1: u is needed unless B = 0
-    if (u.size() == 0 && (plant_.q() == 0 || plant_.B.isZero(0.0))) u = Vector::Zero(plant_.q());
-    if (u.size() == 0) return rejected(RejectReason::kInputMissing, "no u held over the interval (B != 0)");
-    if (u.size() != plant_.q()) return rejected(RejectReason::kInputSize, sizeDetail("u", u.size(), plant_.q()));
-    if (!u.allFinite()) return rejected(RejectReason::kInputNonFinite, "u has NaN/Inf");
-    step.dt = sample.t - t_last_;
+    rules.input = SampleRules::Input::kHeld;
+    rules.q = plant_.q();
+    rules.input_needed = plant_.q() > 0 && !plant_.B.isZero(0.0);
   }
+  if (auto bad = checkSample(sample, rules)) return rejectedStep<FilterStep>(std::move(*bad));
+  FilterStep step;
+  Vector u = sample.u.size() == 0 ? Vector(Vector::Zero(plant_.q())) : sample.u;  // checked: B = 0
+  if (!primed_) step.dt = sample.t - t_last_;
   bool ok = false;
   try {  // the maths allocates; nothing else can throw
     ok = primed_ ? start(sample.y) : advance(step.dt, u, sample.y);
@@ -102,7 +83,8 @@ FilterStep SampleFilter::step(const Sample& sample) {
   }
   if (!ok) {
     initialized_ = primed_ = false;
-    return rejected(RejectReason::kNumerical, "estimate turned non-finite; reset() to restart");
+    return rejectedStep<FilterStep>(
+        {RejectReason::kNumerical, "estimate turned non-finite; reset() to restart"});
   }
   step.status = primed_ ? SampleStatus::kInitialized : SampleStatus::kFlowed;
   primed_ = false;

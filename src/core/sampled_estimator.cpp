@@ -14,43 +14,7 @@ namespace {
 
 constexpr int kMaxResetsPerSample = 100;  // beyond this the rest of the interval only flows
 
-bool allFinite(const Matrix& M) { return M.allFinite(); }
-
-std::string sizeDetail(const char* what, long got, long expected) {
-  std::ostringstream out;
-  out << what << " has " << got << " entries, expected " << expected;
-  return out.str();
-}
-
-EstimatorStep rejected(RejectReason reason, std::string detail) {
-  EstimatorStep step;
-  step.reason = reason;
-  step.detail = std::move(detail);
-  return step;
-}
-
 }  // namespace
-
-const char* toString(RejectReason reason) {
-  switch (reason) {
-    case RejectReason::kNone: return "none";
-    case RejectReason::kOutputSize: return "output_size";
-    case RejectReason::kOutputNonFinite: return "output_non_finite";
-    case RejectReason::kOutputTooLarge: return "output_too_large";
-    case RejectReason::kInputSize: return "input_size";
-    case RejectReason::kInputNonFinite: return "input_non_finite";
-    case RejectReason::kInputTooLarge: return "input_too_large";
-    case RejectReason::kInputMissing: return "input_missing";
-    case RejectReason::kInputStampNotIncreasing: return "input_stamp_not_increasing";
-    case RejectReason::kSourceMissing: return "source_missing";
-    case RejectReason::kStampNonFinite: return "stamp_non_finite";
-    case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
-    case RejectReason::kStampInFuture: return "stamp_in_future";
-    case RejectReason::kGap: return "gap";
-    case RejectReason::kNumerical: return "numerical";
-  }
-  return "unknown";
-}
 
 void EstimatorOptions::validate(int n) const {
   if (x_hat0.size() != 0) {
@@ -208,36 +172,25 @@ void SampledEstimator::updateNoiseEstimate(double dt, const Vector& y) {
   floor_from_estimate_ = true;
 }
 
-std::optional<EstimatorStep> SampledEstimator::validate(const Sample& sample) const {
-  if (!std::isfinite(sample.t)) return rejected(RejectReason::kStampNonFinite, "stamp is not finite");
-  if (sample.y.size() != p())
-    return rejected(RejectReason::kOutputSize, sizeDetail("y", sample.y.size(), p()));
-  if (!allFinite(sample.y)) return rejected(RejectReason::kOutputNonFinite, "y has NaN/Inf");
-  if (auto big = beyondBound(sample.y, "y", RejectReason::kOutputTooLarge,
-                             initialized_ && !restart_pending_ ? y_last_ : Vector()))
-    return big;
-  if (initialized_ && !restart_pending_ && sample.t <= t_last_) {
-    std::ostringstream out;
-    out << "stamp " << sample.t << " s is not after the last accepted " << t_last_ << " s";
-    return rejected(RejectReason::kStampNotIncreasing, out.str());
-  }
-  return std::nullopt;
-}
-
-std::optional<EstimatorStep> SampledEstimator::beyondBound(const Vector& v, const char* what,
-                                                          RejectReason reason, const Vector& last) const {
-  const bool automatic = !options_.max_abs_value.has_value();
-  const double bound = runTimeBound(max_abs_value_, automatic, last);
-  const long i = firstBeyond(v, bound);
-  if (i < 0) return std::nullopt;
-  std::ostringstream out;
-  out << what << "[" << i << "] = " << v(i) << " is beyond max_abs_value = " << bound
-      << (automatic ? " (auto: 1e6 x the box's scale or the last accepted sample's)" : "");
-  return rejected(reason, out.str());
+SampleRules SampledEstimator::rules(const Sample& sample) const {
+  const bool running = initialized_ && !restart_pending_;
+  SampleRules r;
+  r.bound_auto = !options_.max_abs_value.has_value();
+  r.p = p();
+  const Vector none;  // (no copy of y_last_)
+  r.y_bound = runTimeBound(max_abs_value_, r.bound_auto, running ? y_last_ : none);
+  if (!running) return r;
+  r.after = t_last_;
+  if (sample.t - t_last_ > options_.max_gap) return r;  // a restart: u unused
+  r.input = SampleRules::Input::kHeld;
+  r.q = q();
+  r.input_needed = needsInput();
+  r.u_bound = runTimeBound(max_abs_value_, r.bound_auto, u_last_);
+  return r;
 }
 
 EstimatorStep SampledEstimator::process(const Sample& sample) {
-  if (auto bad = validate(sample)) return *bad;
+  if (auto bad = checkSample(sample, rules(sample))) return rejectedStep<EstimatorStep>(std::move(*bad));
   if (!initialized_ || restart_pending_)
     return start(sample, RejectReason::kNone);
   if (sample.t - t_last_ > options_.max_gap) {
@@ -247,14 +200,7 @@ EstimatorStep SampledEstimator::process(const Sample& sample) {
     step.detail = out.str() + (step.detail.empty() ? "" : "; " + step.detail);
     return step;
   }
-  Vector u = sample.u;
-  if (u.size() == 0 && !needsInput()) u = Vector::Zero(q());
-  if (u.size() == 0)
-    return rejected(RejectReason::kInputMissing, "no u held over the interval (B != 0)");
-  if (u.size() != q()) return rejected(RejectReason::kInputSize, sizeDetail("u", u.size(), q()));
-  if (!allFinite(u)) return rejected(RejectReason::kInputNonFinite, "u has NaN/Inf");
-  if (auto big = beyondBound(u, "u", RejectReason::kInputTooLarge, u_last_)) return *big;
-  return advance(sample, u);
+  return advance(sample, sample.u.size() == 0 ? Vector(Vector::Zero(q())) : sample.u);  // checked: B = 0
 }
 
 void SampledEstimator::checkStart(const EstimatorOptions& options) const {
@@ -301,7 +247,8 @@ EstimatorStep SampledEstimator::start(const Sample& sample, RejectReason why) {
   if (!set.x_hat0.allFinite() || !errors.allFinite() || !V.allFinite() || !x_hat.allFinite() ||
       !x_hat_baseline.allFinite()) {
     restart_pending_ = true;
-    return rejected(RejectReason::kNumerical, "the restart's estimate would be non-finite; restarting at the next y");
+    return rejectedStep<EstimatorStep>(
+        {RejectReason::kNumerical, "the restart's estimate would be non-finite; restarting at the next y"});
   }
   initial_set_ = std::move(set);
   supervisor_.setOptions(options_.supervisor);
@@ -365,7 +312,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   if (!x_hat.allFinite() || !x_hat_baseline.allFinite() || !supervisor_.vertices().allFinite() ||
       !supervisor_.lyapunov().allFinite()) {  // finite e with V = eᵀPe overflowing: Inf on ~lyapunov
     restart_pending_ = true;  // the state is lost; the estimates keep their last values
-    return rejected(RejectReason::kNumerical, "estimate turned non-finite; restarting");
+    return rejectedStep<EstimatorStep>({RejectReason::kNumerical, "estimate turned non-finite; restarting"});
   }
   step.suppressed_by_floor = supervisor_.suppressedByFloor() - suppressed_before;
   if (!step.resets.empty()) t_last_reset_ = t_start_ + step.resets.back().t;

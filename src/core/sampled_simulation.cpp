@@ -1,3 +1,4 @@
+#include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/sampled_simulation.h"
 
 #include <cmath>
@@ -7,7 +8,6 @@
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/sampled_metrics.h"
 #include "reset_uio/core/sampled_plant.h"
-#include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio {
 
@@ -28,27 +28,6 @@ void SamplingOptions::validate() const {
   kalman.validate();
   if (kalman.mode != KalmanMode::kNone && !sampled())
     throw Error(ErrorKind::kConfig, "kalman", "needs a sample rate (the Kalman baselines are discrete filters)");
-}
-
-SamplingOptions parseSamplingKeys(const YAML::Node& root) {
-  SamplingOptions o;
-  if (!root.IsMap()) return o;
-  // An observer file written by design carries the plant's keys in its notes.
-  const bool top = root["sample_rate"].IsDefined() || root["noise_sigma"].IsDefined();
-  const bool in_notes = !top && root["notes"].IsDefined() && root["notes"].IsMap();
-  const YAML::Node node = in_notes ? root["notes"] : root;
-  const std::string path = in_notes ? "notes" : "";
-  if (node["sample_rate"].IsDefined() && !node["sample_rate"].IsNull()) {
-    o.sample_rate = readDouble(node, "sample_rate", path);
-    if (!(o.sample_rate > 0.0)) throw Error(ErrorKind::kConfig, "sample_rate", "must be a finite rate > 0 (Hz)");
-  }
-  if (const YAML::Node sigma = node["noise_sigma"]; sigma && sigma.IsScalar() && sigma.Scalar() == "auto")
-    throw Error(ErrorKind::kConfig, joinPath(path, "noise_sigma"),
-                "auto is the estimator's (node params, replay --noise-sigma=auto); here noise_sigma is "
-                "the std of the simulated noise and needs a number");
-  o.noise_sigma = readDouble(node, "noise_sigma", path, 0.0);
-  o.validate();
-  return o;
 }
 
 long sampledSteps(const SimulationOptions& options, const SamplingOptions& sampling, int n) {

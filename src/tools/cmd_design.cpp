@@ -16,6 +16,7 @@
 #include "sampling_flags.h"
 #include "start_flags.h"
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/number_text.h"
 #include "reset_uio/core/gain_design.h"
 #include "reset_uio/core/observer_design.h"
@@ -139,8 +140,8 @@ SdpBackend sdpBackendFromFlags(const CliArgs& cli, SdpBackend fallback) {
   return fallback;
 }
 
-DesignOptions options(const CliArgs& cli, const PlantConfig& plant) {
-  DesignOptions o = parseDesignOptions(plant);
+DesignOptions options(const CliArgs& cli, const YAML::Node& plant_root, const PlantConfig& plant) {
+  DesignOptions o = parseDesignOptions(plant_root, plant.sys.C);
   const int jobs = static_cast<int>(cli.getInt("jobs", 2, 1, 64));
   o.lmi.options.jobs = jobs;
   o.monte_carlo.jobs = jobs;
@@ -193,8 +194,9 @@ int run(const std::vector<std::string>& args) {
   requireWritable(out_path);
   if (cli.has("report")) requireWritable(cli.get("report", ""));
   const bool quiet = cli.has("quiet");
-  const PlantConfig plant = loadPlantConfig(plant_path);
-  const DesignOptions o = options(cli, plant);
+  const YAML::Node plant_root = loadYamlFile(plant_path);
+  const PlantConfig plant = parsePlantConfig(plant_root, UnknownKeys::kReject);  // as loadPlantConfig
+  const DesignOptions o = options(cli, plant_root, plant);
   const GainChoice gain = gainChoiceFromString(cli.get("gain", "declared"));  // an error names --gain
 
   ProgressBar grid_bar("LMI grid (" + std::to_string(o.lmi.grid.size()) + " points)", quiet);

@@ -10,6 +10,7 @@
 #include "sampling_flags.h"
 #include "start_flags.h"
 #include "reset_uio/core/config_io.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/yaml_fields.h"
 

@@ -73,17 +73,10 @@ void printGain(std::ostream& out, const std::string& title, const GainReport& g)
 
 double percentDrop(double from, double to) { return 100.0 * (from - to) / from; }
 
-// The box of x(0): flags, else uio/gain/initial_state_box of the YAML (for any gain method).
+// The box of x(0): flags, else uio/gain/initial_state_box of the YAML (parsePlantConfig reads
+// it for any gain method).
 void readInitialSet(const CliArgs& cli, const PlantConfig& plant, GainSpec* spec) {
   const long n = plant.sys.n();
-  const YAML::Node gain_node = plant.root["uio"] ? plant.root["uio"]["gain"] : YAML::Node();
-  if (spec->initial_lower.size() == 0 && gain_node && gain_node["initial_state_box"]) {
-    const YAML::Node box = gain_node["initial_state_box"];
-    spec->initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
-    spec->initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
-  }
-  if (spec->x_hat0.size() == 0 && gain_node && gain_node["x_hat0"])
-    spec->x_hat0 = readVector(gain_node, "x_hat0", "uio/gain", n);
   auto vectorFlag = [&](const std::string& flag, Vector* out) {
     if (const auto v = cli.getVector(flag)) {
       if (v->size() != n)

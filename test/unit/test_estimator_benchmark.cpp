@@ -9,6 +9,7 @@
 
 #include "paper_fixture.h"
 #include "reset_uio/core/estimator_benchmark.h"
+#include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/signal_generator.h"
 
 namespace reset_uio {

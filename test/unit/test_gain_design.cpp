@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/gain_design.h"
 #include "reset_uio/core/gain_optimizer.h"
 #include "reset_uio/core/uio_design.h"
@@ -17,7 +18,8 @@ using test::paperPlant;
 
 // The paper plant, from y(0), sampled at 100 Hz with σ = 0.05, a 2-point grid, 4 trials of 3 s.
 DesignOptions tinyOptions(const PlantConfig& plant) {
-  DesignOptions o = parseDesignOptions(plant);
+  DesignOptions o =
+      parseDesignOptions(loadYamlFile(test::sourcePath("config/paper_example_plant.yaml")), plant.sys.C);
   o.lmi.grid.lambda_f = {2.1};
   o.lmi.grid.lambda_j = {1.0};
   o.lmi.grid.tau_j = {1.0, 5.0};

@@ -275,6 +275,19 @@ TEST(GainOptimizer, SecondPlantDifferentDimensions) {
   EXPECT_TRUE(isHurwitz(d.N));
 }
 
+// The box of x(0) and x̂(0) of uio/gain are read for any method (`ruio_design gain` compares
+// the LQR gain on them), and a malformed box is refused for any method too.
+TEST(GainConfig, TheInitialBoxIsReadForAnyMethod) {
+  YAML::Node root = YAML::LoadFile(test::sourcePath("config/second_plant.yaml"));
+  root["uio"]["gain"]["method"] = "lqr";
+  const PlantConfig plant = parsePlantConfig(root);
+  EXPECT_EQ(plant.gain.method, GainSpec::Method::kLqr);
+  ASSERT_EQ(plant.gain.initial_lower.size(), 4);
+  EXPECT_EQ(plant.gain.initial_upper.size(), 4);
+  root["uio"]["gain"]["initial_state_box"].remove("upper");
+  test::expectErrorNaming("uio/gain/initial_state_box", [&] { parsePlantConfig(root); });
+}
+
 TEST(GainConfig, OptimalNeedsTheInitialBox) {
   YAML::Node root = YAML::LoadFile(test::sourcePath("config/second_plant.yaml"));
   root["uio"]["gain"]["initial_set"] = "corners";

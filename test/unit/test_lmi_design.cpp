@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/lmi_design.h"
 

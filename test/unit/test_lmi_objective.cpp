@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/lmi_sdp.h"
 

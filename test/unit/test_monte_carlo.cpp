@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/monte_carlo.h"
 

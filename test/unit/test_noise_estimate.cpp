@@ -11,6 +11,7 @@
 #include <random>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/initial_box.h"
@@ -20,6 +21,7 @@
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/sampled_plant.h"
 #include "reset_uio/core/sampled_simulation.h"
+#include "reset_uio/core/uio_design.h"
 
 namespace reset_uio {
 namespace {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/monte_carlo.h"
 #include "reset_uio/core/sampled_simulation.h"

@@ -8,10 +8,12 @@
 #include <cstdlib>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/number_text.h"
 #include "reset_uio/core/observer_design.h"
 #include "reset_uio/core/reset_observer.h"
+#include "reset_uio/core/uio_design.h"
 
 using namespace reset_uio;
 
@@ -19,7 +21,8 @@ namespace {
 
 // 16 points by default; `small` keeps 4 (for the second criterion: the run under ASan is long).
 DesignOptions smallPaperDesign(RankCriterion criterion, bool small = false) {
-  DesignOptions o = parseDesignOptions(test::paperPlant());
+  DesignOptions o = parseDesignOptions(loadYamlFile(test::sourcePath("config/paper_example_plant.yaml")),
+                                       test::paperPlant().sys.C);
   o.lmi.grid.lambda_f = {0.1, 1.1, 2.1, 6.1};  // 6.1: beyond the feasible range (README)
   o.lmi.grid.lambda_j = {0.5, 1.0};
   o.lmi.grid.tau_j = {1.0, 5.0};
@@ -255,13 +258,14 @@ TEST(ObserverDesign, NoisyCriteriaNeedTheSampledMonteCarlo) {
 // A plant file declaring its noise gets the noisy default criterion and a design whose
 // choice follows the steady_rms rule, checked against the summaries of every ranked point.
 TEST(ObserverDesign, DeclaredNoiseRanksBySteadyRmsThenTransientGain) {
-  YAML::Node root = YAML::Clone(test::paperPlant().root);
+  const YAML::Node paper = loadYamlFile(test::sourcePath("config/paper_example_plant.yaml"));
+  YAML::Node root = YAML::Clone(paper);
   root["sample_rate"] = 100.0;
   root["noise_sigma"] = 0.05;
   const PlantConfig plant = parsePlantConfig(root);
-  DesignOptions o = parseDesignOptions(plant);
+  DesignOptions o = parseDesignOptions(root, plant.sys.C);
   EXPECT_EQ(o.criterion, RankCriterion::kSteadyRms);
-  EXPECT_EQ(parseDesignOptions(test::paperPlant()).criterion, RankCriterion::kBoth);  // no noise: the paper's
+  EXPECT_EQ(parseDesignOptions(paper, plant.sys.C).criterion, RankCriterion::kBoth);  // no noise: the paper's
   const DesignOptions small = smallPaperDesign(RankCriterion::kBoth, true);
   o.lmi = small.lmi;
   o.monte_carlo.trials = 4;

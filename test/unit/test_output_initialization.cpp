@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
 #include "reset_uio/core/lyapunov.h"

@@ -13,6 +13,7 @@
 #include "reset_uio/core/sampled_plant.h"
 #include "reset_uio/core/signal_generator.h"
 #include "reset_uio/core/simulator.h"
+#include "reset_uio/core/uio_design.h"
 
 namespace reset_uio {
 namespace {

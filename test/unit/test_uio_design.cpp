@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "paper_fixture.h"
+#include "reset_uio/core/design_options_io.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/lmi_design.h"
 #include "reset_uio/core/monte_carlo.h"

@@ -10,23 +10,10 @@
 
 #include "reset_uio/core/augmented_kalman.h"
 #include "reset_uio/core/gillijns_de_moor.h"
+#include "reset_uio/core/kalman_options.h"
 #include "reset_uio/core/sampled_estimator.h"
 
 namespace reset_uio {
-
-enum class KalmanMode { kNone, kAugmented, kGdm, kBoth };
-// "none" | "augmented" | "gdm" | "both"; Error(kConfig, "kalman") otherwise.
-KalmanMode kalmanModeFromString(const std::string& text);
-const char* toString(KalmanMode mode);
-
-struct KalmanOptions {
-  KalmanMode mode = KalmanMode::kNone;
-  double q_v = kDefaultKalmanQv;
-  double v_variance0 = kDefaultKalmanVVariance0;
-  bool augmented() const { return mode == KalmanMode::kAugmented || mode == KalmanMode::kBoth; }
-  bool gdm() const { return mode == KalmanMode::kGdm || mode == KalmanMode::kBoth; }
-  void validate() const;  // Error(kConfig, "q_v" / "v_variance0")
-};
 
 // P0 = E[(x(0) - x̂(0))(x(0) - x̂(0))ᵀ] for x(0) uniform on the box, independent axes:
 // diag((c_i - x̂_i)² + (upper_i - lower_i)²/12), c the box centre. It is the uniform's

@@ -11,7 +11,6 @@
 // t > margin and the eigenvalue re-check of the three LMIs in double precision agrees.
 // LmiOptions::objective picks another solution of the same LMIs after that solve
 // (max_sector: min trace F; min_jump: min ‖PH‖₂; both keeping t ≥ θ t*): lmi_sdp.h.
-#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <functional>
@@ -63,15 +62,11 @@ struct LmiOptions {
   void validate() const;       // Error(kConfig, "lmi/..." or "jobs") naming the option
 };
 
-// `lmi:` section of plant.yaml (all optional):
-//   lmi: {margin: 1e-6, sector_samples: 20000, objective: max_margin, objective_theta: 0.1,
-//         grid: {lambda_f: [0.1, 1.1] | {start: 0.1, step: 1, count: 10}, lambda_j: ..., tau_j: ...}}
-// Errors name the key (lmi/grid/lambda_j ...); a grid axis with no point is an error.
+// The plant file's `lmi:` section (parseLmiSection, design_options_io.h).
 struct LmiSection {
   LmiGrid grid;
   LmiOptions options;
 };
-LmiSection parseLmiSection(const YAML::Node& plant_root);
 
 // (LMI-stab3): the τ_w > 0 that maximises λ_min(HᵀFH + τ_w F) (concave in τ_w).
 // Verdict with tol = 1e-6·‖F‖₂·max(1, ‖H‖₂²): holds (λ_min > tol), marginal

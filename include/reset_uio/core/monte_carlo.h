@@ -12,8 +12,6 @@
 // feas-sol rows 5-6), the bands 0-20 … 80-100 % (runs below 20 %, worse ones included,
 // fall in the first band, ≥ 80 % in the last; as the paper's rows, which sum to 100), the
 // averages, and the share that got worse by more than 1 % (the paper omits it).
-#include <yaml-cpp/yaml.h>
-
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -54,12 +52,6 @@ struct MonteCarloOptions {
 
 // States not measured directly: i whose unit vector e_iᵀ is not a row of C (paper: x2).
 std::vector<int> defaultUncertainStates(const Matrix& C);
-
-// `monte_carlo:` section of plant.yaml (all optional):
-//   {trials: 1000, seed: 1, initial_state_box: {lower: [...], upper: [...]},
-//    half_width: 5, uncertain: [2] (1-based state numbers), t_end: 20, dt: 0.05,
-//    x_hat0: [0, ..] (default 0) | from_output, slab_k: 3}
-MonteCarloOptions parseMonteCarloSection(const YAML::Node& plant_root, const Matrix& C);
 
 struct RunComparison {
   RunMetrics baseline, reset;

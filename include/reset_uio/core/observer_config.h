@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "reset_uio/core/uio_design.h"
+#include "reset_uio/core/cuio_design.h"
 
 namespace reset_uio {
 

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "reset_uio/core/config_io.h"
 #include "reset_uio/core/lmi_design.h"
 #include "reset_uio/core/monte_carlo.h"
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/uio_design.h"
 
 namespace reset_uio {
 
+// Typed: parseDesignOptions (design_options_io.h) reads them from the plant file.
 struct DesignOptions {
   LmiSection lmi;                 // grid and LMI options (lmi/jobs: processes for the grid)
   MonteCarloOptions monte_carlo;  // trials, seed, supervisor law, ... (jobs: threads)
@@ -28,11 +29,6 @@ struct DesignOptions {
   // "reset_penalty" (negative or not finite); the sections validate their own options.
   void validate(int n) const;
 };
-
-// The plant file's lmi: and monte_carlo: sections and its sample_rate / noise_sigma keys;
-// criterion steady_rms when the plant declares noise (sample_rate and noise_sigma > 0: a
-// design for real data must not lose to the C-UIO once the transient is over), else both.
-DesignOptions parseDesignOptions(const PlantConfig& plant);
 
 // One feasible grid point and, when F is indefinite, its Monte Carlo ranking.
 struct DesignCandidate {

@@ -5,8 +5,8 @@
 // which gives the error jump e⁺ = H e with H = A_R - A_R M + M (error-dynamic).
 // The flow is exact for u held and y linear between samples (discretization.h).
 // With an empty A_R it is the C-UIO (C-Obs), and jump() is refused.
+#include "reset_uio/core/cuio_design.h"
 #include "reset_uio/core/discretization.h"
-#include "reset_uio/core/uio_design.h"
 
 namespace reset_uio {
 

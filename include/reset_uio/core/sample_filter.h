@@ -1,18 +1,18 @@
 #pragma once
 // The common face of the Kalman baselines (augmented_kalman.h, gillijns_de_moor.h): a
-// discrete filter run on the very samples the R-UIO gets (Sample of sampled_estimator.h:
+// discrete filter run on the very samples the R-UIO gets (Sample of sample_check.h:
 // y(t_k) and the u held over [t_{k-1}, t_k]). reset(x̂0, P0) sets the prior; the next
 // accepted sample is the filter's k = 0 (a measurement update of the prior, nothing
 // predicted), every later one predicts over h = t_k - t_{k-1} (any h > 0: the step is
 // re-discretised when h changes) and updates with y_k.
 // The plant's y carries white noise of std σ per output (sampled_plant.h), so R = σ² I;
 // for σ = 0 R = kMinMeasurementVariance I keeps the innovation covariance invertible.
-// Bad samples are rejected with a reason (the SampledEstimator's RejectReason) and leave
+// Bad samples are rejected with a reason (checkSample, as the SampledEstimator) and leave
 // the filter untouched: never a throw, never a non-finite estimate.
 #include <string>
 
 #include "reset_uio/core/linear_system.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sample_check.h"
 
 namespace reset_uio {
 

@@ -35,6 +35,7 @@
 #include "reset_uio/core/output_initialization.h"
 #include "reset_uio/core/reset_event.h"
 #include "reset_uio/core/reset_observer.h"
+#include "reset_uio/core/sample_check.h"
 #include "reset_uio/core/vertex_supervisor.h"
 
 namespace reset_uio {
@@ -60,37 +61,7 @@ struct EstimatorOptions {
   void validate(int n) const;     // Error(kConfig/kSize/kNonFinite) naming the option
 };
 
-// One measurement: y(t) and the known input u held over [t_{k-1}, t_k] (ZOH). u may be
-// empty when B = 0 (or q = 0); it is unused on a sample that (re)initialises.
-struct Sample {
-  double t = 0.0;
-  Vector u, y;
-};
-
-enum class SampleStatus { kInitialized, kFlowed, kReset, kRejected };
-
-// Why a sample was rejected, or (kGap, kReinitRequested) why it restarted the observer.
-enum class RejectReason {
-  kNone,
-  kOutputSize,        // y.size() != p
-  kOutputNonFinite,   // NaN/Inf in y
-  kOutputTooLarge,    // an entry of y beyond max_abs_value (value_bound.h)
-  kInputSize,         // u.size() != q
-  kInputNonFinite,    // NaN/Inf in u
-  kInputTooLarge,     // an entry of u beyond max_abs_value (value_bound.h)
-  kInputMissing,      // B ≠ 0 and no u held over the interval (the caller's HeldInput)
-  kInputStampNotIncreasing,  // a u stamp not after the newest held one (set by the caller:
-                             // HeldInput::push refused it)
-  kSourceMissing,     // a standard-message source gave no value: a field absent from its
-                      // message, or no sample at the y stamp (set by the caller: input_sources.h)
-  kStampNonFinite,    // t is NaN/Inf
-  kStampNotIncreasing,// t ≤ the last accepted t
-  kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)
-  kGap,               // t - t_{k-1} > max_gap: restarted at this sample (not a rejection)
-  kNumerical          // the estimate would turn non-finite: restarted at the next sample
-};
-constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kNumerical) + 1;
-const char* toString(RejectReason reason);  // snake_case: "output_size", "gap", ...
+// Sample, SampleStatus and RejectReason: sample_check.h (one check for every consumer).
 
 struct EstimatorStep {
   SampleStatus status = SampleStatus::kRejected;
@@ -170,10 +141,9 @@ class SampledEstimator {
   int q() const { return config_.plant.q(); }
 
  private:
-  std::optional<EstimatorStep> validate(const Sample& sample) const;
-  // `reason` naming the entry of v (y or u) beyond runTimeBound(M, auto, last), or nothing.
-  std::optional<EstimatorStep> beyondBound(const Vector& v, const char* what, RejectReason reason,
-                                           const Vector& last) const;
+  // What `sample` must satisfy (sample_check.h): y always; u when it flows (not at a start or
+  // after a gap); the bounds runTimeBound(M, auto, the last accepted y / u).
+  SampleRules rules(const Sample& sample) const;
   EstimatorStep start(const Sample& sample, RejectReason why);  // detail: initial_set_.note
   void checkStart(const EstimatorOptions& options) const;        // from_output's work limit
   double checkMagnitudes(const EstimatorOptions& options) const; // M; x̂(0), box within it

@@ -13,9 +13,7 @@
 #include <cstdint>
 #include <optional>
 
-#include <yaml-cpp/yaml.h>
-
-#include "reset_uio/core/kalman_baselines.h"
+#include "reset_uio/core/kalman_options.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/simulator.h"
@@ -36,11 +34,6 @@ struct SamplingOptions {
   // baselines need a sample rate), or KalmanOptions::validate's field.
   void validate() const;
 };
-
-// The optional top-level keys `noise_sigma` (std, units of y) and `sample_rate` (Hz) of a
-// plant or observer YAML (or, without them, of its notes: design writes them there);
-// absent keys keep the defaults (continuous, no noise). Error naming the key if bad.
-SamplingOptions parseSamplingKeys(const YAML::Node& root);
 
 // The number of steps t_end · rate of a sampled run (samples k = 0 .. steps), the options
 // validated: Error naming the option ("x0", "t_end", "sample_rate", ...).

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "reset_uio/core/cuio_design.h"
 #include "reset_uio/core/linear_system.h"
 
 namespace reset_uio {
@@ -19,16 +20,19 @@ struct GainSpec {
   double weight = 1.0;        // kOptimal: weight of the noise term (see gain_optimizer.h)
   double noise_sigma = 0.0;   // kOptimal: σ of white measurement noise on y (uio/gain/noise_sigma,
                               // else the plant file's top-level noise_sigma)
-  // kOptimal: the known set of x(0) that W₀ = E[e(0)e(0)ᵀ] averages over (gain_optimizer.h).
+  // kOptimal: the known set of x(0) that W₀ = E[e(0)e(0)ᵀ] averages over (gain_optimizer.h);
+  // the box and x̂(0) are read for any method (`ruio_design gain` compares the gains on them).
   Vector initial_lower, initial_upper;  // box of x(0); lower_i = upper_i pins x_i
   Vector x_hat0;                        // the observer's x̂(0) (empty = 0)
   bool initial_vertices = false;        // W₀ over the box corners, not uniform on the box
 };
 
-struct CuioDesign {
-  Matrix E, M, N, G, L, K;
-  Matrix Y;  // the free matrix the design used
-  std::vector<std::string> warnings;  // numerical concerns of a design that was accepted
+// The plant file's design input, typed (parsePlantConfig, config_io.h): the plant and its
+// uio: section.
+struct PlantConfig {
+  LinearSystem sys;
+  Matrix Y;
+  GainSpec gain;
 };
 
 // Conditioning limits of CD, whose pseudo-inverse builds E: above kCdWarnCondition the
