@@ -15,8 +15,6 @@ constexpr double kFadingDecayShare = 0.25;  // 1/T_f = |α(N)| / 4
 constexpr double kTailContraction = 0.5;    // ‖e^{T1/T_f} |e^{N T1}|‖_∞ ≤ this on [0, T1]
 constexpr long kQuadratureSteps = 4000;     // per [0, T1]
 constexpr double kQuadratureMargin = 1.02;  // the trapezoid rule on |·| (kinks at zeros)
-constexpr double kGainTolerance = 0.05;     // relative change of h before Σ₁ is recomputed
-constexpr double kPeriodWindow = 1.0;       // s, the EWMA of the period Σ₁ is taken at
 constexpr double kSameStep = 1e-12;         // relative: a cached e^{-dt/T} is reused (as CachedDiscretizer)
 
 bool sameStep(double dt, double cached) { return std::abs(dt - cached) <= kSameStep * cached; }
@@ -29,17 +27,6 @@ double curvatureNoiseStd(double h1, double h2) {
 }
 
 }  // namespace
-
-Matrix estimateNoiseCovariance(const ObserverConfig& config, double h) {
-  if (!(std::isfinite(h) && h > 0.0))
-    throw Error(ErrorKind::kInput, "dt", "the sample period must be finite and > 0");
-  const DiscreteStep step = discretize(config.cuio.N, config.cuio.L, h);  // y linear: Γ₀, Γ₁
-  const Matrix B_xi = step.Phi * step.Gamma1 + step.Gamma0 - step.Gamma1;  // ξ_{k+1} = Φ ξ_k + B_ξ n_k
-  const Matrix Q = B_xi * B_xi.transpose();
-  const Matrix Xi = solveDiscreteLyapunov(step.Phi, 0.5 * (Q + Q.transpose()), "interval Ξ").X;
-  const Matrix direct = step.Gamma1 - config.cuio.E;                      // x̂-noise = ξ_k + (Γ₁ - E) n_k
-  return Xi + direct * direct.transpose();                                // Σ₁
-}
 
 Matrix fadingGain(const Matrix& N, const Matrix& L, double T_f) {
   const double alpha = spectralAbscissa(N);
@@ -169,17 +156,11 @@ Vector SamplingErrorBound::residualReset() const { return G_f_ * robust_bar_ + j
 Vector SamplingErrorBound::baseline() const { return G_f_ * delta_bar_; }
 
 void NoiseIntervalTerm::addStep(double dt) {
-  if (!(dt > 0.0 && std::isfinite(dt))) return;
-  ++count_;
-  if (!sameStep(dt, weight_dt_)) {  // a fixed rate pays one expm1 in all
-    weight_ = -std::expm1(-dt / kPeriodWindow);
-    weight_dt_ = dt;
-  }
-  h_mean_ += std::max(1.0 / static_cast<double>(count_), weight_) * (dt - h_mean_);
-  if (h_cached_ > 0.0 && std::abs(h_mean_ - h_cached_) <= kGainTolerance * h_cached_) return;
+  period_.add(dt);
+  if (!period_.due()) return;
   try {
-    unit_std_ = estimateNoiseCovariance(config_, h_mean_).diagonal().cwiseMax(0.0).cwiseSqrt();
-    h_cached_ = h_mean_;
+    unit_std_ = estimateNoiseCovariance(config_, period_.mean()).diagonal().cwiseMax(0.0).cwiseSqrt();
+    period_.taken();
   } catch (const Error&) {  // e.g. a period so short Φ ≈ I: keep the last Σ₁, never throw
   }
 }

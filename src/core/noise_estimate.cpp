@@ -5,25 +5,10 @@
 #include <string>
 
 #include "reset_uio/core/errors.h"
-#include "reset_uio/core/lyapunov.h"
 
 namespace reset_uio {
 
 namespace {
-
-constexpr double kGainTolerance = 0.05;  // relative change of h before ρ(h) is recomputed
-constexpr double kPeriodWindow = 1.0;    // s, the EWMA of the sample period ρ is taken at
-
-// I + C E, the direct path of the noise into y - C x̂; refused when it vanishes.
-Matrix directNoiseMap(const ObserverConfig& config) {
-  const Matrix& C = config.plant.C;
-  const Matrix direct = Matrix::Identity(C.rows(), C.rows()) + C * config.cuio.E;
-  if (!(direct.norm() > 1e-9 * std::max(1.0, (C * config.cuio.E).norm())))
-    throw Error(ErrorKind::kConfig, "noise_sigma",
-                "auto cannot estimate sigma for this design: I + C E = 0 (rank CD = p, the unknown "
-                "input reaches every output), so y - C x_hat carries no direct noise; give a number");
-  return direct;
-}
 
 // The mean of x over the samples so far, an EWMA of time constant `window` once there are
 // enough: α = max(1/count, 1 - e^{-dt/window}).
@@ -36,18 +21,6 @@ double weight(long count, double dt, double window) {
 double noiseGateWindow(const Matrix& N) {
   const double alpha = spectralAbscissa(N);
   return alpha < 0.0 && std::isfinite(alpha) ? 0.25 / -alpha : 1.0;  // T_g = 1 / (4 |α(N)|)
-}
-
-Matrix residualCovariance(const ObserverConfig& config, double h) {
-  if (!(std::isfinite(h) && h > 0.0))
-    throw Error(ErrorKind::kInput, "dt", "the sample period must be finite and > 0");
-  const Matrix& C = config.plant.C;
-  const DiscreteStep step = discretize(config.cuio.N, config.cuio.L, h);  // y linear: Γ₀, Γ₁
-  const Matrix B_xi = step.Phi * step.Gamma1 + step.Gamma0 - step.Gamma1;  // ξ_{k+1} = Φ ξ_k + B_ξ n_k
-  const Matrix D_r = directNoiseMap(config) - C * step.Gamma1;            // r = D_r n_k - C ξ_k
-  const Matrix Q = B_xi * B_xi.transpose();
-  const Matrix Xi = solveDiscreteLyapunov(step.Phi, 0.5 * (Q + Q.transpose()), "residual Ξ").X;
-  return D_r * D_r.transpose() + C * Xi * C.transpose();                  // R₁ = D_r D_rᵀ + C Ξ₁ Cᵀ
 }
 
 NoiseEstimator::NoiseEstimator(const ObserverConfig& config, double window)
@@ -77,10 +50,10 @@ double NoiseEstimator::outputBound() {
   return cv_.colwise().squaredNorm().maxCoeff();  // max_i ‖C e_vi‖²
 }
 
-double NoiseEstimator::gain(double h) {
-  if (rho_h_ == 0.0 || std::abs(h - rho_h_) > kGainTolerance * rho_h_) {
-    rho_ = residualCovariance(config_, h).trace();  // ρ(h) = trace R₁
-    rho_h_ = h;
+double NoiseEstimator::gain() {
+  if (period_.due()) {
+    rho_ = residualCovariance(config_, period_.mean()).trace();  // ρ(h̄) = trace R₁
+    period_.taken();
   }
   return rho_;
 }
@@ -88,7 +61,7 @@ double NoiseEstimator::gain(double h) {
 bool NoiseEstimator::add(double dt, const Vector& residual) {
   gate_open_ = false;
   if (!started_ || !(std::isfinite(dt) && dt > 0.0)) return false;
-  h_mean_ += weight(++h_count_, dt, kPeriodWindow) * (dt - h_mean_);  // ρ's period, jitter smoothed
+  period_.add(dt);  // ρ's period, jitter smoothed
   work_.noalias() = flow_.step(dt).Phi * vertices_;  // e_vi ← e^{N dt} e_vi
   vertices_.swap(work_);
   b2_ = outputBound();  // ‖C e_k‖² ≤ b_k²
@@ -111,7 +84,7 @@ bool NoiseEstimator::add(double dt, const Vector& residual) {
   }
   double rho = 0.0;
   try {
-    rho = gain(h_mean_);
+    rho = gain();
   } catch (const Error&) {  // e.g. a period so short Φ ≈ I: skip the sample, never throw
     return false;
   }

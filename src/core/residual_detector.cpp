@@ -15,8 +15,6 @@ namespace reset_uio {
 
 namespace {
 
-constexpr double kPeriodWindow = 1.0;      // s, the EWMA of the sample period R₁ is taken at
-constexpr double kPeriodTolerance = 0.05;  // relative move of the period before R₁ is recomputed
 constexpr double kTimeTolerance = 1e-6;    // s: hold times compared to stamps (ns) at ~1e9 s
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -86,23 +84,18 @@ void ResidualDetector::restart() {
 }
 
 bool ResidualDetector::refreshCovariance(double dt) {
-  if (std::isfinite(dt) && dt > 0.0 && dt <= kPeriodWindow) {  // a gap is no period
-    ++h_count_;
-    h_mean_ += std::max(1.0 / static_cast<double>(h_count_), -std::expm1(-dt / kPeriodWindow)) *
-               (dt - h_mean_);
-  }
-  if (h_mean_ <= 0.0) return cov_h_ > 0.0;
-  if (cov_h_ > 0.0 && std::abs(h_mean_ - cov_h_) <= kPeriodTolerance * cov_h_) return true;
+  period_.add(dt);
+  if (!period_.due()) return period_.hasModel();
   try {
-    const Matrix R1 = residualCovariance(config_, h_mean_);
+    const Matrix R1 = residualCovariance(config_, period_.mean());
     const Eigen::SelfAdjointEigenSolver<Matrix> eig(0.5 * (R1 + R1.transpose()));
-    if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) return cov_h_ > 0.0;
+    if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite()) return period_.hasModel();
     V_ = eig.eigenvectors();
     lambda_ = eig.eigenvalues().cwiseMax(0.0);  // ascending; R₁ ⪰ 0
-    cov_h_ = h_mean_;
+    period_.taken();
   } catch (const std::exception&) {  // keep the last one (if any): never throw per sample
   }
-  return cov_h_ > 0.0;
+  return period_.hasModel();
 }
 
 double ResidualDetector::exceedance(const Vector& r, double b, double sigma) {

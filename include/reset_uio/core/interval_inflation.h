@@ -38,6 +38,7 @@
 // the auto reset floor stops them once the hull is at the noise level (noise_floor.h).
 #include "reset_uio/core/discretization.h"
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/sampled_noise.h"
 
 namespace reset_uio {
 
@@ -55,9 +56,8 @@ constexpr int kRobustSteps = 5;
 // with σ̂ a 1.8 s detection delay, against 0.8 s with σ declared).
 constexpr double kSigmaRise = 1.1;
 
-// Σ₁ = Cov(x̂ error from noise) / σ² of the sampled C-UIO at period h (above).
-// Error(kInput, "dt") for h not finite > 0, the Stein solver's errors otherwise.
-Matrix estimateNoiseCovariance(const ObserverConfig& config, double h);
+// Σ₁ = Cov(x̂ error from noise) / σ² of the sampled C-UIO at period h (above):
+// estimateNoiseCovariance, sampled_noise.h.
 
 // G_f = ∫₀^∞ |e^{N σ} L| e^{σ/T_f} dσ (n×p), by the trapezoid rule on a fine grid (+1 %).
 // Error(kNotHurwitz, "N") unless N is Hurwitz with 1/T_f < |α(N)|.
@@ -102,7 +102,7 @@ class SamplingErrorBound {
   double r_jump_robust_ = 0.0;           // r⁺ of residualReset()
 };
 
-// k σ √(Σ₁)_jj, Σ₁ cached per period (recomputed when the period's 1 s EWMA moves by > 5 %).
+// k σ √(Σ₁)_jj, Σ₁ cached per period (SamplePeriodCache: when the period's 1 s EWMA moves by > 5 %).
 class NoiseIntervalTerm {
  public:
   NoiseIntervalTerm() = default;
@@ -116,9 +116,7 @@ class NoiseIntervalTerm {
  private:
   ObserverConfig config_;
   Vector unit_std_;
-  double h_cached_ = 0.0, h_mean_ = 0.0;
-  double weight_dt_ = 0.0, weight_ = 0.0;  // 1 - e^{-dt/1 s} for the last dt (cached)
-  long count_ = 0;
+  SamplePeriodCache period_;
 };
 
 }  // namespace reset_uio

@@ -58,6 +58,7 @@
 // the estimate is kept: σ belongs to the sensor, not to the run.
 #include "reset_uio/core/discretization.h"
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/sampled_noise.h"
 
 namespace reset_uio {
 
@@ -69,10 +70,7 @@ constexpr double kNoiseOutlier = 16.0;              // s > kNoiseOutlier · v is
 // T_g of the gate's EWMAs S, B: 1 / (4 |α(N)|), α(N) = max Re λ(N) (1 s if N is not Hurwitz).
 double noiseGateWindow(const Matrix& N);
 
-// R₁ = E[r rᵀ] / σ² of the sampled C-UIO at period h (above). Error(kConfig, "noise_sigma")
-// when I + C E = 0 (rank CD = p: the residual carries no direct noise, auto makes no sense),
-// Error(kInput, "dt") for h not finite > 0, the Stein solver's errors otherwise.
-Matrix residualCovariance(const ObserverConfig& config, double h);
+// R₁ = E[r rᵀ] / σ² of the sampled C-UIO at period h (above): residualCovariance, sampled_noise.h.
 
 class NoiseEstimator {
  public:
@@ -96,8 +94,7 @@ class NoiseEstimator {
   double window() const { return window_; }
 
  private:
-  double gain(double h);                    // ρ(h), cached within 5 % of h (ρ moves O(h)),
-                                            // at the 1 s EWMA of the period (jitter costs nothing)
+  double gain();                            // ρ(h̄) at the period cache's h̄ (sampled_noise.h)
   double outputBound();                     // b² = max_i ‖C e_vi‖²
 
   ObserverConfig config_;
@@ -107,9 +104,8 @@ class NoiseEstimator {
   bool started_ = false, gate_open_ = false;
   long used_ = 0, gate_count_ = 0, outliers_ = 0;
   double v_ = 0.0, S_ = 0.0, B_ = 0.0, b2_ = 0.0, hold_left_ = 0.0;
-  double rho_h_ = 0.0, rho_ = 0.0;          // ρ at period rho_h_ (0: not yet)
-  double h_mean_ = 0.0;                     // EWMA of the sample period
-  long h_count_ = 0;
+  double rho_ = 0.0;                        // ρ at the period the cache took it at
+  SamplePeriodCache period_;
 };
 
 }  // namespace reset_uio

@@ -49,6 +49,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/sampled_noise.h"
 
 namespace reset_uio {
 
@@ -120,8 +121,7 @@ class ResidualDetector {
   double chi2_ = 0.0;                  // χ²_p(1 - α)
   Matrix V_;                           // eigenvectors of R₁ (columns)
   Vector lambda_, rotated_;            // λ(R₁); Vᵀ r (scratch)
-  double cov_h_ = 0.0, h_mean_ = 0.0;  // period R₁ is at; EWMA of the period
-  long h_count_ = 0;
+  SamplePeriodCache period_{1.0};  // R₁'s period (a dt above 1 s is a gap, no period)
   bool started_ = false;
   double t_last_ = 0.0;
   double t_change_ = 0.0;              // first sample of the current run above / below θ
