@@ -22,26 +22,11 @@ constexpr ChoiceName kChoiceNames[] = {{GainChoice::kDeclared, "declared"},
                                        {GainChoice::kOptimal, "optimal"},
                                        {GainChoice::kJoint, "joint"}};
 
-GainSpec lqrSpec(const GainSpec& declared) {
-  GainSpec spec;  // method kLqr with the file's weights
-  spec.Q = declared.Q;
-  spec.R = declared.R;
-  return spec;
-}
-
 GainSpec givenSpec(const Matrix& K) {
   GainSpec spec;
   spec.method = GainSpec::Method::kGiven;
   spec.K = K;
   return spec;
-}
-
-// The Ceres gain for σ and w from the LQR start (as designCuio's method optimal, but with
-// the W₀ of the design's start).
-Matrix optimalGain(const PlantConfig& plant, const Matrix& W0, double sigma, double weight) {
-  const CuioDesign lqr = designCuio(plant.sys, plant.Y, lqrSpec(plant.gain));
-  const GainObjective objective(plant.sys, lqr.E, W0, sigma, weight);
-  return optimizeObserverGain(objective, lqr.K).K;
 }
 
 bool sameRms(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
@@ -76,7 +61,7 @@ Matrix designInitialErrorMoment(const PlantConfig& plant, const DesignOptions& o
 
 std::vector<GainCandidate> gainCandidates(const PlantConfig& plant, const DesignOptions& options, GainChoice choice) {
   if (choice == GainChoice::kDeclared) return {{"declared", plant.gain}};
-  const CuioDesign lqr = designCuio(plant.sys, plant.Y, lqrSpec(plant.gain));
+  const CuioDesign lqr = lqrCuio(plant.sys, plant.Y, plant.gain);
   if (choice == GainChoice::kLqr) return {{"lqr", givenSpec(lqr.K)}};
   const double sigma = options.monte_carlo.sampling.sampled() ? options.monte_carlo.sampling.noise_sigma : 0.0;
   if (!(sigma > 0.0 && plant.gain.weight > 0.0))
@@ -84,9 +69,11 @@ std::vector<GainCandidate> gainCandidates(const PlantConfig& plant, const Design
                 std::string(toString(choice)) + " needs the sampled Monte Carlo with noise_sigma > 0 (sample_rate "
                 "and noise_sigma in the plant file, or --sample-rate / --noise-sigma) and uio/gain weight > 0: "
                 "the Ceres gain is tuned for that noise");
-  const Matrix W0 = designInitialErrorMoment(plant, options);
+  const Matrix W0 = designInitialErrorMoment(plant, options);  // the design's start's W₀
+  // The Ceres gain for σ and w from the LQR start.
+  auto optimal = [&](double w) { return givenSpec(optimalGainFromLqr(plant.sys, lqr, W0, sigma, w).K); };
   if (choice == GainChoice::kOptimal)
-    return {{"optimal w=" + formatShort(plant.gain.weight), givenSpec(optimalGain(plant, W0, sigma, plant.gain.weight))}};
+    return {{"optimal w=" + formatShort(plant.gain.weight), optimal(plant.gain.weight)}};
   std::vector<GainCandidate> out;
   if (plant.gain.method == GainSpec::Method::kLqr) {
     out.push_back({"lqr (declared)", givenSpec(lqr.K)});
@@ -96,7 +83,7 @@ std::vector<GainCandidate> gainCandidates(const PlantConfig& plant, const Design
   }
   for (double factor : kJointWeights) {
     const double w = factor * plant.gain.weight;
-    out.push_back({"optimal w=" + formatShort(w), givenSpec(optimalGain(plant, W0, sigma, w))});
+    out.push_back({"optimal w=" + formatShort(w), optimal(w)});
   }
   return out;
 }

@@ -233,4 +233,10 @@ GainOptimization optimizeObserverGain(const GainObjective& objective, const Matr
   return result;
 }
 
+GainOptimization optimalGainFromLqr(const LinearSystem& sys, const CuioDesign& lqr, const Matrix& W0,
+                                    double noise_sigma, double weight, const GainOptimizerOptions& options) {
+  const GainObjective objective(sys, lqr.E, W0, noise_sigma, weight);
+  return optimizeObserverGain(objective, lqr.K, options);
+}
+
 }  // namespace reset_uio

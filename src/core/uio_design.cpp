@@ -102,6 +102,13 @@ CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& 
   return d;
 }
 
+CuioDesign lqrCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& weights) {
+  GainSpec lqr;  // method kLqr
+  lqr.Q = weights.Q;
+  lqr.R = weights.R;
+  return designCuio(sys, Y, lqr);
+}
+
 CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& gain) {
   const Matrix E = uioE(sys, Y);
   const int n = sys.n(), p = sys.p();
@@ -141,14 +148,11 @@ CuioDesign designCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& 
         throw Error(ErrorKind::kConfig, "uio/gain/noise_sigma",
                     "method optimal needs noise_sigma > 0 and weight > 0: without the noise "
                     "term J0 has no minimiser and K runs off to infinity");
-      const Matrix K_lqr =
-          lqrObserverGain(MA, sys.C, gain.Q.size() ? gain.Q : Matrix::Identity(n, n),
-                          gain.R.size() ? gain.R : Matrix::Identity(p, p));
       const Matrix W0 = initialErrorMoment(gain.x_hat0.size() ? gain.x_hat0 : Vector::Zero(n),
                                            gain.initial_lower, gain.initial_upper,
                                            gain.initial_vertices);
-      const GainObjective objective(sys, E, W0, gain.noise_sigma, gain.weight);
-      return finish(cuioFromGain(sys, Y, E, optimizeObserverGain(objective, K_lqr).K));
+      const Matrix K = optimalGainFromLqr(sys, lqrCuio(sys, Y, gain), W0, gain.noise_sigma, gain.weight).K;
+      return finish(cuioFromGain(sys, Y, E, K));
     }
   }
   throw Error(ErrorKind::kConfig, "uio/gain/method", "unknown gain method");

@@ -122,10 +122,7 @@ int run(const std::vector<std::string>& args) {
   if (options.max_iterations < 1) throw UsageError("--max-iterations must be >= 1");
 
   // LQR start gain: the design with the YAML's Q, R (identity by default).
-  GainSpec lqr_spec;
-  lqr_spec.Q = spec.Q;
-  lqr_spec.R = spec.R;
-  const CuioDesign lqr = designCuio(plant.sys, plant.Y, lqr_spec);
+  const CuioDesign lqr = lqrCuio(plant.sys, plant.Y, spec);
   const Matrix W0 =
       initialErrorMoment(spec.x_hat0, spec.initial_lower, spec.initial_upper, spec.initial_vertices);
   const GainObjective objective(plant.sys, lqr.E, W0, spec.noise_sigma, spec.weight);
@@ -156,7 +153,7 @@ int run(const std::vector<std::string>& args) {
     return kOk;
   }
 
-  const GainOptimization opt = optimizeObserverGain(objective, lqr.K, options);
+  const GainOptimization opt = optimalGainFromLqr(plant.sys, lqr, W0, spec.noise_sigma, spec.weight, options);
   const GainReport opt_report{opt.K, opt.optimum};
   const double bound = spec.weight > 0.0 ? lqr_report.value.trace_sigma +
                                                (lqr_report.value.J0 - opt.optimum.J0) / spec.weight
@@ -201,8 +198,7 @@ int run(const std::vector<std::string>& args) {
                 << "       w         J0   trace(Sigma)          J      |K|_F   max|eig(N)|  iter  conv\n";
     for (long i = 0; i < weights.size(); ++i) {
       if (weights(i) < 0.0) throw UsageError("--sweep weights must be >= 0");
-      const GainObjective objective_w(plant.sys, lqr.E, W0, spec.noise_sigma, weights(i));
-      const GainOptimization r = optimizeObserverGain(objective_w, lqr.K, options);
+      const GainOptimization r = optimalGainFromLqr(plant.sys, lqr, W0, spec.noise_sigma, weights(i), options);
       const double fastest = Eigen::EigenSolver<Matrix>(r.optimum.N, false).eigenvalues().cwiseAbs().maxCoeff();
       out["sweep"].push_back({{"weight", weights(i)}, {"J0", r.optimum.J0},
                               {"trace_sigma", r.optimum.trace_sigma}, {"J", r.optimum.J},

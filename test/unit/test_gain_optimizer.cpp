@@ -275,6 +275,20 @@ TEST(GainOptimizer, SecondPlantDifferentDimensions) {
   EXPECT_TRUE(isHurwitz(d.N));
 }
 
+// One "optimal gain from the LQR start": designCuio's method optimal is optimalGainFromLqr
+// from lqrCuio, to the bit (the design's candidates and `ruio_design gain` call the same).
+TEST(GainOptimizer, OptimalGainFromTheLqrStartIsOne) {
+  const PlantConfig plant = loadPlantConfig(test::sourcePath("config/second_plant.yaml"));
+  const CuioDesign lqr = lqrCuio(plant.sys, plant.Y, plant.gain);
+  const CuioDesign lqr_spec = designCuio(plant.sys, plant.Y, GainSpec{});  // Q, R: identity in the file
+  EXPECT_EQ(lqr.K, lqr_spec.K);
+  const Matrix W0 = initialErrorMoment(plant.gain.x_hat0, plant.gain.initial_lower,
+                                       plant.gain.initial_upper, plant.gain.initial_vertices);
+  const GainOptimization r = optimalGainFromLqr(plant.sys, lqr, W0, plant.gain.noise_sigma, plant.gain.weight);
+  EXPECT_EQ(r.K_start, lqr.K);
+  EXPECT_EQ(designCuio(plant.sys, plant.Y, plant.gain).K, r.K);  // YAML: method optimal
+}
+
 // The box of x(0) and x̂(0) of uio/gain are read for any method (`ruio_design gain` compares
 // the LQR gain on them), and a malformed box is refused for any method too.
 TEST(GainConfig, TheInitialBoxIsReadForAnyMethod) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "reset_uio/core/cuio_design.h"
 #include "reset_uio/core/linear_system.h"
 
 namespace reset_uio {
@@ -109,5 +110,12 @@ struct GainOptimization {
 // Throws Error(kSolver, "gain optimizer") if Ceres fails outright.
 GainOptimization optimizeObserverGain(const GainObjective& objective, const Matrix& K_start,
                                       const GainOptimizerOptions& options = {});
+
+// The optimal gain from the LQR start, as designCuio's method optimal, the design's gain
+// candidates (gain_design.h) and `ruio_design gain` all take it: J of (sys, lqr.E, W₀, σ, w)
+// minimised from lqr.K, lqr the C-UIO with the LQR gain (lqrCuio, uio_design.h).
+GainOptimization optimalGainFromLqr(const LinearSystem& sys, const CuioDesign& lqr, const Matrix& W0,
+                                    double noise_sigma, double weight,
+                                    const GainOptimizerOptions& options = {});
 
 }  // namespace reset_uio

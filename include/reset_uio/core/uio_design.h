@@ -68,6 +68,10 @@ Matrix lqrObserverGain(const Matrix& MA, const Matrix& C, const Matrix& Q, const
 CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& E,
                         const Matrix& K);
 
+// The C-UIO with the LQR gain of the spec's Q, R (identity when empty; its method is not
+// looked at): the start of the optimal gain (optimalGainFromLqr, gain_optimizer.h).
+CuioDesign lqrCuio(const LinearSystem& sys, const Matrix& Y, const GainSpec& weights);
+
 // Full design: validate, E and M, detectability of (C, MA), K by the spec, N Hurwitz,
 // then verifyCuioIdentities. cond(CD) > kCdWarnCondition lands in warnings.
 // Method kOptimal starts from LQR and needs gain_optimizer (designCuio handles it there).
