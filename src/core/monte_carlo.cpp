@@ -1,15 +1,13 @@
 #include "reset_uio/core/monte_carlo.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <random>
-#include <thread>
 #include <utility>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/fork_pool.h"
 #include "reset_uio/core/initial_box.h"
 #include "reset_uio/core/number_text.h"
 
@@ -123,57 +121,91 @@ SimulationOptions monteCarloTrialOptions(const ObserverConfig& config, const Mon
   return sim;
 }
 
+namespace {
+
+// A trial's RunComparison as a fork-pool record (fork_pool.h): its index, the four observers'
+// RunMetrics (kalman and gdm with a presence flag) and the reset count; the improvements are
+// computed from the metrics where the record is read.
+constexpr size_t kMetricsLength = 4;
+constexpr size_t kTrialRecordLength = 1 + 4 * kMetricsLength + 2 + 1;
+
+void putMetrics(Record& r, size_t at, const RunMetrics& m) {
+  r[at] = m.l2_norm;
+  r[at + 1] = m.settling_time;
+  r[at + 2] = m.transient_l2;
+  r[at + 3] = m.steady_rms;
+}
+
+RunMetrics getMetrics(const Record& r, size_t at) { return {r[at], r[at + 1], r[at + 2], r[at + 3]}; }
+
+void trialRecord(Record& r, int k, const SimulationResult& result) {
+  r.assign(kTrialRecordLength, 0.0);
+  r[0] = k;
+  putMetrics(r, 1, result.baseline);
+  putMetrics(r, 1 + kMetricsLength, result.reset);
+  r[1 + 4 * kMetricsLength] = result.kalman.has_value();
+  r[2 + 4 * kMetricsLength] = result.gdm.has_value();
+  if (result.kalman) putMetrics(r, 1 + 2 * kMetricsLength, *result.kalman);
+  if (result.gdm) putMetrics(r, 1 + 3 * kMetricsLength, *result.gdm);
+  r[3 + 4 * kMetricsLength] = static_cast<double>(result.resets.size());
+}
+
+RunComparison fromTrialRecord(const Record& r) {
+  RunComparison c;
+  c.baseline = getMetrics(r, 1);
+  c.reset = getMetrics(r, 1 + kMetricsLength);
+  if (r[1 + 4 * kMetricsLength] != 0.0) c.kalman = getMetrics(r, 1 + 2 * kMetricsLength);
+  if (r[2 + 4 * kMetricsLength] != 0.0) c.gdm = getMetrics(r, 1 + 3 * kMetricsLength);
+  c.l2_improvement = improvement(c.baseline.l2_norm, c.reset.l2_norm);
+  c.ts_improvement = improvement(c.baseline.settling_time, c.reset.settling_time);
+  c.resets = static_cast<int>(r[3 + 4 * kMetricsLength]);
+  return c;
+}
+
+}  // namespace
+
 MonteCarloSummary runMonteCarlo(const ObserverConfig& config, const MonteCarloOptions& o,
                                 const TrialProgress& progress, std::vector<RunComparison>* runs_out) {
   const int n = config.plant.n();
   o.validate(n);
   const Matrix X0 = monteCarloInitialStates(n, o);
   std::vector<RunComparison> runs(static_cast<size_t>(o.trials));
-  std::atomic<int> next{0}, done{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-
-  auto worker = [&] {
-    for (int k = next++; k < o.trials; k = next++) {
-      try {
-        const SimulationOptions sim = monteCarloTrialOptions(config, o, X0.col(k));
-        SamplingOptions sampling = o.sampling;
-        sampling.noise_seed += static_cast<std::uint64_t>(k);
-        const SimulationResult r = o.sampling.sampled() ? simulateSampled(config, sim, sampling)
-                                                        : simulate(config, sim);
-        RunComparison& c = runs[static_cast<size_t>(k)];
-        c.baseline = r.baseline;
-        c.reset = r.reset;
-        c.kalman = r.kalman;
-        c.gdm = r.gdm;
-        c.l2_improvement = improvement(r.baseline.l2_norm, r.reset.l2_norm);
-        c.ts_improvement = improvement(r.baseline.settling_time, r.reset.settling_time);
-        c.resets = static_cast<int>(r.resets.size());
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = o.trials;
-      }
-      ++done;
-    }
+  std::vector<bool> have(runs.size(), false);
+  int done = 0;
+  auto store = [&](const Record& r) {
+    const size_t k = static_cast<size_t>(r[0]);
+    if (k >= runs.size() || have[k]) return;
+    runs[k] = fromTrialRecord(r);
+    have[k] = true;
+    if (progress) progress(++done, o.trials);  // in the calling thread
   };
-  const int jobs = std::max(1, std::min(o.jobs, o.trials));
-  if (jobs == 1 && !progress) {
-    worker();
-  } else {
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    if (progress) {
-      // Progress is reported from the calling thread only.
-      while (done < o.trials && !error) {
-        progress(done, o.trials);
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      }
+  Record buffer;  // one per process, reused
+  auto trial = [&](size_t k, Record& record) {
+    const SimulationOptions sim = monteCarloTrialOptions(config, o, X0.col(static_cast<long>(k)));
+    SamplingOptions sampling = o.sampling;
+    sampling.noise_seed += static_cast<std::uint64_t>(k);
+    trialRecord(record, static_cast<int>(k),
+                o.sampling.sampled() ? simulateSampled(config, sim, sampling) : simulate(config, sim));
+  };
+  // The trials over o.jobs processes: the one parallel mechanism of the core (fork_pool.h),
+  // which the LMI grid needs (CSDP's static state) and the trials can share: they are
+  // independent, seeded by their index, and return a few numbers each. Results are the same
+  // for any jobs; a worker that dies only costs its trials, which are run here below.
+  ForkPoolJob job;
+  job.tasks = runs.size();
+  job.jobs = o.jobs;
+  job.record_length = kTrialRecordLength;
+  job.run = [&](size_t k, const EmitRecord& emit) {
+    trial(k, buffer);
+    emit(buffer);
+  };
+  job.receive = store;
+  runForkPool(job);  // an error of the caller's own share is rethrown here
+  for (size_t k = 0; k < runs.size(); ++k)
+    if (!have[k]) {  // a worker's that did not arrive: again here (its error, if any, is thrown)
+      trial(k, buffer);
+      store(buffer);
     }
-    for (auto& t : threads) t.join();
-  }
-  if (error) std::rethrow_exception(error);
-  if (progress) progress(o.trials, o.trials);
 
   MonteCarloSummary s;
   s.trials = o.trials;

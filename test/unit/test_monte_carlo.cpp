@@ -72,20 +72,64 @@ TEST(MonteCarlo, PaperDesignLaw1MatchesThePaper) {
   EXPECT_GE(s.l2_improved_share, s.both_improved_share);
 }
 
-TEST(MonteCarlo, ThreadsDoNotChangeResults) {
-  MonteCarloOptions o;
-  o.trials = 60;
+void expectSameMetrics(const RunMetrics& a, const RunMetrics& b, size_t i) {
+  EXPECT_EQ(a.l2_norm, b.l2_norm) << i;
+  EXPECT_EQ(a.settling_time, b.settling_time) << i;
+  EXPECT_EQ(a.transient_l2, b.transient_l2) << i;
+  EXPECT_EQ(a.steady_rms, b.steady_rms) << i;
+}
+
+// Every field of every trial, bit for bit, whether the trials run here or come back from
+// worker processes as records (fork_pool.h); progress reaches the total in the calling thread.
+void expectSameRuns(MonteCarloOptions o, int jobs) {
   std::vector<RunComparison> serial, parallel;
+  o.jobs = 1;
   runMonteCarlo(test::paperObserver(), o, {}, &serial);
-  o.jobs = 2;
-  int last = 0;
-  runMonteCarlo(test::paperObserver(), o, [&](int done, int) { last = done; }, &parallel);
-  EXPECT_EQ(last, 60);
+  o.jobs = jobs;
+  int last = 0, calls = 0;
+  runMonteCarlo(test::paperObserver(), o, [&](int done, int) { last = done; ++calls; }, &parallel);
+  EXPECT_EQ(last, o.trials);
+  EXPECT_EQ(calls, o.trials);  // once per trial
   ASSERT_EQ(serial.size(), parallel.size());
   for (size_t i = 0; i < serial.size(); ++i) {
-    EXPECT_EQ(serial[i].reset.l2_norm, parallel[i].reset.l2_norm) << i;
-    EXPECT_EQ(serial[i].reset.settling_time, parallel[i].reset.settling_time) << i;
+    expectSameMetrics(serial[i].baseline, parallel[i].baseline, i);
+    expectSameMetrics(serial[i].reset, parallel[i].reset, i);
+    ASSERT_EQ(serial[i].kalman.has_value(), parallel[i].kalman.has_value()) << i;
+    ASSERT_EQ(serial[i].gdm.has_value(), parallel[i].gdm.has_value()) << i;
+    if (serial[i].kalman) expectSameMetrics(*serial[i].kalman, *parallel[i].kalman, i);
+    if (serial[i].gdm) expectSameMetrics(*serial[i].gdm, *parallel[i].gdm, i);
+    EXPECT_EQ(serial[i].l2_improvement, parallel[i].l2_improvement) << i;
+    EXPECT_EQ(serial[i].ts_improvement, parallel[i].ts_improvement) << i;
+    EXPECT_EQ(serial[i].resets, parallel[i].resets) << i;
   }
+}
+
+TEST(MonteCarlo, WorkerProcessesDoNotChangeResults) {
+  MonteCarloOptions o;
+  o.trials = 60;
+  expectSameRuns(o, 2);
+  expectSameRuns(o, 7);  // more processes than the trials divide evenly into
+}
+
+TEST(MonteCarlo, SampledRunsWithKalmanBaselinesComeBackWhole) {
+  MonteCarloOptions o;
+  o.trials = 5;
+  o.t_end = 3.0;
+  o.sampling.sample_rate = 100.0;
+  o.sampling.noise_sigma = 0.05;
+  o.sampling.kalman.mode = KalmanMode::kBoth;
+  expectSameRuns(o, 3);
+}
+
+// A trial that throws in a worker is run again by the caller, whose error reaches the caller.
+TEST(MonteCarlo, ATrialErrorReachesTheCaller) {
+  MonteCarloOptions o;
+  o.trials = 4;
+  o.jobs = 2;
+  o.make_u = [] {
+    return SignalFn([](double) -> Vector { throw Error(ErrorKind::kInput, "u", "bad signal"); });
+  };
+  test::expectErrorNaming("bad signal", [&] { runMonteCarlo(test::paperObserver(), o); });
 }
 
 TEST(MonteCarlo, WithoutResetsNothingImproves) {

@@ -4,6 +4,9 @@
 // Why processes and not threads: the LMI grid (lmi_design.h) solves its SDPs with CSDP,
 // which keeps static state (op_o()'s `static double **work`, see sdp.h), so two solves can
 // never run at the same time in one process; separate address spaces make them independent.
+// It is the core's one parallel mechanism: the Monte Carlo's trials (monte_carlo.h) run on
+// it too (independent, a few numbers each, so a second, threaded pool would only add a
+// second way to fail); nothing in the core shares memory between workers.
 // Task c runs in process c mod jobs: workers 1..jobs-1 are forked, the caller is process 0
 // and runs its own share in between draining the pipes. Every record, the caller's own
 // included, reaches `receive` in the calling thread, in arrival order. A worker that dies or

@@ -40,7 +40,7 @@ struct MonteCarloOptions {
   double slab_k = kDefaultSlabK;   // from_output on the sampled path: δ = slab_k · noise_sigma
   double t_end = 20.0, dt = 0.05;  // dt only sets the step; resets are located inside it
   double improvement_threshold = 1.0;  // percent: "improved" means by more than this
-  int jobs = 1;                    // threads (simulate() is re-entrant)
+  int jobs = 1;                    // processes for the trials (fork_pool.h)
   // sampling.sampled(): every trial runs simulateSampled() instead of simulate(), trial k
   // (0-based) with the noise seed sampling.noise_seed + k (reproducible for any `jobs`).
   SamplingOptions sampling;

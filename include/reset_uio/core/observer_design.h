@@ -22,7 +22,7 @@ namespace reset_uio {
 // Typed: parseDesignOptions (design_options_io.h) reads them from the plant file.
 struct DesignOptions {
   LmiSection lmi;                 // grid and LMI options (lmi/jobs: processes for the grid)
-  MonteCarloOptions monte_carlo;  // trials, seed, supervisor law, ... (jobs: threads)
+  MonteCarloOptions monte_carlo;  // trials, seed, supervisor law, ... (jobs: processes)
   RankCriterion criterion = RankCriterion::kBoth;
   double reset_penalty = kDefaultResetPenalty;  // RankCriterion::kResetRate's price of a reset/s
   // Error(kConfig) naming "criterion" (a noisy criterion without the sampled Monte Carlo) or
