@@ -42,7 +42,7 @@ TEST(SamplePeriodCache, IsDueUntilTakenAndAgainAfterAFivePercentMove) {
   period.taken();
   EXPECT_TRUE(period.hasModel());
   EXPECT_FALSE(period.due());
-  for (int k = 0; k < 200; ++k) period.add(0.0104);  // h̄ → 0.0104: 4 % off
+  for (int k = 0; k < 1000; ++k) period.add(0.0104);  // h̄ → 0.0104: 4 % off
   EXPECT_NEAR(period.mean(), 0.0104, 1e-6);
   EXPECT_FALSE(period.due());
   for (int k = 0; k < 2000; ++k) period.add(0.0106);  // 6 %
