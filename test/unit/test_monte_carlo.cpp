@@ -115,6 +115,7 @@ TEST(MonteCarlo, SampledRunsWithKalmanBaselinesComeBackWhole) {
   MonteCarloOptions o;
   o.trials = 5;
   o.t_end = 3.0;
+  o.sampling.transient = 1.0;  // the steady RMS over (1, 3] s
   o.sampling.sample_rate = 100.0;
   o.sampling.noise_sigma = 0.05;
   o.sampling.kalman.mode = KalmanMode::kBoth;
