@@ -87,6 +87,14 @@ void SourceAssembler::drain(double now) {
   }
 }
 
+void SourceAssembler::flush(double now) {
+  drain(now);
+  while (!waiting_.empty()) {
+    release(waiting_.front(), !ready(waiting_.front().t));
+    waiting_.pop_front();
+  }
+}
+
 double SourceAssembler::nextDeadline() const {
   return waiting_.empty() ? std::numeric_limits<double>::infinity() : waiting_.front().arrived + timeout_;
 }

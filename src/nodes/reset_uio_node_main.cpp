@@ -1,9 +1,12 @@
 // reset_uio_node: the R-UIO estimator node (include/reset_uio/ros/reset_uio_node.h).
 #include <ros/ros.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+
+#include <ros/callback_queue.h>
 
 #include "reset_uio/core/errors.h"
 #include "reset_uio/ros/reset_uio_node.h"
@@ -23,6 +26,9 @@ const char* kUsage =
     "_params_file:=FILE. Params on the server win over params_file, which wins over\n"
     "observer_file. Paths are absolute or relative to the working directory.\n";
 
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }  // async-signal-safe: the spin loop below sees it
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,10 +39,18 @@ int main(int argc, char** argv) {
     }
   // Line-buffered: under roslaunch stdout is a pipe, and block buffering held the log back.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  ros::init(argc, argv, "reset_uio");
+  // Our own SIGINT/SIGTERM handler: the held y are flushed (processed and published) while
+  // ROS is still up, then ROS shuts down (roscpp's handler would shut it down first).
+  ros::init(argc, argv, "reset_uio", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   try {
     reset_uio::ros_io::ResetUioNode node{ros::NodeHandle(), ros::NodeHandle("~")};
-    ros::spin();
+    while (ros::ok() && !g_stop)  // ros::spin(), which also waits at most 0.1 s per call
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.1));
+    node.flushHeld();
+    ros::WallDuration(0.2).sleep();  // the publishers' queues drain before the sockets close
+    ros::shutdown();
   } catch (const reset_uio::Error& err) {
     ROS_FATAL_STREAM("reset_uio_node: bad parameters: " << err.what());
     std::cerr << "reset_uio_node: bad parameters: " << err.what() << std::endl;  // also without rosout

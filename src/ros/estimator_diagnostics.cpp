@@ -41,7 +41,8 @@ void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& s
   const double y_rate = window > 0.0 ? (y_count_ - y_count_prev_) / window : 0.0;
   const double u_rate = window > 0.0 ? (u_count_ - u_count_prev_) / window : 0.0;
   const int total = std::accumulate(rejected_.begin(), rejected_.end(), 0) -
-                    rejected_[static_cast<int>(RejectReason::kGap)] + time_jumps_back_;
+                    rejected_[static_cast<int>(RejectReason::kGap)] + time_jumps_back_ +
+                    static_cast<int>(source_ahead_);
   status.add("y rate (Hz)", y_rate);
   status.add("u rate (Hz)", u_rate);
   status.add("y received", y_count_);
@@ -52,6 +53,7 @@ void EstimatorDiagnostics::inputs(diagnostic_updater::DiagnosticStatusWrapper& s
   status.add("y dropped", y_gaps_.dropped());
   status.add("stamped_on_arrival", stamped_on_arrival_);
   status.add("source_wait_timeouts", source_timeouts_);
+  status.add("source_ahead", source_ahead_);
   status.add("late_input", late_input_);
   status.add("y held for u", held_outputs_);
   const double since_y = (now - last_y_).toSec();  // < 0 after ROS time went back

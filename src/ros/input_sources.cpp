@@ -127,10 +127,8 @@ void InputSources::subscribe(int index, const SourceSpec& spec, int queue_size) 
             if (sinks_.sequence)
               sinks_.sequence(event.getPublisherName() + " " + config_.sources[index].topic, msg->header.seq);
           }
-          if (!has_stamp) {  // no header (Float64MultiArray, Twist) or a zero stamp
-            t = ros::Time::now().toSec();
-            sinks_.stamped_on_arrival();
-          }
+          if (!has_stamp) t = sinks_.arrival_stamp();  // no header (Float64MultiArray, Twist) or zero
+          if (heldAhead(index, t)) return;
           Vector values(reader->size());
           std::string missing;
           if (!reader->read(*msg, values, missing))
@@ -143,6 +141,25 @@ void InputSources::subscribe(int index, const SourceSpec& spec, int queue_size) 
       };
   subscribers_.push_back(nh_.subscribe<M, const ros::MessageEvent<const M>&>(
       spec.topic, queue_size, callback, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+}
+
+bool InputSources::heldAhead(int index, double t) {
+  if (config_.rule != AssemblyRule::kTrigger || index == config_.trigger) return false;
+  const double now = ros::Time::now().toSec();
+  if (t <= now + config_.max_ahead) return false;
+  std::ostringstream detail;
+  detail.precision(15);
+  detail << config_.sources[index].topic << " (" << config_.sources[index].key << ") stamped " << t
+         << " s, more than " << config_.max_ahead << " s (max_future) ahead of ROS time " << now << " s";
+  sinks_.ahead(detail.str());
+  return true;
+}
+
+int InputSources::flushWaiting() {
+  const int before = sent_;
+  assembler_.flush(ros::WallTime::now().toSec());
+  flush();
+  return sent_ - before;
 }
 
 void InputSources::deliver(int index, double t, const Vector& values) {
@@ -160,6 +177,7 @@ void InputSources::flush() {
       continue;
     }
     if (s.status == AssembledStatus::kTimedOut) sinks_.wait_timed_out();
+    ++sent_;
     sinks_.sample(s.t, s.value);
   }
 }

@@ -145,6 +145,7 @@ NodeConfig parseNodeConfig(const YAML::Node& params, const std::string& node_fra
   }
   config.u_sources = parseInputSources(root, "u_sources", config.observer.plant.q(), AssemblyRule::kUpdate);
   config.y_sources = parseInputSources(root, "y_sources", config.observer.plant.p(), AssemblyRule::kTrigger);
+  config.u_sources.max_ahead = config.y_sources.max_ahead = config.max_future;  // held sources' stamps
   config.tf = parseTf(root, n, node_frame);
   config.frame_id = readFrame(root, "frame_id", kRoot, config.tf.parent_frame);  // REP 105: x̂ is in odom
   config.markers = parseMarkers(root, n, node_frame);

@@ -127,6 +127,22 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
 
 ResetUioNode::~ResetUioNode() {
   if (timer_spinner_) timer_spinner_->stop();
+  guarded("shutdown flush", [&] { flushHeld(); });
+}
+
+int ResetUioNode::flushHeld() {
+  // The sources first (their sinks take state_mutex_): u before y, so a y finds its u
+  if (u_sources_) u_sources_->flushWaiting();
+  const int from_sources = y_sources_ ? y_sources_->flushWaiting() : 0;
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  const std::size_t waiting_for_u = sync_.held();
+  sync_.flush(steadyNow(), released_);
+  const int flushed = static_cast<int>(released_.size());
+  processReleased();
+  if (flushed > 0 || from_sources > 0)
+    ROS_INFO_STREAM("reset_uio_node: shutting down: " << flushed << " held y processed (" << waiting_for_u
+                    << " waiting for their u, " << from_sources << " for another y source) [late_input]");
+  return flushed;
 }
 
 void ResetUioNode::startTimers() {
@@ -143,8 +159,13 @@ void ResetUioNode::startTimers() {
 std::string ResetUioNode::uTopics() const { return u_sources_ ? u_sources_->topics() : u_sub_.getTopic(); }
 std::string ResetUioNode::yTopics() const { return y_sources_ ? y_sources_->topics() : y_sub_.getTopic(); }
 
-double ResetUioNode::stampOf(const Signal& msg) const {
-  return msg.header.stamp.isZero() ? ros::Time::now().toSec() : msg.header.stamp.toSec();
+double ResetUioNode::stampOf(const Signal& msg) {
+  return msg.header.stamp.isZero() ? arrivalStamp() : msg.header.stamp.toSec();
+}
+
+double ResetUioNode::arrivalStamp() {
+  diagnostics_.countStampedOnArrival();
+  return arrival_.stamp(ros::Time::now().toSec(), steadyNow());
 }
 
 bool ResetUioNode::stampInFuture(double t, const char* topic) {
@@ -194,7 +215,16 @@ SourceSinks ResetUioNode::sourceSinks(bool is_y) {
   else
     sinks.sample = [this](double t, const Vector& u) { lockedGuarded(state_mutex_, "u callback", [&] { handleU(t, u); }); };
   sinks.reject = [this, is_y](const EstimatorStep& step) { lockedGuarded(state_mutex_, "reject", [&] { reject(step, is_y ? "y" : "u"); }); };
-  sinks.stamped_on_arrival = [this] { lockedGuarded(state_mutex_, "count", [&] { diagnostics_.countStampedOnArrival(); }); };
+  sinks.arrival_stamp = [this] {
+    double t = ros::Time::now().toSec();
+    lockedGuarded(state_mutex_, "arrival stamp", [&] { t = arrivalStamp(); });
+    return t;
+  };
+  sinks.ahead = [this](const std::string& detail) {
+    lockedGuarded(state_mutex_, "count", [&] { diagnostics_.countSourceAhead(); });
+    ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: a held source sample not used: " << detail
+                             << " [source_ahead in /diagnostics]");
+  };
   sinks.wait_timed_out = [this] { lockedGuarded(state_mutex_, "count", [&] { diagnostics_.countSourceTimeout(); }); };
   if (is_y)  // "y dropped", as for the Signal y (onYEvent)
     sinks.sequence = [this](const std::string& key, uint32_t seq) {

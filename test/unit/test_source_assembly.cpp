@@ -130,3 +130,26 @@ TEST(SourceAssembly, BadArgumentsAreErrorsAndBadSamplesIgnored) {
 
 }  // namespace
 }  // namespace reset_uio
+
+namespace reset_uio {
+namespace {
+
+TEST(SourceAssembly, FlushSendsOutEveryWaitingSample) {
+  SourceAssembler a = twoSources(10.0);
+  a.add(1, 0.5, v2(1, 2), 0.0);
+  a.add(0, 1.0, v1(5), 0.0);  // waits for source 1's sample at 1.0
+  a.add(0, 1.1, v1(6), 0.0);
+  EXPECT_TRUE(a.poll(0.1).empty());
+  EXPECT_EQ(a.nextDeadline(), 10.0);
+  a.flush(0.2);  // at shutdown: both go, with the held sample, flagged timed out
+  const std::vector<AssembledSample> out = a.poll(0.2);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].t, 1.0);
+  EXPECT_EQ(out[1].t, 1.1);
+  EXPECT_EQ(out[0].status, AssembledStatus::kTimedOut);
+  EXPECT_EQ(out[1].value, (Vector(3) << 6, 1, 2).finished());
+  EXPECT_TRUE(std::isinf(a.nextDeadline()));
+}
+
+}  // namespace
+}  // namespace reset_uio

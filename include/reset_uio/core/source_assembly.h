@@ -58,6 +58,9 @@ class SourceAssembler {
   void add(int source, double t, const Vector& values, double now);
   // The assembled samples ready at `now` (timeouts included), in stamp order; emptied.
   std::vector<AssembledSample> poll(double now);
+  // Every waiting sample, ready or not, joins the queue poll() returns (flagged timed out
+  // unless ready): at shutdown, so nothing that arrived is lost unseen.
+  void flush(double now);
   // The time at which the oldest waiting sample times out; +inf when none waits.
   double nextDeadline() const;
   int size() const { return static_cast<int>(sources_.size()); }

@@ -5,7 +5,8 @@
 //   "reset_uio: inputs"    y and u rates (Hz, ROS time), rejected samples by reason
 //                          (RejectReason names, plus time_jump_back), "y dropped" (holes in
 //                          header.seq: lost before the callback, sequence_gaps.h),
-//                          stamped_on_arrival, source_wait_timeouts (input_sources.h); WARN
+//                          stamped_on_arrival, source_wait_timeouts, source_ahead
+//                          (input_sources.h); WARN
 //                          while samples are being rejected or dropped or no y arrived for
 //                          2 s, OK otherwise; late_input (y's that flowed after waiting
 //                          sync_timeout for their u: WARN while it grows) and "y held for
@@ -43,6 +44,7 @@ class EstimatorDiagnostics {
   // input_sources.h: samples stamped with their arrival time, y waits that timed out
   void countStampedOnArrival() { ++stamped_on_arrival_; }
   void countSourceTimeout() { ++source_timeouts_; }
+  void countSourceAhead() { ++source_ahead_; }  // a held source sample beyond max_future
   void countLateInput() { ++late_input_; }
   void setHeldOutputs(std::size_t held) { held_outputs_ = static_cast<long>(held); }
   long lateInput() const { return late_input_; }
@@ -64,7 +66,7 @@ class EstimatorDiagnostics {
   diagnostic_updater::Updater updater_;
   std::array<int, kRejectReasonCount> rejected_{};
   int time_jumps_back_ = 0;
-  long stamped_on_arrival_ = 0, source_timeouts_ = 0;
+  long stamped_on_arrival_ = 0, source_timeouts_ = 0, source_ahead_ = 0;
   long late_input_ = 0, late_input_prev_ = 0, held_outputs_ = 0;
   long y_count_ = 0, u_count_ = 0, y_count_prev_ = 0, u_count_prev_ = 0;
   int rejected_total_prev_ = 0;

@@ -10,7 +10,12 @@
 // Assembly (source_assembly.h): y by the trigger rule, the trigger the entry with
 // trigger: true, else the first; u by the update rule, or the trigger rule when an entry
 // has trigger: true. A zero header stamp, and the types without a header
-// (Float64MultiArray, Twist), take the arrival ROS time: counted (stamped on arrival).
+// (Float64MultiArray, Twist), take the node's arrival stamp (SourceSinks::arrival_stamp:
+// arrival_stamp.h, strictly increasing also under sim time), counted (stamped on arrival).
+// A held source's sample (not the trigger's, trigger rule) stamped more than max_ahead
+// beyond ROS time at its arrival is not used (counted, source_ahead): it would stand in
+// for a later trigger stamp than it belongs to, while the source's last in-time sample
+// stayed in force unseen.
 // Errors: reset_uio::Error naming the key, "~y_sources[1]/fields[0]: unknown field ...".
 #include <cstdint>
 #include <functional>
@@ -41,6 +46,7 @@ struct InputSourcesConfig {
   AssemblyRule rule = AssemblyRule::kTrigger;
   int trigger = 0;                  // kTrigger: the trigger's index
   double timeout = kDefaultSourceTimeout;
+  double max_ahead = 0.5;           // s; the node's max_future
   bool empty() const { return sources.empty(); }
 };
 
@@ -55,7 +61,8 @@ InputSourcesConfig parseInputSources(const YAML::Node& root, const std::string& 
 struct SourceSinks {
   std::function<void(double t, const Vector& value)> sample;
   std::function<void(const EstimatorStep& step)> reject;  // kSourceMissing, with a detail
-  std::function<void()> stamped_on_arrival;
+  std::function<double()> arrival_stamp;  // the stamp of a sample without one (counted)
+  std::function<void(const std::string& detail)> ahead;  // a held sample beyond max_ahead
   std::function<void()> wait_timed_out;
   // header.seq of each stamped message, keyed "publisher topic" (null: not counted)
   std::function<void(const std::string& key, uint32_t seq)> sequence;
@@ -68,12 +75,16 @@ class InputSources {
  public:
   InputSources(ros::NodeHandle nh, const InputSourcesConfig& config, int queue_size, SourceSinks sinks);
   std::string topics() const;  // "/odom (nav_msgs/Odometry), ..." for the start-up log
+  // Sends out every waiting sample now (flagged timed out): at shutdown and unload, so no
+  // sample that arrived is lost unseen. Returns how many went out.
+  int flushWaiting();
 
  private:
   template <class M>
   void subscribe(int index, const SourceSpec& spec, int queue_size);
   void deliver(int index, double t, const Vector& values);
   void flush();
+  bool heldAhead(int index, double t);  // counted through sinks_.ahead
   void sourceMissing(const SourceSpec& spec, const std::string& detail);
 
   InputSourcesConfig config_;
@@ -82,6 +93,7 @@ class InputSources {
   std::vector<ros::Subscriber> subscribers_;
   ros::NodeHandle nh_;
   ros::WallTimer timer_;
+  int sent_ = 0;  // samples sent to sinks_.sample
 };
 
 }  // namespace reset_uio::ros_io

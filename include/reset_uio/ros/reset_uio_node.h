@@ -16,7 +16,8 @@
 // Input checks before the estimator's own: stamp far ahead of ROS time (> ~max_future s,
 // also while ROS time is 0: stamp_check.h),
 // ROS time jumping backwards (reinitialises, e.g. a looping rosbag), a u stamp that does not
-// advance (input_stamp_not_increasing); a zero stamp means "now". Time is ROS time (/use_sim_time works).
+// advance (input_stamp_not_increasing); a zero stamp means "on arrival" (arrival_stamp.h:
+// strictly increasing, also under sim time). Time is ROS time (/use_sim_time works).
 // y and u may come from standard messages instead (y_sources, u_sources: input_sources.h).
 // u/y synchronisation (input_sync.h, doc/input_sync.md): the flow over [t_{k-1}, t_k] needs
 // the u in force at t_{k-1}, known only once a u stamped at or after t_{k-1} has arrived, so
@@ -46,6 +47,7 @@
 #include "reset_uio/Reinitialize.h"
 #include "reset_uio/ResetUIOConfig.h"
 #include "reset_uio/Signal.h"
+#include "reset_uio/core/arrival_stamp.h"
 #include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/held_input.h"
 #include "reset_uio/core/input_sync.h"
@@ -65,7 +67,13 @@ class ResetUioNode {
   // (unless allow_unchecked_design); throws reset_uio::Error naming the key, before any
   // topic is subscribed or advertised.
   ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh);
-  ~ResetUioNode();  // stops the timer thread before the members it reads go
+  ~ResetUioNode();  // stops the timer thread before the members it reads go, then flushHeld()
+
+  // Every y still held (waiting for another source or for its u) goes through the estimator
+  // and out now, flagged late: at shutdown (the node's SIGINT handler calls it while ROS is
+  // still up) and on nodelet unload (the destructor), so no y that arrived is lost unseen.
+  // Logs and returns how many; a second call finds none.
+  int flushHeld();
 
  private:
   void onU(const Signal::ConstPtr& msg);      // handleU/handleY inside a catch-all (no
@@ -87,7 +95,8 @@ class ResetUioNode {
 
   std::string uTopics() const;  // the u (y) topic, or the source topics (for log lines)
   std::string yTopics() const;
-  double stampOf(const Signal& msg) const;       // seconds; zero stamp → now
+  double stampOf(const Signal& msg);             // seconds; zero stamp → arrivalStamp()
+  double arrivalStamp();  // the one stamp of a sample without one (arrival_stamp.h), counted
   bool stampInFuture(double t, const char* topic);
   void checkTimeJump();
   void reject(const EstimatorStep& step, const char* topic);
@@ -107,6 +116,7 @@ class ResetUioNode {
   bool fault_published_ = false, fault_published_active_ = false;  // the last ~fault sent
   std::unique_ptr<KalmanBaselines> kalman_;  // null unless `kalman: true`
   HeldInput held_input_;
+  ArrivalStamps arrival_;  // stamps of the samples that carry none (u and y, every source)
   // y's waiting for their u (declared after config_, estimator_: built from them here)
   InputSynchronizer sync_{estimator_.needsInput(), config_.sync_timeout};
   std::vector<ReleasedOutput> released_;  // sync_'s output, reused
