@@ -5,17 +5,19 @@
 #include <limits>
 
 #include "reset_uio/core/errors.h"
+#include "reset_uio/core/held_input.h"
 
 namespace reset_uio {
 
 namespace {
-constexpr double kStampTolerance = 1e-9;  // seconds: equal stamps match (as HeldInput)
+constexpr double kStampTolerance = kInputStampTolerance;  // seconds: equal stamps match
 }
 
 SourceAssembler::SourceAssembler(std::vector<AssemblySource> sources, AssemblyRule rule,
                                  int trigger, double timeout, std::size_t max_samples)
     : sources_(std::move(sources)), rule_(rule), trigger_(trigger), timeout_(timeout),
-      max_samples_(std::max<std::size_t>(max_samples, 1)), held_(sources_.size()) {
+      max_samples_(std::max<std::size_t>(max_samples, 1)), held_(sources_.size()),
+      waiting_(SourcesCaughtUp{this}, timeout, max_samples_) {
   if (sources_.empty()) throw Error(ErrorKind::kConfig, "sources", "at least one source");
   for (const AssemblySource& s : sources_) {
     if (s.width < 1) throw Error(ErrorKind::kConfig, "sources", "every source gives >= 1 entry");
@@ -60,15 +62,9 @@ void SourceAssembler::addHeld(int source, double t, const Vector& values) {
 
 void SourceAssembler::addTrigger(double t, const Vector& values, double now) {
   if (!waiting_.empty() && t < waiting_.back().t - kStampTolerance)
-    while (!waiting_.empty()) {  // the trigger went back: what waits belongs to the old pass
-      release(waiting_.front(), true);
-      waiting_.pop_front();
-    }
-  waiting_.push_back(Waiting{t, now, values});
-  if (waiting_.size() > max_samples_) {
-    release(waiting_.front(), true);
-    waiting_.pop_front();
-  }
+    waiting_.flush(now, released_);  // the trigger went back: what waits belongs to the old pass
+  waiting_.push(Waiting{t, values}, now, released_);  // the oldest out when full
+  assemble();
 }
 
 std::vector<AssembledSample> SourceAssembler::poll(double now) {
@@ -79,29 +75,25 @@ std::vector<AssembledSample> SourceAssembler::poll(double now) {
 }
 
 void SourceAssembler::drain(double now) {
-  while (!waiting_.empty()) {
-    const bool is_ready = ready(waiting_.front().t);
-    if (!is_ready && now - waiting_.front().arrived < timeout_) break;
-    release(waiting_.front(), !is_ready);
-    waiting_.pop_front();
-  }
+  waiting_.release(now, released_);
+  assemble();
 }
 
 void SourceAssembler::flush(double now) {
   drain(now);
-  while (!waiting_.empty()) {
-    release(waiting_.front(), !ready(waiting_.front().t));
-    waiting_.pop_front();
-  }
+  waiting_.flush(now, released_);
+  assemble();
 }
 
-double SourceAssembler::nextDeadline() const {
-  return waiting_.empty() ? std::numeric_limits<double>::infinity() : waiting_.front().arrived + timeout_;
+void SourceAssembler::assemble() {
+  for (const Released<Waiting>& r : released_) release(r.item, r.late());
+  released_.clear();
 }
 
 void SourceAssembler::clear() {
   for (auto& h : held_) h.clear();
   waiting_.clear();
+  released_.clear();
   out_.clear();
 }
 

@@ -99,16 +99,12 @@ InputSources::InputSources(ros::NodeHandle nh, const InputSourcesConfig& config,
       sinks_(std::move(sinks)),
       assembler_(assemblySources(config), config.rule, config.trigger, config.timeout,
                  static_cast<std::size_t>(std::max(queue_size, 1))),
-      nh_(nh) {
+      nh_(nh),
+      timer_(nh, [this] { flush(); }) {
   for (size_t i = 0; i < config_.sources.size(); ++i)
     visitMessageType(config_.sources[i].type, [&](auto tag) {
       subscribe<typename decltype(tag)::type>(static_cast<int>(i), config_.sources[i], queue_size);
     });
-  // a sample waiting for another source goes out when its wait times out, even if no
-  // message arrives then
-  if (config_.rule == AssemblyRule::kTrigger && config_.sources.size() > 1 && config_.timeout > 0.0)
-    timer_ = nh_.createWallTimer(ros::WallDuration(std::max(config_.timeout / 4.0, 1e-3)),
-                                 [this](const ros::WallTimerEvent&) { flush(); });
 }
 
 template <class M>
@@ -157,18 +153,18 @@ bool InputSources::heldAhead(int index, double t) {
 
 int InputSources::flushWaiting() {
   const int before = sent_;
-  assembler_.flush(ros::WallTime::now().toSec());
+  assembler_.flush(steadyNow());
   flush();
   return sent_ - before;
 }
 
 void InputSources::deliver(int index, double t, const Vector& values) {
-  assembler_.add(index, t, values, ros::WallTime::now().toSec());
+  assembler_.add(index, t, values, steadyNow());
   flush();
 }
 
 void InputSources::flush() {
-  for (const AssembledSample& s : assembler_.poll(ros::WallTime::now().toSec())) {
+  for (const AssembledSample& s : assembler_.poll(steadyNow())) {
     if (s.status == AssembledStatus::kMissing) {
       std::ostringstream detail;
       detail.precision(15);
@@ -180,6 +176,7 @@ void InputSources::flush() {
     ++sent_;
     sinks_.sample(s.t, s.value);
   }
+  timer_.arm(assembler_.nextDeadline());  // a sample waiting for another source goes out at its timeout
 }
 
 void InputSources::sourceMissing(const SourceSpec& spec, const std::string& detail) {

@@ -22,9 +22,6 @@ constexpr double kLogPeriod = 2.0;           // s between throttled warnings
 // Resets are DEBUG (law 3 resets hundreds of times a second: one INFO line each flooded
 // /rosout); an INFO summary at most every kResetSummaryPeriod wall seconds, the first at once.
 constexpr double kResetSummaryPeriod = 10.0;
-constexpr double kMinSyncTimerWait = 1e-4;  // s: a timer that fired early re-arms, never spins
-
-double steadyNow() { return ros::SteadyTime::now().toSec(); }  // sync_timeout's clock
 
 Vector toVector(const std::vector<double>& data) {
   return Eigen::Map<const Vector>(data.data(), static_cast<long>(data.size()));
@@ -272,36 +269,18 @@ void ResetUioNode::processReleased() {
       diagnostics_.countLateInput();
       ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: y at %.6f s waited %.3f s for its u on %s (%s): "
                         "flowed with the u held so far [late_input in /diagnostics]",
-                        r.t, r.waited, uTopics().c_str(), toString(r.reason));
+                        r.item.t, r.waited, uTopics().c_str(), toString(r.reason));
     }
-    guarded("y sample", [&] { processY(r.t, r.y); });
+    guarded("y sample", [&] { processY(r.item.t, r.item.y); });
   }
   ready.clear();
   released_.swap(ready);  // keep the capacity
   diagnostics_.setHeldOutputs(sync_.held());
-  armSyncTimer();
+  sync_timer_.arm(sync_.nextDeadline());
 }
 
-void ResetUioNode::armSyncTimer() {
-  const std::optional<double> deadline = sync_.nextDeadline();
-  if (!deadline) {
-    if (sync_timer_) sync_timer_.stop();
-    sync_timer_deadline_ = -1.0;
-    return;
-  }
-  if (*deadline == sync_timer_deadline_) return;  // already armed for it
-  if (!sync_timer_)
-    sync_timer_ = nh_.createSteadyTimer(ros::WallDuration(config_.sync_timeout), &ResetUioNode::onSyncTimer,
-                                        this, true, false);  // one-shot, not yet started
-  sync_timer_.stop();
-  sync_timer_.setPeriod(ros::WallDuration(std::max(*deadline - steadyNow(), kMinSyncTimerWait)));
-  sync_timer_.start();
-  sync_timer_deadline_ = *deadline;
-}
-
-void ResetUioNode::onSyncTimer(const ros::SteadyTimerEvent&) {
+void ResetUioNode::onSyncTimer() {
   const std::lock_guard<std::mutex> lock(state_mutex_);
-  sync_timer_deadline_ = -1.0;  // fired: the next arm restarts it
   guarded("sync timer", [&] {
     sync_.poll(steadyNow(), released_);
     processReleased();

@@ -1,4 +1,4 @@
-// InputSynchronizer (issue 17 item 2): y held until the u in force at t_{k-1} has arrived
+// InputSynchronizer (the u/y wait): y held until the u in force at t_{k-1} has arrived
 // or sync_timeout passed, in order, bounded; and on the paper example at 100 Hz, a
 // SampledEstimator fed through it with u arriving late equals in-order delivery.
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ const Vector kY = Vector::Constant(2, 1.0);
 
 std::vector<double> stamps(const std::vector<ReleasedOutput>& out) {
   std::vector<double> t;
-  for (const ReleasedOutput& r : out) t.push_back(r.t);
+  for (const ReleasedOutput& r : out) t.push_back(r.item.t);
   return t;
 }
 
@@ -106,7 +106,7 @@ TEST(InputSynchronizer, QueueCapReleasesTheOldestAsQueueFull) {
   EXPECT_EQ(out[0].reason, ReleaseReason::kReady);
   for (int k = 1; k < 4; ++k) {
     EXPECT_EQ(out[k].reason, ReleaseReason::kQueueFull);
-    EXPECT_DOUBLE_EQ(out[k].t, 0.01 * k);
+    EXPECT_DOUBLE_EQ(out[k].item.t, 0.01 * k);
   }
   EXPECT_STREQ(toString(ReleaseReason::kQueueFull), "queue_full");
 }
@@ -180,10 +180,10 @@ DeliveredRun runDelivered(const Delivery& d, bool synchronise, double t_end = 6.
   std::vector<ReleasedOutput> out;
   const auto process = [&] {  // the node's processY
     for (const ReleasedOutput& r : out) {
-      Sample s{r.t, Vector(), r.y};
+      Sample s{r.item.t, Vector(), r.item.y};
       if (est.initialized()) s.u = held.heldOver(est.lastTime(), s.t).value_or(Vector());
       est.process(s);
-      run.x_hat[index[r.t]] = est.estimate();
+      run.x_hat[index[r.item.t]] = est.estimate();
       run.late += r.late();
       run.max_wait = std::max(run.max_wait, r.waited);
       ++run.processed;

@@ -45,12 +45,12 @@ TEST(SourceAssembly, HoldsTheLatestSampleAtOrBeforeTheTriggerStamp) {
   EXPECT_EQ(out[0].value, (Vector(3) << 5, 1, 2).finished());
   a.add(0, 2.0, v1(6), 0.02);         // 1.5's now, after the wait times out
   EXPECT_TRUE(a.poll(0.069).empty());
-  EXPECT_DOUBLE_EQ(a.nextDeadline(), 0.07);
+  EXPECT_DOUBLE_EQ(a.nextDeadline().value_or(-1.0), 0.07);
   out = a.poll(0.07);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].status, AssembledStatus::kTimedOut);
   EXPECT_EQ(out[0].value, (Vector(3) << 6, 3, 4).finished());
-  EXPECT_TRUE(std::isinf(a.nextDeadline()));
+  EXPECT_FALSE(a.nextDeadline().has_value());
 }
 
 TEST(SourceAssembly, NoSampleAtOrBeforeTheStampIsMissing) {
@@ -140,7 +140,7 @@ TEST(SourceAssembly, FlushSendsOutEveryWaitingSample) {
   a.add(0, 1.0, v1(5), 0.0);  // waits for source 1's sample at 1.0
   a.add(0, 1.1, v1(6), 0.0);
   EXPECT_TRUE(a.poll(0.1).empty());
-  EXPECT_EQ(a.nextDeadline(), 10.0);
+  EXPECT_EQ(a.nextDeadline().value_or(-1.0), 10.0);
   a.flush(0.2);  // at shutdown: both go, with the held sample, flagged timed out
   const std::vector<AssembledSample> out = a.poll(0.2);
   ASSERT_EQ(out.size(), 2u);
@@ -148,7 +148,7 @@ TEST(SourceAssembly, FlushSendsOutEveryWaitingSample) {
   EXPECT_EQ(out[1].t, 1.1);
   EXPECT_EQ(out[0].status, AssembledStatus::kTimedOut);
   EXPECT_EQ(out[1].value, (Vector(3) << 6, 1, 2).finished());
-  EXPECT_TRUE(std::isinf(a.nextDeadline()));
+  EXPECT_FALSE(a.nextDeadline().has_value());
 }
 
 }  // namespace

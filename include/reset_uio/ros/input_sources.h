@@ -3,7 +3,7 @@
 //   y_sources: [{topic: odom, type: nav_msgs/Odometry, fields: [twist.twist.linear.x]},
 //               {topic: joint_states, type: sensor_msgs/JointState, fields: [velocity.wheel]}]
 //   u_sources: [...]            absent (or []): the reset_uio/Signal topic y (u) as before
-//   source_timeout: 0.05        s (wall time) a y sample waits for the other sources
+//   source_timeout: 0.05        s (steady wall time) a y sample waits for the other sources
 // Each entry: topic (resolved in the node's namespace, as y and u), type (message_fields.h),
 // fields (dotted paths, message_fields.h), trigger (bool, at most one), wait (bool, default
 // true). The fields of all entries, in order, are the entries of y (p in all) or u (q).
@@ -28,6 +28,7 @@
 
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/core/source_assembly.h"
+#include "reset_uio/ros/deadline_timer.h"
 #include "reset_uio/ros/message_fields.h"
 
 namespace reset_uio::ros_io {
@@ -69,8 +70,9 @@ struct SourceSinks {
 };
 
 // The subscriptions of one InputSourcesConfig (TransportHints().tcpNoDelay(), queue_size
-// each) and their assembly; a wall timer sends out samples whose wait timed out. Callbacks
-// on nh's queue (the node's spinner): no locking.
+// each) and their assembly, on the steady clock; a one-shot timer (deadline_timer.h), armed
+// only while a sample waits, sends out those whose wait timed out. Callbacks on nh's queue
+// (the node's spinner): no locking.
 class InputSources {
  public:
   InputSources(ros::NodeHandle nh, const InputSourcesConfig& config, int queue_size, SourceSinks sinks);
@@ -92,7 +94,7 @@ class InputSources {
   SourceAssembler assembler_;
   std::vector<ros::Subscriber> subscribers_;
   ros::NodeHandle nh_;
-  ros::WallTimer timer_;
+  DeadlineTimer timer_;  // at the assembly's next deadline
   int sent_ = 0;  // samples sent to sinks_.sample
 };
 

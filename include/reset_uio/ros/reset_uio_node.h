@@ -53,6 +53,7 @@
 #include "reset_uio/core/input_sync.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/ros/deadline_timer.h"
 #include "reset_uio/ros/estimator_diagnostics.h"
 #include "reset_uio/ros/input_sources.h"
 #include "reset_uio/ros/node_config.h"
@@ -83,8 +84,7 @@ class ResetUioNode {
   void handleY(double t, const Vector& y);    // checks, then into sync_ (processReleased)
   void processY(double t, const Vector& y);   // one y through the estimator and out
   void processReleased();                     // every y sync_ released, in order
-  void armSyncTimer();                        // one-shot at sync_'s next deadline
-  void onSyncTimer(const ros::SteadyTimerEvent&);
+  void onSyncTimer();                         // sync_timer_ at sync_'s next deadline
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);          // timer thread
@@ -120,8 +120,7 @@ class ResetUioNode {
   // y's waiting for their u (declared after config_, estimator_: built from them here)
   InputSynchronizer sync_{estimator_.needsInput(), config_.sync_timeout};
   std::vector<ReleasedOutput> released_;  // sync_'s output, reused
-  ros::SteadyTimer sync_timer_;           // created at the first wait
-  double sync_timer_deadline_ = -1.0;     // steady s the timer is armed for; < 0: none
+  DeadlineTimer sync_timer_{nh_, [this] { onSyncTimer(); }};  // armed while a y waits
   bool publish_baseline_;
   ros::Time last_now_;
   int resets_since_summary_ = 0;     // resets since the last INFO summary
