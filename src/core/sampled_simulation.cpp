@@ -2,9 +2,8 @@
 
 #include <cmath>
 
-#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/errors.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sample_pipeline.h"
 #include "reset_uio/core/sampled_metrics.h"
 #include "reset_uio/core/sampled_plant.h"
 #include "reset_uio/core/yaml_fields.h"
@@ -98,10 +97,12 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
   const double h = 1.0 / sampling.sample_rate;
   SampledPlant plant(config.plant, h, options.x0, sampling.noise_sigma,
                      static_cast<unsigned long>(sampling.noise_seed));
-  SampledEstimator estimator(config, sampledEstimatorOptions(options, sampling, static_cast<int>(n)));
-  KalmanBaselines kalman(config.plant, sampling.kalman, sampling.noise_sigma);
-  std::optional<DiagnosisOutputs> diagnosis;  // as the node with default params; recorded runs only
-  if (options.record) diagnosis.emplace(config, DiagnosisOptions());
+  PipelineOptions pipeline_options;  // the node's pipeline; in order: no u/y wait
+  pipeline_options.kalman = sampling.kalman;
+  if (options.record) pipeline_options.diagnosis = DiagnosisOptions();  // as the node with default params
+  SamplePipeline pipeline(config, sampledEstimatorOptions(options, sampling, static_cast<int>(n)), pipeline_options);
+  const SampledEstimator& estimator = pipeline.estimator();
+  const KalmanBaselines& kalman = pipeline.kalman();
 
   SimulationResult result;
   result.v_floor = estimator.resetFloor();
@@ -111,19 +112,14 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
   SampledMetrics gdm_metrics(h, sampling.transient, options.settling);
   Vector u_held = signalAt(options.u, 0.0, q, "u");
   Vector v_held = Vector::Constant(m, NAN);  // v over [t_{k-1}, t_k]; none before the first step
-  for (long k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * h;
-    if (k > 0) {
-      v_held = signalAt(options.v, static_cast<double>(k - 1) * h, m, "v");
-      plant.step(u_held, v_held);
-    }
-    const Sample sample{t, u_held, plant.output()};
-    const EstimatorStep step = estimator.process(sample);
+  long k = 0;
+  // Each sample, after the pipeline's estimator and followers ran on it
+  pipeline.setSinks(nullptr, [&](const ProcessedSample& s) {
+    const EstimatorStep& step = s.step;
+    const double t = s.sample.t;
     if (step.status == SampleStatus::kRejected)
       throw Error(ErrorKind::kInput, "sample_rate", "sample at t = " + std::to_string(t) +
                                                             " rejected: " + step.detail);
-    kalman.follow(estimator, sample, step);
-    if (diagnosis) diagnosis->follow(estimator, sample, step);
     for (const ResetRecord& r : step.resets) result.resets.push_back(r);
     if (k == 0) {
       result.x_hat0 = estimator.initialSet().x_hat0;
@@ -149,14 +145,24 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       tr.x_upper.push_back(r.upper);
       tr.x_lower_baseline.push_back(b.lower);
       tr.x_upper_baseline.push_back(b.upper);
-      recordDiagnosis(tr, *diagnosis, v_held);
+      recordDiagnosis(tr, *pipeline.diagnosis(), v_held);
       if (kalman.augmented()) tr.x_hat_kf.push_back(kalman.augmented()->estimate());
       if (kalman.gdm()) {
         tr.x_hat_gdm.push_back(kalman.gdm()->estimate());
         tr.v_hat_gdm.push_back(kalman.gdm()->unknownInputEstimate());
       }
     }
+  });
+  for (; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * h;
+    if (k > 0) {
+      v_held = signalAt(options.v, static_cast<double>(k - 1) * h, m, "v");
+      plant.step(u_held, v_held);
+    }
+    pipeline.pushY(t, plant.output(), 0.0);  // flows with the u pushed at t_{k-1}
     u_held = signalAt(options.u, t, q, "u");  // held over [t_k, t_{k+1}]
+    if (const std::optional<EstimatorStep> bad = pipeline.pushU(t, u_held, 0.0))
+      throw Error(ErrorKind::kInput, "u", "at t = " + std::to_string(t) + ": " + bad->detail);
   }
   result.reset = reset_metrics.result();
   result.baseline = base_metrics.result();

@@ -31,7 +31,7 @@ Vector toVector(const std::vector<double>& data) {
 // the clamp keeps derived times (t_0 + t_j) from ever throwing on rounding.
 ros::Time rosTime(double t) { return ros::Time(std::clamp(t, 0.0, kMaxStampSeconds)); }
 
-// No exception may leave a callback (issue 14, item 1): roscpp would end the node, and
+// No exception may leave a callback: roscpp would end the node, and
 // observer.launch marks it required. Everything the callbacks call reports by value;
 // this is the last line, logged, the node carries on.
 template <class Body>
@@ -55,13 +55,8 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
       config_(parseNodeConfig(paramTree(pnh), nodeFrameName(pnh.getNamespace()))),
-      estimator_(config_.observer, config_.estimator),
-      diagnosis_(config_.observer, config_.diagnosis),
-      kalman_(config_.kalman.mode == KalmanMode::kNone
-                  ? nullptr
-                  : std::make_unique<KalmanBaselines>(config_.observer.plant, config_.kalman,
-                                                      config_.estimator.noise_sigma)),
-      held_input_(config_.input_history),
+      pipeline_(config_.observer, config_.estimator,
+                PipelineOptions{config_.input_history, config_.sync_timeout, config_.kalman, config_.diagnosis}),
       publish_baseline_(config_.publish_baseline),
       diagnostics_(nh_, pnh_, estimator_, diagnosis_),
       tf_(config_.tf),
@@ -74,6 +69,8 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   ROS_INFO_STREAM("reset_uio_node: frames: messages in " << config_.frame_id << ", tf "
                   << config_.tf.parent_frame << " -> " << config_.tf.child_frame
                   << (config_.tf.enabled ? "" : " (off)") << ", markers in " << config_.markers.frame_id);
+  pipeline_.setSinks([this](const ProcessedSample& s) { guarded("y sample", [&] { onEstimated(s); }); },
+                     [this](const ProcessedSample& s) { guarded("y sample", [&] { onFollowed(s); }); });
   restartViews();
   const int out_queue = config_.output_queue_size, in_queue = config_.input_queue_size;
   estimate_pub_ = pnh_.advertise<StateEstimate>("estimate", out_queue);
@@ -84,7 +81,7 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   unknown_input_pub_ = pnh_.advertise<Signal>("unknown_input_estimate", out_queue);
   residual_pub_ = pnh_.advertise<Signal>("residual", out_queue);
   fault_pub_ = pnh_.advertise<FaultStatus>("fault", out_queue, true);  // latched: the alarm's state
-  if (kalman_) {
+  if (config_.kalman.mode != KalmanMode::kNone) {
     kalman_pub_ = pnh_.advertise<StateEstimate>("kalman_estimate", out_queue);
     gdm_pub_ = pnh_.advertise<StateEstimate>("gdm_estimate", out_queue);
   }
@@ -119,7 +116,7 @@ ResetUioNode::ResetUioNode(ros::NodeHandle nh, ros::NodeHandle pnh)
                           : std::to_string(InitialBox{config_.estimator.box_lower, config_.estimator.box_upper}
                                                .vertexCount()) + " box corners")
                   << "; listening on " << yTopics() << " and " << uTopics()
-                  << (kalman_ ? "; Kalman baselines on ~kalman_estimate, ~gdm_estimate" : ""));
+                  << (config_.kalman.mode != KalmanMode::kNone ? "; Kalman baselines on ~kalman_estimate, ~gdm_estimate" : ""));
 }
 
 ResetUioNode::~ResetUioNode() {
@@ -132,10 +129,9 @@ int ResetUioNode::flushHeld() {
   if (u_sources_) u_sources_->flushWaiting();
   const int from_sources = y_sources_ ? y_sources_->flushWaiting() : 0;
   const std::lock_guard<std::mutex> lock(state_mutex_);
-  const std::size_t waiting_for_u = sync_.held();
-  sync_.flush(steadyNow(), released_);
-  const int flushed = static_cast<int>(released_.size());
-  processReleased();
+  const std::size_t waiting_for_u = pipeline_.held();
+  const int flushed = pipeline_.flush(steadyNow());
+  afterRelease();
   if (flushed > 0 || from_sources > 0)
     ROS_INFO_STREAM("reset_uio_node: shutting down: " << flushed << " held y processed (" << waiting_for_u
                     << " waiting for their u, " << from_sources << " for another y source) [late_input]");
@@ -173,19 +169,15 @@ bool ResetUioNode::stampInFuture(double t, const char* topic) {
 }
 
 void ResetUioNode::checkTimeJump() {
-  const ros::Time now = ros::Time::now();
-  if (!last_now_.isZero() && now.toSec() < last_now_.toSec() - kTimeJumpTolerance) {
-    ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
-                    << last_now_.toSec() << " to " << now.toSec() << " s: reinitialising at the next y");
-    diagnostics_.countTimeJumpBack();
-    sync_.flush(steadyNow(), released_);  // the old time line's y's, with its u's
-    processReleased();
-    estimator_.reinitialize();
-    held_input_.clear();
-    sync_.restart();
-    restartViews();
-  }
-  last_now_ = now;
+  const double now = ros::Time::now().toSec();
+  // back: the pipeline flows what it holds on the old time line, then restarts
+  const std::optional<double> before = pipeline_.observeClock(now, steadyNow(), kTimeJumpTolerance);
+  if (!before) return;
+  ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
+                  << *before << " to " << now << " s: reinitialising at the next y");
+  diagnostics_.countTimeJumpBack();
+  restartViews();
+  afterRelease();
 }
 
 void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
@@ -233,69 +225,43 @@ SourceSinks ResetUioNode::sourceSinks(bool is_y) {
 void ResetUioNode::handleU(double t, const Vector& u) {
   checkTimeJump();
   diagnostics_.countU();
-  EstimatorStep bad;
-  if (u.size() != estimator_.q()) {
-    bad.reason = RejectReason::kInputSize;
-    bad.detail = "u has " + std::to_string(u.size()) + " entries, expected q = " +
-                 std::to_string(estimator_.q());
-  } else if (!u.allFinite()) {
-    bad.reason = RejectReason::kInputNonFinite;
-    bad.detail = "u has NaN/Inf";
-  }
-  if (bad.reason != RejectReason::kNone) return reject(bad, "u");
+  if (const std::optional<EstimatorStep> bad = pipeline_.checkU(u)) return reject(*bad, "u");
   if (stampInFuture(t, "u")) return;
-  if (!held_input_.push(t, u)) {  // a duplicate or older u stamp
-    bad.reason = RejectReason::kInputStampNotIncreasing;
-    bad.detail = "u stamp " + std::to_string(t) + " s is not after the last u";
-    return reject(bad, "u");
-  }
-  sync_.onU(t, steadyNow(), released_);  // the y's that waited for this u
-  processReleased();
+  // a duplicate or older u stamp is refused; else the y's that waited for this u go through
+  if (const std::optional<EstimatorStep> bad = pipeline_.pushU(t, u, steadyNow())) return reject(*bad, "u");
+  afterRelease();
 }
 
 void ResetUioNode::handleY(double t, const Vector& y) {
   checkTimeJump();
   diagnostics_.countY(ros::Time::now());
   if (stampInFuture(t, "y")) return;
-  sync_.push(t, y, steadyNow(), released_);
-  processReleased();
+  pipeline_.pushY(t, y, steadyNow());
+  afterRelease();
 }
 
-void ResetUioNode::processReleased() {
-  std::vector<ReleasedOutput> ready;
-  ready.swap(released_);  // processY cannot touch what is being walked
-  for (const ReleasedOutput& r : ready) {
-    if (r.late()) {
-      diagnostics_.countLateInput();
-      ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: y at %.6f s waited %.3f s for its u on %s (%s): "
-                        "flowed with the u held so far [late_input in /diagnostics]",
-                        r.item.t, r.waited, uTopics().c_str(), toString(r.reason));
-    }
-    guarded("y sample", [&] { processY(r.item.t, r.item.y); });
-  }
-  ready.clear();
-  released_.swap(ready);  // keep the capacity
-  diagnostics_.setHeldOutputs(sync_.held());
-  sync_timer_.arm(sync_.nextDeadline());
+void ResetUioNode::afterRelease() {
+  diagnostics_.setHeldOutputs(pipeline_.held());
+  sync_timer_.arm(pipeline_.nextDeadline());
 }
 
 void ResetUioNode::onSyncTimer() {
   const std::lock_guard<std::mutex> lock(state_mutex_);
   guarded("sync timer", [&] {
-    sync_.poll(steadyNow(), released_);
-    processReleased();
+    pipeline_.poll(steadyNow());
+    afterRelease();
   });
 }
 
-void ResetUioNode::processY(double t, const Vector& y) {
-  Sample sample;
-  sample.t = t;
-  sample.y = y;
-  if (estimator_.initialized())
-    sample.u = held_input_.heldOver(estimator_.lastTime(), sample.t).value_or(Vector());
-  const double t_prev = estimator_.lastTime();  // t_{k-1} (before this sample moves it)
-  const EstimatorStep step = estimator_.process(sample);
-  t_prev_ = t_prev;
+void ResetUioNode::onEstimated(const ProcessedSample& s) {
+  if (s.release.late()) {
+    diagnostics_.countLateInput();
+    ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: y at %.6f s waited %.3f s for its u on %s (%s): "
+                      "flowed with the u held so far [late_input in /diagnostics]",
+                      s.sample.t, s.release.waited, uTopics().c_str(), toString(s.release.reason));
+  }
+  const EstimatorStep& step = s.step;
+  t_prev_ = s.t_prev;
   if (step.status == SampleStatus::kRejected) {
     if (step.reason == RejectReason::kInputMissing)
       ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: waiting for u on %s (B != 0)", uTopics().c_str());
@@ -305,7 +271,9 @@ void ResetUioNode::processY(double t, const Vector& y) {
     diagnostics_.countRejected(step.reason);
     ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << step.detail << ": reinitialised");
   }
-  publish(step, sample);
+  // First, before anything else is built: the output the node's latency is about. A shared
+  // pointer, so an intra-process (nodelet) subscriber gets it without a copy.
+  estimate_pub_.publish(boost::make_shared<StateEstimate>(toEstimateMsg(estimator_, headerAt(s.sample.t))));
 }
 
 void ResetUioNode::logResetSummary(const ResetRecord& last, int new_resets) {
@@ -321,17 +289,19 @@ void ResetUioNode::logResetSummary(const ResetRecord& last, int new_resets) {
   last_reset_summary_ = now;
 }
 
-void ResetUioNode::publish(const EstimatorStep& step, const Sample& sample) {
-  const ros::Time stamp = rosTime(sample.t);
+std_msgs::Header ResetUioNode::headerAt(double t) const {
   std_msgs::Header header;
-  header.stamp = stamp;
+  header.stamp = rosTime(t);
   header.frame_id = config_.frame_id;
-  // First, before anything else is built: the output the node's latency is about. A shared
-  // pointer, so an intra-process (nodelet) subscriber gets it without a copy.
-  estimate_pub_.publish(boost::make_shared<StateEstimate>(toEstimateMsg(estimator_, header)));
-  // The followers read the estimator only: after the step, in any order (rejected: no-ops)
-  if (kalman_) kalman_->follow(estimator_, sample, step);  // the same accepted samples
-  diagnosis_.follow(estimator_, sample, step);
+  return header;
+}
+
+// After the pipeline's followers (Kalman, diagnosis) ran on the sample onEstimated published.
+void ResetUioNode::onFollowed(const ProcessedSample& s) {
+  const EstimatorStep& step = s.step;
+  if (step.status == SampleStatus::kRejected) return;
+  const std_msgs::Header header = headerAt(s.sample.t);
+  const ros::Time stamp = header.stamp;
   if (step.status == SampleStatus::kInitialized) {
     restartViews();
     const InitialVertexSet& start = estimator_.initialSet();
@@ -345,10 +315,10 @@ void ResetUioNode::publish(const EstimatorStep& step, const Sample& sample) {
   // Not latched: a message nobody subscribes is dropped by publish(), so it is not built
   if (publish_baseline_ && baseline_pub_.getNumSubscribers() > 0)
     baseline_pub_.publish(toBaselineMsg(estimator_, header));
-  if (kalman_ && kalman_->augmented() && kalman_pub_.getNumSubscribers() > 0)
-    kalman_pub_.publish(toFilterMsg(kalman_->augmented()->estimate(), estimator_, header));
-  if (kalman_ && kalman_->gdm() && gdm_pub_.getNumSubscribers() > 0)
-    gdm_pub_.publish(toFilterMsg(kalman_->gdm()->estimate(), estimator_, header));
+  if (kalman_.augmented() && kalman_pub_.getNumSubscribers() > 0)
+    kalman_pub_.publish(toFilterMsg(kalman_.augmented()->estimate(), estimator_, header));
+  if (kalman_.gdm() && gdm_pub_.getNumSubscribers() > 0)
+    gdm_pub_.publish(toFilterMsg(kalman_.gdm()->estimate(), estimator_, header));
   if (lyapunov_pub_.getNumSubscribers() > 0) lyapunov_pub_.publish(toLyapunovMsg(estimator_, header));
   publishDiagnosis(step, header);
   tf_.publish(estimator_.estimate(), stamp);

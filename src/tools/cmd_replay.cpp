@@ -1,5 +1,6 @@
-// ruio_design replay OBSERVER.yaml --samples=CSV: runs the very SampledEstimator of the ROS
-// node over recorded samples (the offline side of "online = offline").
+// ruio_design replay OBSERVER.yaml --samples=CSV: runs the very sample pipeline of the ROS
+// node (sample_pipeline.h: held input, estimator, Kalman and diagnosis followers) over
+// recorded samples (the offline side of "online = offline"); rows in order, so no u/y wait.
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -11,12 +12,9 @@
 #include "sampling_flags.h"
 #include "start_flags.h"
 #include "reset_uio/core/config_io.h"
-#include "reset_uio/core/diagnosis_outputs.h"
 #include "reset_uio/core/errors.h"
 #include "reset_uio/core/estimator_options_io.h"
-#include "reset_uio/core/held_input.h"
-#include "reset_uio/core/kalman_baselines.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sample_pipeline.h"
 #include "reset_uio/core/yaml_fields.h"
 
 namespace reset_uio::tools {
@@ -234,10 +232,13 @@ int run(const std::vector<std::string>& args) {
                     {"json", "no-reset"});
   const ObserverConfig config = loadObserverConfig(cli.positional(0, "OBSERVER.yaml"));
   if (!cli.has("samples")) throw UsageError("--samples=CSV is required");
-  SampledEstimator estimator(config, optionsFrom(cli, config));
-  KalmanBaselines kalman(config.plant, kalmanFromFlags(cli, KalmanMode::kBoth),
-                         estimator.options().noise_sigma);
-  DiagnosisOutputs diagnosis(config, diagnosisFrom(cli));
+  PipelineOptions pipeline_options;  // sync_timeout 0: the rows come in order
+  pipeline_options.kalman = kalmanFromFlags(cli, KalmanMode::kBoth);
+  pipeline_options.diagnosis = diagnosisFrom(cli);
+  SamplePipeline pipeline(config, optionsFrom(cli, config), pipeline_options);
+  const SampledEstimator& estimator = pipeline.estimator();
+  const KalmanBaselines& kalman = pipeline.kalman();
+  const DiagnosisOutputs& diagnosis = *pipeline.diagnosis();
   const std::vector<Row> rows = readSamples(cli.get("samples", ""), estimator.q(), estimator.p());
 
   std::ofstream csv;
@@ -246,34 +247,32 @@ int run(const std::vector<std::string>& args) {
     if (!csv) throw Error(ErrorKind::kIo, cli.get("csv", ""), "cannot write the file (--csv)");
     writeCsvHeader(csv, estimator, kalman);
   }
-  HeldInput input;
   nlohmann::json resets = nlohmann::json::array(), starts = nlohmann::json::array();
   std::map<std::string, int> rejected;
-  double t_prev = 0.0;
   int suppressed = 0;  // over the whole run (the estimator's own count restarts with it)
   nlohmann::json valid_at;  // null until σ̂ is valid (auto)
   bool alarm_active = false;
   std::vector<double> alarms;  // t of each rise of the fault alarm
-  for (const Row& row : rows) {
-    if (!input.push(row.t, row.u)) ++rejected[toString(RejectReason::kInputStampNotIncreasing)];
-    Sample sample{row.t, Vector(), row.y};
-    if (estimator.initialized()) sample.u = input.heldOver(t_prev, row.t).value_or(Vector());
-    const EstimatorStep step = estimator.process(sample);
-    kalman.follow(estimator, sample, step);
-    diagnosis.follow(estimator, sample, step);
+  // Each row's y, after the pipeline's estimator and followers ran on it
+  pipeline.setSinks(nullptr, [&](const ProcessedSample& s) {
+    const EstimatorStep& step = s.step;
+    const double t = s.sample.t;
     const bool was_active = alarm_active;
     alarm_active = diagnosis.detector().status().active;
-    if (alarm_active && !was_active) alarms.push_back(row.t);
+    if (alarm_active && !was_active) alarms.push_back(t);
     if (step.status == SampleStatus::kRejected) ++rejected[toString(step.reason)];
-    else t_prev = row.t;
     suppressed += step.suppressed_by_floor;
     for (const auto& r : step.resets) resets.push_back(resetJson(r, estimator.startTime() + r.t));
     if (step.status == SampleStatus::kInitialized)
-      starts.push_back({{"t", row.t}, {"x_hat0", toJson(estimator.initialSet().x_hat0)},
+      starts.push_back({{"t", t}, {"x_hat0", toJson(estimator.initialSet().x_hat0)},
                         {"vertices", estimator.initialSet().vertices.cols()},
                         {"note", estimator.initialSet().note}});
-    if (csv.is_open()) writeCsvRow(csv, row.t, estimator, kalman, diagnosis, step);
-    if (valid_at.is_null() && estimator.noiseSigmaEstimateValid()) valid_at = row.t;
+    if (csv.is_open()) writeCsvRow(csv, t, estimator, kalman, diagnosis, step);
+    if (valid_at.is_null() && estimator.noiseSigmaEstimateValid()) valid_at = t;
+  });
+  for (const Row& row : rows) {  // u(t) holds from t on: pushed before the y of its row
+    if (const std::optional<EstimatorStep> bad = pipeline.pushU(row.t, row.u, 0.0)) ++rejected[toString(bad->reason)];
+    pipeline.pushY(row.t, row.y, 0.0);
   }
   nlohmann::json out = {{"samples", rows.size()}, {"resets", resets}, {"starts", starts},
                         {"x_hat0_mode", toString(estimator.options().x_hat0_mode)},

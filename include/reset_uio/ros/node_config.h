@@ -12,7 +12,7 @@
 //                                  augmented Kalman filter (kDefaultKalmanQv)
 //   input_history: 5.0             s of u samples kept to pick the held u (held_input.h)
 //   sync_timeout: 0.05             wall s a y waits for the u in force at its t_{k-1}
-//                                  (input_sync.h, doc/input_sync.md); 0 = no wait
+//                                  (the u/y wait of sample_pipeline.h, doc/input_sync.md); 0 = no wait
 //   queue_size: {input: 1000, output: 1000}   roscpp queues of u, y (subscribers) and of
 //                                  ~estimate, ~baseline_estimate, ~lyapunov, ~reset_events
 //                                  (publishers): 1 s at 1 kHz, so a subscriber or the node
@@ -41,7 +41,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reset_uio/core/diagnosis_outputs.h"
-#include "reset_uio/core/input_sync.h"
+#include "reset_uio/core/sample_pipeline.h"
 #include "reset_uio/core/kalman_baselines.h"
 #include "reset_uio/core/observer_config.h"
 #include "reset_uio/core/sampled_estimator.h"

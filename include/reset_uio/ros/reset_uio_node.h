@@ -1,9 +1,10 @@
 #pragma once
 // reset_uio_node (src/nodes/reset_uio_node_main.cpp) and reset_uio/ResetUioNodelet
 // (src/ros/reset_uio_nodelet.cpp) both run this class; frames per node name: node_config.h.
-// reset_uio_node: the thin ROS face of SampledEstimator (the very observer + supervisor the
-// offline tools run). On each y (reset_uio/Signal) it passes the sample with the u held
-// since the previous y (held_input.h) to the estimator and publishes what it did:
+// reset_uio_node: the thin ROS face of the sample pipeline (sample_pipeline.h: held input,
+// the u/y wait, SampledEstimator and its followers, the time-jump restart: the very code
+// `ruio_design replay` and the sampled simulation run). It keeps the subscriptions, the
+// timers, the params and the publishing. On each y the pipeline processes, it publishes:
 //   ~estimate, ~baseline_estimate (StateEstimate), ~reset_events (ResetEvent),
 //   ~kalman_estimate, ~gdm_estimate (StateEstimate; with `kalman: true`: the Kalman
 //   baselines of kalman_baselines.h on the samples the estimator accepted),
@@ -19,7 +20,7 @@
 // advance (input_stamp_not_increasing); a zero stamp means "on arrival" (arrival_stamp.h:
 // strictly increasing, also under sim time). Time is ROS time (/use_sim_time works).
 // y and u may come from standard messages instead (y_sources, u_sources: input_sources.h).
-// u/y synchronisation (input_sync.h, doc/input_sync.md): the flow over [t_{k-1}, t_k] needs
+// u/y synchronisation (the pipeline's u/y wait, doc/input_sync.md): the flow over [t_{k-1}, t_k] needs
 // the u in force at t_{k-1}, known only once a u stamped at or after t_{k-1} has arrived, so
 // each y waits for it, in arrival order, at most `sync_timeout` wall seconds (default 0.05;
 // a steady clock, whatever ROS time does); then it flows with the u held so far and counts
@@ -28,8 +29,8 @@
 // y lost before the callback shows as "y dropped" (header.seq holes); /diagnostics keeps
 // coming when ROS time goes back; a refused dynamic_reconfigure field keeps its effective
 // value (reconfigure_guard.h).
-// Latency (issue 17 item 5): on each y, ~estimate goes out first, right after the estimator
-// step; the diagnosis and Kalman followers, the other messages (each built only for a
+// Latency: on each y, ~estimate goes out first, right after the estimator step (the
+// pipeline's `estimated` sink); the diagnosis and Kalman followers, the other messages (each built only for a
 // subscriber, ~fault also on a change), tf and the marker history come after it. The
 // ~markers and /diagnostics timers run on their own callback queue and thread, so they never
 // sit in front of a y callback; state_mutex_ serialises them with the callbacks that change
@@ -48,11 +49,7 @@
 #include "reset_uio/ResetUIOConfig.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/arrival_stamp.h"
-#include "reset_uio/core/diagnosis_outputs.h"
-#include "reset_uio/core/held_input.h"
-#include "reset_uio/core/input_sync.h"
-#include "reset_uio/core/kalman_baselines.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/sample_pipeline.h"
 #include "reset_uio/ros/deadline_timer.h"
 #include "reset_uio/ros/estimator_diagnostics.h"
 #include "reset_uio/ros/input_sources.h"
@@ -81,10 +78,11 @@ class ResetUioNode {
   void onY(const Signal::ConstPtr& msg);      // exception leaves a callback)
   // t: the sample's stamp in seconds (stampOf: a zero stamp is the arrival time)
   void handleU(double t, const Vector& u);
-  void handleY(double t, const Vector& y);    // checks, then into sync_ (processReleased)
-  void processY(double t, const Vector& y);   // one y through the estimator and out
-  void processReleased();                     // every y sync_ released, in order
-  void onSyncTimer();                         // sync_timer_ at sync_'s next deadline
+  void handleY(double t, const Vector& y);    // checks, then into the pipeline
+  void onEstimated(const ProcessedSample& s);  // the pipeline's sinks: ~estimate first,
+  void onFollowed(const ProcessedSample& s);   // then (followers done) every other output
+  void afterRelease();                        // held count, the wait's timer re-armed
+  void onSyncTimer();                         // sync_timer_ at the wait's next deadline
   void onReconfigure(ResetUIOConfig& config, uint32_t level);
   bool onReinitialize(Reinitialize::Request& req, Reinitialize::Response& res);
   void onMarkerTimer(const ros::TimerEvent&);          // timer thread
@@ -100,8 +98,7 @@ class ResetUioNode {
   bool stampInFuture(double t, const char* topic);
   void checkTimeJump();
   void reject(const EstimatorStep& step, const char* topic);
-  // ~estimate first, then the followers (diagnosis, Kalman) and every other output
-  void publish(const EstimatorStep& step, const Sample& sample);
+  std_msgs::Header headerAt(double t) const;  // stamp t, frame_id
   void publishResets(const EstimatorStep& step, const std_msgs::Header& header);  // ~reset_events
   void publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header);
   void logResetSummary(const ResetRecord& last, int new_resets);  // throttled INFO
@@ -110,19 +107,15 @@ class ResetUioNode {
 
   ros::NodeHandle nh_, pnh_;
   NodeConfig config_;
-  SampledEstimator estimator_;
-  DiagnosisOutputs diagnosis_;
+  SamplePipeline pipeline_;  // held input, the u/y wait, the estimator, its followers
+  SampledEstimator& estimator_ = pipeline_.estimator();
+  DiagnosisOutputs& diagnosis_ = *pipeline_.diagnosis();  // always on in the node
+  const KalmanBaselines& kalman_ = pipeline_.kalman();     // kalman: false: no filters
   double t_prev_ = 0.0;              // t_{k-1}: the stamp of v̂ over [t_{k-1}, t_k]
   bool fault_published_ = false, fault_published_active_ = false;  // the last ~fault sent
-  std::unique_ptr<KalmanBaselines> kalman_;  // null unless `kalman: true`
-  HeldInput held_input_;
   ArrivalStamps arrival_;  // stamps of the samples that carry none (u and y, every source)
-  // y's waiting for their u (declared after config_, estimator_: built from them here)
-  InputSynchronizer sync_{estimator_.needsInput(), config_.sync_timeout};
-  std::vector<ReleasedOutput> released_;  // sync_'s output, reused
   DeadlineTimer sync_timer_{nh_, [this] { onSyncTimer(); }};  // armed while a y waits
   bool publish_baseline_;
-  ros::Time last_now_;
   int resets_since_summary_ = 0;     // resets since the last INFO summary
   ros::WallTime last_reset_summary_;  // zero: none yet
   EstimatorDiagnostics diagnostics_;
