@@ -60,7 +60,7 @@ TEST(ArrivalStamps, TwistUnderSimTimeKeepsEveryU) {
   ASSERT_TRUE(pnh.getParam("plant", plant_file));
   const reset_uio::LinearSystem sys = reset_uio::loadPlantConfig(plant_file).sys;
   std::map<std::string, Observer> observers;
-  for (const char* name : {"ruio_stamped", "ruio_twist", "ruio_array"}) {
+  for (const char* name : {"ruio_stamped", "ruio_twist", "ruio_array", "ruio_ahead"}) {
     Observer& o = observers[name];
     o.name = name;
     o.estimate_sub = nh.subscribe<reset_uio::StateEstimate>(std::string("/") + name + "/estimate", 5000,
@@ -80,10 +80,11 @@ TEST(ArrivalStamps, TwistUnderSimTimeKeepsEveryU) {
   auto y_pub = nh.advertise<reset_uio::Signal>("/y", 1000);
   auto twist_pub = nh.advertise<geometry_msgs::Twist>("/twist_u", 1000);
   auto array_pub = nh.advertise<std_msgs::Float64MultiArray>("/array_y", 1000);
+  auto ahead_pub = nh.advertise<reset_uio::Signal>("/ahead_y2", 1000);  // y_2 stamped 2 s ahead
   ASSERT_TRUE(reset_uio::test::spinUntil([&] {
     for (const auto& [name, o] : observers)
       if (o.estimate_sub.getNumPublishers() == 0) return false;
-    return u_pub.getNumSubscribers() >= 2 && y_pub.getNumSubscribers() >= 2 &&
+    return u_pub.getNumSubscribers() >= 3 && y_pub.getNumSubscribers() >= 3 && ahead_pub.getNumSubscribers() > 0 &&
            twist_pub.getNumSubscribers() > 0 && array_pub.getNumSubscribers() > 0 && clock_pub.getNumSubscribers() >= 3;
   }, 60.0)) << "the nodes did not come up";
 
@@ -114,6 +115,10 @@ TEST(ArrivalStamps, TwistUnderSimTimeKeepsEveryU) {
     ++u_sent;
     y_pub.publish(y_msg);
     array_pub.publish(array);
+    reset_uio::Signal ahead;
+    ahead.header.stamp = t + ros::Duration(2.0);
+    ahead.data = {y(1)};
+    ahead_pub.publish(ahead);
     plant.step(Vector::Constant(1, u), Vector::Constant(1, 2.0 * std::sin(2 * M_PI * 0.5 * k * kH)));
     reset_uio::test::spinUntil([] { return false; }, kH);
   }
@@ -123,7 +128,8 @@ TEST(ArrivalStamps, TwistUnderSimTimeKeepsEveryU) {
     rosgraph_msgs::Clock clock;
     clock.clock = ros::Time(t_clock += 0.005);
     clock_pub.publish(clock);
-    return count(observers["ruio_twist"], "u received") >= u_sent;
+    return count(observers["ruio_twist"], "u received") >= u_sent &&
+           count(observers["ruio_ahead"], "source_ahead") >= 0.99 * u_sent;
   }, 15.0);
 
   const Observer& twist = observers["ruio_twist"];
@@ -131,6 +137,10 @@ TEST(ArrivalStamps, TwistUnderSimTimeKeepsEveryU) {
   ASSERT_GE(count(twist, "u received"), u_sent) << "no diagnostics report with every u";
   EXPECT_LE(refused, 0.01 * u_sent) << refused << " of " << u_sent << " Twist u refused";
   EXPECT_GE(count(twist, "stamped_on_arrival"), u_sent);
+  const Observer& ahead = observers["ruio_ahead"];  // not one held sample used
+  EXPECT_GE(count(ahead, "source_ahead"), 0.99 * u_sent) << "held samples 2 s ahead not counted";
+  EXPECT_TRUE(ahead.x_hat.empty()) << ahead.x_hat.size() << " estimates from samples 2 s ahead";
+  observers.erase("ruio_ahead");
   for (const auto& [name, o] : observers) {
     const auto [rms, worst] = errors(o, truth);
     EXPECT_GT(o.x_hat.size(), 800u) << name;
