@@ -68,7 +68,7 @@ ruio_precompile(reset_uio_core ${RUIO_PCH_CORE})
 set_property(TARGET reset_uio_core PROPERTY INCLUDE_DIRECTORIES "")
 target_include_directories(reset_uio_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_SDP_INCLUDE_DIRS} ${CERES_INCLUDE_DIRS})
-set_source_files_properties(src/core/sdp.cpp PROPERTIES COMPILE_DEFINITIONS "${RUIO_SDP_DEFINITIONS}")
+set_source_files_properties(src/core/numerics/sdp.cpp PROPERTIES COMPILE_DEFINITIONS "${RUIO_SDP_DEFINITIONS}")
 include(cmake/ros_free_core.cmake)
 ruio_forbid_ros_headers(reset_uio_core ${EIGEN3_INCLUDE_DIRS} ${YAMLCPP_INCLUDE_DIRS}
                         ${Boost_INCLUDE_DIRS} ${RUIO_SDP_INCLUDE_DIRS})

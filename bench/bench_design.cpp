@@ -18,11 +18,11 @@
 #include <random>
 #include <string>
 
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/lmi_design.h"
-#include "reset_uio/core/monte_carlo.h"
-#include "reset_uio/core/uio_design.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/design/lmi_design.h"
+#include "reset_uio/core/evaluation/monte_carlo.h"
+#include "reset_uio/core/design/uio_design.h"
 
 namespace {
 

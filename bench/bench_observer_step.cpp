@@ -26,12 +26,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/estimator_options_io.h"
-#include "reset_uio/core/diagnosis_outputs.h"
-#include "reset_uio/core/reset_observer.h"
-#include "reset_uio/core/sampled_estimator.h"
-#include "reset_uio/core/vertex_supervisor.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/io/estimator_options_io.h"
+#include "reset_uio/core/diagnosis/diagnosis_outputs.h"
+#include "reset_uio/core/observer/reset_observer.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/observer/vertex_supervisor.h"
 #include "ros/paper_stream.h"
 
 // ---------------------------------------------------------------- allocation counting

@@ -62,7 +62,7 @@ ruio_require(RUIO_SLICOT_LIBRARY "SLICOT's library libslicot"
 find_package(LAPACK REQUIRED)
 find_package(BLAS REQUIRED)
 # What the core needs for the chosen solvers: include dirs, libraries, compile definitions
-# (sdp.cpp) and the backend sources not built (src/core/sdp_csdp.cpp, sdp_dsdp.cpp).
+# (sdp.cpp) and the backend sources not built (src/core/numerics/sdp_csdp.cpp, sdp_dsdp.cpp).
 set(RUIO_SDP_INCLUDE_DIRS "")
 set(RUIO_SDP_LIBRARIES "")
 set(RUIO_SDP_DEFINITIONS "")

@@ -7,7 +7,7 @@
 # `[]` is upstream's "nothing to install on this platform" (as language-pack-en's debian: []);
 # rosdep/resolve_keys.py (the test command) resolves every package.xml key on both platforms.
 #
-# CSDP, one of the two SDP solvers of the Theorem 1 LMIs (src/core/sdp_csdp.cpp): Debian's
+# CSDP, one of the two SDP solvers of the Theorem 1 LMIs (src/core/numerics/sdp_csdp.cpp): Debian's
 # libsdp-dev (source package coinor-csdp, 6.2.0-4 in bookworm). Ubuntu 20.04 has none: its
 # coinor-csdp 6.2.0-1 ships the csdp binary only, no library or headers. CSDP is optional
 # there: the build's RESET_UIO_SDP=auto (cmake/external.cmake) builds every solver it finds,
@@ -19,7 +19,7 @@ libsdp-dev:
     bookworm: [libsdp-dev]
   ubuntu:
     focal: []
-# DSDP, the other SDP solver of the Theorem 1 LMIs (src/core/sdp_dsdp.cpp), the one Ubuntu
+# DSDP, the other SDP solver of the Theorem 1 LMIs (src/core/numerics/sdp_dsdp.cpp), the one Ubuntu
 # 20.04 has: Debian and Ubuntu libdsdp-dev (source package dsdp, 5.8-10 in bookworm; upstream
 # rosdistro has no dsdp key as of late 2026).
 libdsdp-dev:

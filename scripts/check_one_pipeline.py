@@ -2,7 +2,7 @@
 """One sample pipeline: fails when the node (src/ros, src/nodes, include/reset_uio/ros), the
 tools (src/tools: replay) or the sampled simulation use the pipeline's parts directly (the
 held input, the u/y wait or its hold queue, the followers' follow()) instead of
-SamplePipeline (include/reset_uio/core/sample_pipeline.h). Comments are ignored.
+SamplePipeline (include/reset_uio/core/pipeline/sample_pipeline.h). Comments are ignored.
 usage: check_one_pipeline.py [REPO]   (exit 0: clean; 1: each use listed)"""
 import pathlib
 import re
@@ -14,7 +14,7 @@ PARTS = [
     (re.compile(r"(\.|->)\s*follow\s*\("), "runs a follower itself (KalmanBaselines/DiagnosisOutputs::follow)"),
 ]
 CHECKED = ["src/ros", "src/nodes", "include/reset_uio/ros", "src/tools",
-           "src/core/sampled_simulation.cpp", "include/reset_uio/core/sampled_simulation.h"]
+           "src/core/simulation/sampled_simulation.cpp", "include/reset_uio/core/simulation/sampled_simulation.h"]
 
 
 def code(line):

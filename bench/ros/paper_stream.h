@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/sampled_plant.h"
-#include "reset_uio/core/signal_generator.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/simulation/sampled_plant.h"
+#include "reset_uio/core/simulation/signal_generator.h"
 
 namespace reset_uio::bench {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 #include "reset_uio/ros/plant_sim_node.h"
 
 int main(int argc, char** argv) {

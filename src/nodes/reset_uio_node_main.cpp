@@ -8,7 +8,7 @@
 
 #include <ros/callback_queue.h>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 #include "reset_uio/ros/reset_uio_node.h"
 
 namespace {

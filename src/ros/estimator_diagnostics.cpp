@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "reset_uio/core/reset_law.h"
-#include "reset_uio/core/vertex_supervisor.h"
+#include "reset_uio/core/model/reset_law.h"
+#include "reset_uio/core/observer/vertex_supervisor.h"
 
 namespace reset_uio::ros_io {
 

@@ -6,7 +6,7 @@
 
 #include <ros/message_traits.h>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 
 namespace reset_uio::ros_io {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "reset_uio/core/initial_box.h"
-#include "reset_uio/core/reset_law.h"
-#include "reset_uio/core/vertex_supervisor.h"
+#include "reset_uio/core/model/initial_box.h"
+#include "reset_uio/core/model/reset_law.h"
+#include "reset_uio/core/observer/vertex_supervisor.h"
 
 namespace reset_uio::ros_io {
 

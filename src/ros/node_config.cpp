@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/design_check.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/estimator_options_io.h"
-#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/design/design_check.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/estimator_options_io.h"
+#include "reset_uio/core/io/yaml_fields.h"
 #include "reset_uio/ros/param_tree.h"
 
 namespace reset_uio::ros_io {

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio::ros_io {
 

@@ -3,10 +3,10 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include "reset_uio/Signal.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/stamp_check.h"
-#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/input/stamp_check.h"
+#include "reset_uio/core/io/yaml_fields.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
 

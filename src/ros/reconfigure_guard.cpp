@@ -4,8 +4,8 @@
 #include <iterator>
 #include <sstream>
 
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/reset_law.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/model/reset_law.h"
 
 namespace reset_uio::ros_io {
 

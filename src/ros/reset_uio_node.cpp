@@ -5,11 +5,11 @@
 
 #include <boost/make_shared.hpp>
 
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/initial_box.h"
-#include "reset_uio/core/number_text.h"
-#include "reset_uio/core/reset_law.h"
-#include "reset_uio/core/stamp_check.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/model/initial_box.h"
+#include "reset_uio/core/common/number_text.h"
+#include "reset_uio/core/model/reset_law.h"
+#include "reset_uio/core/input/stamp_check.h"
 #include "reset_uio/ros/msg_conversions.h"
 #include "reset_uio/ros/param_tree.h"
 #include "reset_uio/ros/reconfigure_guard.h"

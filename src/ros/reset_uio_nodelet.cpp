@@ -7,7 +7,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 #include "reset_uio/ros/reset_uio_node.h"
 
 namespace reset_uio {

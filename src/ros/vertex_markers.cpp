@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reset_uio/core/sector_cone.h"
+#include "reset_uio/core/observer/sector_cone.h"
 
 namespace reset_uio::ros_io {
 

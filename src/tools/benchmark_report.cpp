@@ -9,9 +9,9 @@
 
 #include "output_format.h"
 #include "python_script.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/number_text.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/common/number_text.h"
 
 namespace reset_uio::tools {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "reset_uio/core/estimator_benchmark.h"
+#include "reset_uio/core/evaluation/estimator_benchmark.h"
 
 namespace reset_uio::tools {
 

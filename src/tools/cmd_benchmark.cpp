@@ -9,7 +9,7 @@
 #include "cli_args.h"
 #include "command.h"
 #include "progress_bar.h"
-#include "reset_uio/core/estimator_benchmark.h"
+#include "reset_uio/core/evaluation/estimator_benchmark.h"
 
 namespace reset_uio::tools {
 namespace {

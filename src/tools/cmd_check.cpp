@@ -8,10 +8,10 @@
 #include "command.h"
 #include "fault_table.h"
 #include "output_format.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/design_check.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/uio_design.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/design/design_check.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/design/uio_design.h"
 
 namespace reset_uio::tools {
 namespace {

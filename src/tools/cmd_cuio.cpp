@@ -5,8 +5,8 @@
 #include "cli_args.h"
 #include "command.h"
 #include "output_format.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/uio_design.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/design/uio_design.h"
 
 namespace reset_uio::tools {
 namespace {

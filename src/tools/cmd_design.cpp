@@ -15,11 +15,11 @@
 #include "progress_bar.h"
 #include "sampling_flags.h"
 #include "start_flags.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/design_options_io.h"
-#include "reset_uio/core/number_text.h"
-#include "reset_uio/core/gain_design.h"
-#include "reset_uio/core/observer_design.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/io/design_options_io.h"
+#include "reset_uio/core/common/number_text.h"
+#include "reset_uio/core/evaluation/gain_design.h"
+#include "reset_uio/core/evaluation/observer_design.h"
 
 namespace reset_uio::tools {
 namespace {

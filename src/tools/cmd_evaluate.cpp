@@ -9,10 +9,10 @@
 #include "output_format.h"
 #include "sampling_flags.h"
 #include "start_flags.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/design_options_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/io/design_options_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio::tools {
 namespace {

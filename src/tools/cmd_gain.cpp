@@ -9,11 +9,11 @@
 #include "cli_args.h"
 #include "command.h"
 #include "output_format.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/gain_optimizer.h"
-#include "reset_uio/core/uio_design.h"
-#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/design/gain_optimizer.h"
+#include "reset_uio/core/design/uio_design.h"
+#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio::tools {
 namespace {

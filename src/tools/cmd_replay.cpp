@@ -11,11 +11,11 @@
 #include "output_format.h"
 #include "sampling_flags.h"
 #include "start_flags.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/estimator_options_io.h"
-#include "reset_uio/core/sample_pipeline.h"
-#include "reset_uio/core/yaml_fields.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/estimator_options_io.h"
+#include "reset_uio/core/pipeline/sample_pipeline.h"
+#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio::tools {
 namespace {

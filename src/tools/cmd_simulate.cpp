@@ -8,10 +8,10 @@
 #include "sampling_flags.h"
 #include "trajectory_csv.h"
 #include "start_flags.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/sampled_simulation.h"
-#include "reset_uio/core/simulator.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/simulation/sampled_simulation.h"
+#include "reset_uio/core/simulation/simulator.h"
 
 namespace reset_uio::tools {
 namespace {

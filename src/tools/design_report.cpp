@@ -14,10 +14,10 @@
 #include "output_format.h"
 #include "python_script.h"
 #include "trajectory_csv.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/number_text.h"
-#include "reset_uio/core/sampled_simulation.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/common/number_text.h"
+#include "reset_uio/core/simulation/sampled_simulation.h"
 
 namespace reset_uio::tools {
 namespace {

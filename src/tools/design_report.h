@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "reset_uio/core/observer_design.h"
+#include "reset_uio/core/evaluation/observer_design.h"
 
 namespace reset_uio::tools {
 

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "output_format.h"
-#include "reset_uio/core/fault_sensitivity.h"
-#include "reset_uio/core/number_text.h"
+#include "reset_uio/core/diagnosis/fault_sensitivity.h"
+#include "reset_uio/core/common/number_text.h"
 
 namespace reset_uio::tools {
 

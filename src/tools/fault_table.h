@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "reset_uio/core/observer_config.h"
+#include "reset_uio/core/observer/observer_config.h"
 
 namespace reset_uio::tools {
 

@@ -7,7 +7,7 @@
 
 #include "cli_args.h"
 #include "command.h"
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 
 namespace reset_uio::tools {
 

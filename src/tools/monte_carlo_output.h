@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "reset_uio/core/monte_carlo.h"
+#include "reset_uio/core/evaluation/monte_carlo.h"
 
 namespace reset_uio::tools {
 

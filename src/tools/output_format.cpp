@@ -3,7 +3,7 @@
 #include <cmath>
 #include <iomanip>
 
-#include "reset_uio/core/number_text.h"
+#include "reset_uio/core/common/number_text.h"
 
 namespace reset_uio::tools {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "cli_args.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/signal_generator.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/simulation/signal_generator.h"
 
 namespace reset_uio::tools {
 

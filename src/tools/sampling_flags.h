@@ -12,9 +12,9 @@
 #include <string>
 
 #include "cli_args.h"
-#include "reset_uio/core/kalman_baselines.h"
-#include "reset_uio/core/sampled_simulation.h"
-#include "reset_uio/core/simulator.h"
+#include "reset_uio/core/baselines/kalman_baselines.h"
+#include "reset_uio/core/simulation/sampled_simulation.h"
+#include "reset_uio/core/simulation/simulator.h"
 
 namespace reset_uio::tools {
 

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "cli_args.h"
-#include "reset_uio/core/output_initialization.h"
+#include "reset_uio/core/observer/output_initialization.h"
 
 namespace reset_uio::tools {
 

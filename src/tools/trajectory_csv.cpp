@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 
 namespace reset_uio::tools {
 

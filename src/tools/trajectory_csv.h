@@ -7,7 +7,7 @@
 // a reset is two rows with the same t (before and after the jump). scripts/plot_run.py reads it.
 #include <string>
 
-#include "reset_uio/core/simulator.h"
+#include "reset_uio/core/simulation/simulator.h"
 
 namespace reset_uio::tools {
 

@@ -16,11 +16,11 @@
 #include <cstring>
 #include <exception>
 
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/sampled_estimator.h"
-#include "reset_uio/core/stamp_check.h"
-#include "reset_uio/core/value_bound.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/input/stamp_check.h"
+#include "reset_uio/core/input/value_bound.h"
 
 using reset_uio::Matrix;
 using reset_uio::Vector;

@@ -9,7 +9,7 @@
 #include <exception>
 #include <string>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 
 template <class Parse>
 int fuzzYaml(const uint8_t* data, size_t size, Parse parse) {

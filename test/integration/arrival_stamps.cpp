@@ -15,8 +15,8 @@
 
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/sampled_plant.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/simulation/sampled_plant.h"
 #include "spin_until.h"
 
 namespace {

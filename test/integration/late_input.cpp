@@ -12,10 +12,10 @@
 
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/held_input.h"
-#include "reset_uio/core/sampled_estimator.h"
-#include "reset_uio/core/sampled_plant.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/input/held_input.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/simulation/sampled_plant.h"
 #include "reset_uio/ros/node_config.h"
 #include "spin_until.h"
 

@@ -16,10 +16,10 @@
 #include <sstream>
 #include <string>
 
-#include "reset_uio/core/config_io.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/sampled_estimator.h"
-#include "reset_uio/core/sampled_plant.h"
+#include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/simulation/sampled_plant.h"
 
 namespace reset_uio::test {
 

@@ -8,7 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "reset_uio/core/errors.h"
+#include "reset_uio/core/common/errors.h"
 #include "reset_uio/ros/input_sources.h"
 #include "reset_uio/ros/message_fields.h"
 #include "reset_uio/ros/node_config.h"

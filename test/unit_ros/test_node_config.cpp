@@ -8,9 +8,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reset_uio/ResetUIOConfig.h"
-#include "reset_uio/core/errors.h"
-#include "reset_uio/core/sampled_estimator.h"
-#include "reset_uio/core/vertex_supervisor.h"
+#include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/observer/vertex_supervisor.h"
 #include "reset_uio/ros/node_config.h"
 #include "reset_uio/ros/param_tree.h"
 

@@ -11,7 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/ros/node_config.h"
 #include "reset_uio/ros/reconfigure_guard.h"
 

@@ -26,8 +26,8 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
-#include "reset_uio/core/diagnosis_outputs.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/diagnosis/diagnosis_outputs.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/ros/sequence_gaps.h"
 
 namespace reset_uio::ros_io {

@@ -26,8 +26,8 @@
 #include <ros/ros.h>
 #include <yaml-cpp/yaml.h>
 
-#include "reset_uio/core/sampled_estimator.h"
-#include "reset_uio/core/source_assembly.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/input/source_assembly.h"
 #include "reset_uio/ros/deadline_timer.h"
 #include "reset_uio/ros/message_fields.h"
 

@@ -27,7 +27,7 @@
 #include <std_msgs/Float64MultiArray.h>
 
 #include "reset_uio/Signal.h"
-#include "reset_uio/core/linear_system.h"
+#include "reset_uio/core/model/linear_system.h"
 
 namespace reset_uio::ros_io {
 

@@ -8,8 +8,8 @@
 #include "reset_uio/ResetEvent.h"
 #include "reset_uio/Signal.h"
 #include "reset_uio/StateEstimate.h"
-#include "reset_uio/core/diagnosis_outputs.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/diagnosis/diagnosis_outputs.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
 
 namespace reset_uio::ros_io {
 

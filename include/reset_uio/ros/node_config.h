@@ -40,11 +40,11 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "reset_uio/core/diagnosis_outputs.h"
-#include "reset_uio/core/sample_pipeline.h"
-#include "reset_uio/core/kalman_baselines.h"
-#include "reset_uio/core/observer_config.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/diagnosis/diagnosis_outputs.h"
+#include "reset_uio/core/pipeline/sample_pipeline.h"
+#include "reset_uio/core/baselines/kalman_baselines.h"
+#include "reset_uio/core/observer/observer_config.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/ros/input_sources.h"
 
 namespace reset_uio::ros_io {

@@ -24,9 +24,9 @@
 
 #include <ros/ros.h>
 
-#include "reset_uio/core/fault_injection.h"
-#include "reset_uio/core/sampled_plant.h"
-#include "reset_uio/core/signal_generator.h"
+#include "reset_uio/core/simulation/fault_injection.h"
+#include "reset_uio/core/simulation/sampled_plant.h"
+#include "reset_uio/core/simulation/signal_generator.h"
 
 namespace reset_uio::ros_io {
 

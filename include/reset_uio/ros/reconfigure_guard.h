@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "reset_uio/ResetUIOConfig.h"
-#include "reset_uio/core/sampled_estimator.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
 
 namespace reset_uio::ros_io {
 

@@ -4,7 +4,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include "reset_uio/core/linear_system.h"
+#include "reset_uio/core/model/linear_system.h"
 #include "reset_uio/ros/node_config.h"
 
 namespace reset_uio::ros_io {

@@ -19,8 +19,8 @@
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "reset_uio/core/hull_interval.h"
-#include "reset_uio/core/linear_system.h"
+#include "reset_uio/core/observer/hull_interval.h"
+#include "reset_uio/core/model/linear_system.h"
 #include "reset_uio/ros/node_config.h"
 
 namespace reset_uio::ros_io {

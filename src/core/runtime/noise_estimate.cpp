@@ -1,0 +1,107 @@
+#include "reset_uio/core/runtime/noise_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "reset_uio/core/common/errors.h"
+
+namespace reset_uio {
+
+namespace {
+
+// The mean of x over the samples so far, an EWMA of time constant `window` once there are
+// enough: α = max(1/count, 1 - e^{-dt/window}).
+double weight(long count, double dt, double window) {
+  return std::max(1.0 / static_cast<double>(count), -std::expm1(-dt / window));
+}
+
+}  // namespace
+
+double noiseGateWindow(const Matrix& N) {
+  const double alpha = spectralAbscissa(N);
+  return alpha < 0.0 && std::isfinite(alpha) ? 0.25 / -alpha : 1.0;  // T_g = 1 / (4 |α(N)|)
+}
+
+NoiseEstimator::NoiseEstimator(const ObserverConfig& config, double window)
+    : config_(config),
+      window_(window),
+      gate_window_(noiseGateWindow(config.cuio.N)),
+      hold_time_(16.0 * gate_window_),  // 4 / |α(N)|: the outlier's tail is down to e^{-4}
+      flow_(config.cuio.N, Matrix::Zero(config.cuio.N.rows(), 0)) {
+  if (!(std::isfinite(window) && window > 0.0))
+    throw Error(ErrorKind::kConfig, "noise_sigma_window",
+                "must be a finite number of seconds > 0, got " + std::to_string(window));
+  directNoiseMap(config_);  // refuses a design whose residual has no direct noise
+}
+
+void NoiseEstimator::restart(const Matrix& vertex_errors) {
+  vertices_ = vertex_errors;
+  started_ = vertex_errors.size() > 0 && vertex_errors.rows() == config_.cuio.N.rows() &&
+             vertex_errors.allFinite();
+  gate_open_ = false;
+  gate_count_ = 0;
+  S_ = B_ = hold_left_ = 0.0;
+  b2_ = started_ ? outputBound() : 0.0;
+}
+
+double NoiseEstimator::outputBound() {
+  cv_.noalias() = config_.plant.C * vertices_;
+  return cv_.colwise().squaredNorm().maxCoeff();  // max_i ‖C e_vi‖²
+}
+
+double NoiseEstimator::gain() {
+  if (period_.due()) {
+    rho_ = residualCovariance(config_, period_.mean()).trace();  // ρ(h̄) = trace R₁
+    period_.taken();
+  }
+  return rho_;
+}
+
+bool NoiseEstimator::add(double dt, const Vector& residual) {
+  gate_open_ = false;
+  if (!started_ || !(std::isfinite(dt) && dt > 0.0)) return false;
+  period_.add(dt);  // ρ's period, jitter smoothed
+  work_.noalias() = flow_.step(dt).Phi * vertices_;  // e_vi ← e^{N dt} e_vi
+  vertices_.swap(work_);
+  b2_ = outputBound();  // ‖C e_k‖² ≤ b_k²
+  if (residual.size() != config_.plant.p() || !residual.allFinite() || !std::isfinite(b2_))
+    return false;
+  const double r2 = residual.squaredNorm();
+  // The gate decides on the levels S, B of the samples before this one, so r_k's own size
+  // cannot open it (no selection bias), then takes r_k in (clipped at 16 S, not while S = 0:
+  // a spike moves S by 16 a S at most).
+  const double lower = std::max(0.0, std::sqrt(S_) - std::sqrt(B_));  // RMS of the noise part ≥
+  gate_open_ = gate_count_ > 0 && b2_ <= kNoiseGateDelta * lower * lower;  // b² ≤ δ ℓ
+  const double S_before = S_;
+  const double a = weight(++gate_count_, dt, gate_window_);
+  S_ += a * ((S_ > 0.0 ? std::min(r2, kNoiseOutlier * S_) : r2) - S_);
+  B_ += a * (b2_ - B_);
+  if (!gate_open_) return false;
+  if (hold_left_ > 0.0) {  // the tail of an outlier
+    hold_left_ -= dt;
+    return false;
+  }
+  double rho = 0.0;
+  try {
+    rho = gain();
+  } catch (const Error&) {  // e.g. a period so short Φ ≈ I: skip the sample, never throw
+    return false;
+  }
+  if (!(rho > 0.0 && std::isfinite(rho))) return false;
+  const double s = r2 / rho;  // E s = σ² at stationarity
+  // An outlier (once v rests on enough samples): beyond 16 × the larger of v and the gate's
+  // level (which follows a rise of σ within T_g), dropped with the hold-off that follows it.
+  const double level = std::max(v_, S_before / rho);
+  if (valid() && level > 0.0 && s > kNoiseOutlier * level) {
+    hold_left_ = hold_time_;
+    ++outliers_;
+    return false;
+  }
+  v_ += weight(++used_, dt, window_) * (s - v_);
+  return true;
+}
+
+double NoiseEstimator::sigma() const { return valid() ? std::sqrt(std::max(0.0, v_)) : 0.0; }
+
+}  // namespace reset_uio
