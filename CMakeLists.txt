@@ -58,7 +58,11 @@ catkin_package(
 # its libraries' (imported targets), the ROS layer catkin's as well (ruio_use_ros below).
 
 # --- core: ROS-free maths (Eigen, CSDP/DSDP, SLICOT, Ceres, yaml-cpp, Boost.Math) ----------------
-file(GLOB RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+# The core lives in rooms by concept (src/core/<room>/, src/core/<room>/README.md says what each
+# holds; scripts/check_layers.py keeps their includes going downward only). Public headers:
+# include/reset_uio/core/<room>/ (installed); internal ones (used by the core and its tests
+# only): src/core/<room>/, reached as "core/<room>/x.h" through the private include dir src/.
+file(GLOB_RECURSE RUIO_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 list(REMOVE_ITEM RUIO_CORE_SOURCES ${RUIO_SDP_UNBUILT_SOURCES})  # RESET_UIO_SDP (cmake/external.cmake)
 add_library(reset_uio_core ${RUIO_CORE_SOURCES})
 include(cmake/precompiled_headers.cmake)
@@ -66,7 +70,8 @@ ruio_precompile(reset_uio_core ${RUIO_PCH_CORE})
 # generate_messages() and generate_dynamic_reconfigure_options() put devel/include (generated
 # ROS headers, and the workspace's other packages) on every target of this folder: not here.
 set_property(TARGET reset_uio_core PROPERTY INCLUDE_DIRECTORIES "")
-target_include_directories(reset_uio_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(reset_uio_core PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(reset_uio_core SYSTEM PRIVATE ${RUIO_SDP_INCLUDE_DIRS} ${CERES_INCLUDE_DIRS})
 set_source_files_properties(src/core/numerics/sdp.cpp PROPERTIES COMPILE_DEFINITIONS "${RUIO_SDP_DEFINITIONS}")
 include(cmake/ros_free_core.cmake)
@@ -129,6 +134,7 @@ install(TARGETS reset_uio_core reset_uio_ros ruio_design
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The public headers only (include/reset_uio/{core/<room>,ros}/); the core's internal ones stay in src/core.
 install(DIRECTORY include/reset_uio/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The plotting scripts of `ruio_design design/benchmark --report` and of `simulate` CSVs, beside

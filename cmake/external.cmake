@@ -77,7 +77,7 @@ macro(ruio_sdp_backend name want include_dir library)  # want: ON or OFF
     list(APPEND RUIO_SDP_DEFINITIONS RUIO_HAVE_${upper_name})
     list(APPEND RUIO_SDP_BUILT ${name})
   else()
-    list(APPEND RUIO_SDP_UNBUILT_SOURCES ${PROJECT_SOURCE_DIR}/src/core/sdp_${name}.cpp)
+    list(APPEND RUIO_SDP_UNBUILT_SOURCES ${PROJECT_SOURCE_DIR}/src/core/numerics/sdp_${name}.cpp)
   endif()
 endmacro()
 ruio_sdp_backend(csdp "${RUIO_WANT_CSDP}" "${RUIO_CSDP_INCLUDE_DIR}/csdp" "${RUIO_CSDP_LIBRARY}")

@@ -1,5 +1,6 @@
-# One gtest binary per file in test/unit and its sub-folders (core only, no ROS master needed);
-# the test's name is the file's base name (unique across the sub-folders).
+# One gtest binary per file in test/unit/<room>/ (core only, no ROS master needed), named after
+# the file: the names must be unique across the rooms. The tests reach the core's internal
+# headers ("core/<room>/x.h", src/) and the shared fixtures of test/unit ("paper_fixture.h").
 # scripts/test_manifest.py lists the result file each test below must leave (test/manifest.txt):
 # a test added here without regenerating the manifest fails `./scripts/ruio test`.
 # ruio_unit_tests builds them all: one goal, so make -jN runs its compiles in parallel (CMake's
@@ -10,11 +11,17 @@ set(RUIO_UNIT_TESTS "")
 if(RESET_UIO_UNIT_TESTS)
   file(GLOB_RECURSE RUIO_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
 endif()
+set(RUIO_UNIT_TEST_NAMES "")
 foreach(test_src ${RUIO_UNIT_TESTS})
   get_filename_component(test_name ${test_src} NAME_WE)
+  if(test_name IN_LIST RUIO_UNIT_TEST_NAMES)
+    message(FATAL_ERROR "two unit tests named ${test_name} (test/unit/*/${test_name}.cpp): rename one")
+  endif()
+  list(APPEND RUIO_UNIT_TEST_NAMES ${test_name})
   catkin_add_gtest(${test_name} ${test_src}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(${test_name} reset_uio_core ${GTEST_MAIN_LIBRARIES})
+  target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/test/unit)
   target_compile_definitions(${test_name} PRIVATE
     RUIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RUIO_DESIGN_EXE="$<TARGET_FILE:ruio_design>")

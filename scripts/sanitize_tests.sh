@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds reset_uio_core, ruio_design and the unit gtests (test/unit/**/*.cpp) with
+# Builds reset_uio_core, ruio_design and the unit gtests (test/unit/<room>/*.cpp) with
 # AddressSanitizer + UndefinedBehaviorSanitizer (CMake option RUIO_SANITIZE) in a workspace
 # of their own and runs every unit gtest, one JUnit XML per binary in OUT_DIR.
 #   scripts/sanitize_tests.sh OUT_DIR            (workspace: $RUIO_SAN_WS, default /tmp/ruio_ws_san)
+#   RUIO_SAN_LIST=1 scripts/sanitize_tests.sh OUT_DIR   prints the unit tests it would run, builds nothing
 # Built -O1 without debug info: -g1's line tables cost 22 % of the compile (test_sampled_estimator.cpp:
 # 23.0 s against 18.0 s), and this build is half of a test command that must stay under 30 min;
 # a report still names the functions (the symbol table). RUIO_SAN_DEBUG=1 builds -O1 -g1 for
@@ -23,6 +24,10 @@ OUT="$(cd "$OUT" && pwd)"
 WS="${RUIO_SAN_WS:-/tmp/ruio_ws_san}"
 JOBS="${RUIO_JOBS:-2}"
 log() { printf '[sanitize] %s\n' "$*" >&2; }
+# Every unit test of every room (cmake/tests.cmake globs the same; binaries are named by file).
+mapfile -t TESTS < <(find "$REPO/test/unit" -name '*.cpp' -printf '%f\n' | sed 's/\.cpp$//' | sort)
+[ "${#TESTS[@]}" -gt 0 ] || { log "no unit tests found under $REPO/test/unit"; exit 2; }
+if [ "${RUIO_SAN_LIST:-0}" = 1 ]; then printf '%s\n' "${TESTS[@]}"; exit 0; fi  # the listing only
 
 if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.bash; fi
 # The source space $WS/.src (scripts/source_space.sh): this workspace lies in the repo
@@ -30,8 +35,6 @@ if [ -f /opt/ros/noetic/setup.bash ]; then set +u; source /opt/ros/noetic/setup.
 # shellcheck source=scripts/source_space.sh
 source "$REPO/scripts/source_space.sh"
 SRC="$(ruio_source_space "$WS" "$REPO")"
-# Every test/unit/**/*.cpp, by base name (cmake/tests.cmake: GLOB_RECURSE, names unique).
-mapfile -t TESTS < <(cd "$REPO/test/unit" && find . -name '*.cpp' -printf '%f\n' | sed 's/\.cpp$//' | sort)
 SAN_FLAGS="-O1"
 if [ "${RUIO_SAN_DEBUG:-0}" = 1 ]; then SAN_FLAGS="-O1 -g1"; fi
 start=$SECONDS

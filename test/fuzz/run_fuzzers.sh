@@ -2,7 +2,7 @@
 # Builds and runs reset_uio's libFuzzer targets (clang-14, -fsanitize=fuzzer,address,undefined).
 #   test/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET=30] [TARGET...]
 # Targets: fuzz_observer_yaml fuzz_plant_yaml fuzz_sample_input (default: all three).
-# Builds in $RUIO_FUZZ_BUILD (default <repo>/build/fuzz): the needed src/core/*.cpp compiled
+# Builds in $RUIO_FUZZ_BUILD (default <repo>/build/fuzz): the needed src/core/<room>/*.cpp compiled
 # directly with clang (recompiled when the source, any header, this script or the coverage
 # ignore list is newer than its object).
 # Each target runs for SECONDS with seeds from test/fuzz/seeds/<target>/ and a working
@@ -25,7 +25,7 @@ mkdir -p "$OUT/obj" "$HERE/regressions"
 FLAGS=(-std=c++17 -O1 -fno-omit-frame-pointer -fsanitize=address,undefined
        -fno-sanitize-recover=undefined -fsanitize-coverage-ignorelist="$HERE/coverage_ignorelist.txt"
        -DRUIO_SOURCE_DIR="\"$REPO\""
-       -I"$REPO/include" -isystem /usr/include/eigen3 -isystem /usr/include/csdp)
+       -I"$REPO/include" -I"$REPO/src" -isystem /usr/include/eigen3 -isystem /usr/include/csdp)
 [ "${RUIO_FUZZ_DEBUG:-0}" = 1 ] && FLAGS+=(-g)
 LIBS=(-lyaml-cpp -lglog -lpthread -lslicot -llapack -lblas -lgfortran)  # SLICOT: the auto reset floor's Lyapunov solve
 
@@ -36,10 +36,12 @@ SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator initial_box vertex_supervisor
              value_bound stamp_check hull_interval interval_inflation)
 
 # Objects are stale when older than their source, any header, this script or the ignore list.
-newest_header=$( { find "$REPO/include" -name '*.h' -printf '%T@\n'
+newest_header=$( { find "$REPO/include" "$REPO/src/core" -name '*.h' -printf '%T@\n'
                    stat -c %Y "${BASH_SOURCE[0]}" "$HERE/coverage_ignorelist.txt"; } | sort -n | tail -1)
-compile_obj() {  # $1 = core file stem
-  local src="$REPO/src/core/$1.cpp" obj="$OUT/obj/$1.o"
+compile_obj() {  # $1 = core file stem (found in its room, src/core/<room>/$1.cpp)
+  local src obj="$OUT/obj/$1.o"
+  src="$(find "$REPO/src/core" -name "$1.cpp" | head -n 1)"
+  [ -n "$src" ] || { echo "[fuzz] no src/core/*/$1.cpp" >&2; return 1; }
   if [ -f "$obj" ] && [ "$obj" -nt "$src" ] && \
      [ "$(stat -c %Y "$obj")" -ge "${newest_header%.*}" ]; then return 0; fi
   "$CXX" "${FLAGS[@]}" -fsanitize=fuzzer-no-link -c "$src" -o "$obj"
