@@ -3,6 +3,7 @@
 
   scripts/check_layers.py [--root DIR]     the check (exit 0 clean, 1 a violation)
   scripts/check_layers.py --header-map     prints doc/design.md's section 1.1 table
+  scripts/check_layers.py --write-header-map   writes it into doc/design.md (between its markers)
   scripts/check_layers.py --prove          the check must fail on a copy of the tree with an
                                            upward include (model/ including simulation/)
 
@@ -225,7 +226,7 @@ def check(root, quiet=False):
     if not quiet:
         for p in problems:
             print(f"check_layers: {p}")
-        n = sum(len(e) for _, e in readmes.values())
+        n = sum(len(kinds) for kinds in rooms.values())
         print(f"check_layers: {len(rooms)} rooms, {n} modules, {len(KNOWN)} known upward includes "
               f"(KNOWN), {len(problems)} problem(s)")
     return problems
@@ -254,12 +255,23 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     ap.add_argument("--header-map", action="store_true")
+    ap.add_argument("--write-header-map", action="store_true")
     ap.add_argument("--prove", action="store_true")
     args = ap.parse_args()
-    if args.header_map:
+    if args.header_map or args.write_header_map:
         found, _ = core_files(args.root)
         rooms, _ = modules(found)
-        print(header_map(read_readmes(args.root, rooms)[0]))
+        table = header_map(read_readmes(args.root, rooms)[0])
+        if args.header_map:
+            print(table)
+            return 0
+        path = os.path.join(args.root, "doc/design.md")
+        text = open(path, encoding="utf-8").read()
+        a, b = text.find(MAP_BEGIN), text.find(MAP_END)
+        if a < 0 or b < a:
+            sys.exit(f"check_layers: {path} has no header map markers ({MAP_BEGIN} ... {MAP_END})")
+        open(path, "w", encoding="utf-8").write(text[:a] + table + text[b + len(MAP_END):])
+        print(f"check_layers: wrote the header map into {path}")
         return 0
     if args.prove:
         return prove(args.root)
