@@ -2,7 +2,7 @@
 """The core's rooms and their order: a room includes only itself and rooms of lower rank.
 
   scripts/check_layers.py [--root DIR]     the check (exit 0 clean, 1 a violation)
-  scripts/check_layers.py --header-map     prints doc/design.md's section 1.1 table
+  scripts/check_layers.py --write-header-map     prints doc/design.md's section 1.1 table
   scripts/check_layers.py --write-header-map   writes it into doc/design.md (between its markers)
   scripts/check_layers.py --prove          the check must fail on a copy of the tree with an
                                            upward include (model/ including simulation/)
@@ -45,18 +45,12 @@ TEST_ONLY_ROOMS = ("paper", "tools")  # test/unit/paper: the paper's results; to
 
 # Includes against the order that are still in the code, each with what would remove it.
 KNOWN = {
-    ("observer/observer_config.h", "design/uio_design.h"): "only for CuioDesign: give it a header in model/",
-    ("observer/reset_observer.h", "design/uio_design.h"): "only for CuioDesign: give it a header in model/",
     ("input/stamp_check.h", "runtime/sampled_estimator.h"): "only for RejectReason: the sample check's own header",
-    ("design/lmi_design.cpp", "io/yaml_fields.h"): "parseLmiSection: a parser, move it to io/",
-    ("evaluation/monte_carlo.cpp", "io/yaml_fields.h"): "parseMonteCarloSection: a parser, move it to io/",
-    ("evaluation/monte_carlo.cpp", "io/estimator_options_io.h"): "the Monte Carlo's sampled options parsed in place",
-    ("evaluation/observer_design.h", "io/config_io.h"): "the design input carries a YAML::Node: pass parsed sections",
+    ("evaluation/estimator_benchmark.cpp", "io/design_options_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("evaluation/estimator_benchmark.cpp", "io/config_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("evaluation/estimator_benchmark.cpp", "io/yaml_fields.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("diagnosis/residual_detector.cpp", "io/yaml_fields.h"): "parseResidualDetectorOptions: a parser, move it to io/",
     ("diagnosis/diagnosis_outputs.cpp", "io/yaml_fields.h"): "parseDiagnosisOptions: a parser, move it to io/",
-    ("simulation/sampled_simulation.cpp", "io/yaml_fields.h"): "parseSamplingKeys: a parser, move it to io/",
     ("simulation/signal_generator.cpp", "io/yaml_fields.h"): "SignalGenerator::fromYaml: a parser, move it to io/",
     ("simulation/fault_injection.cpp", "io/yaml_fields.h"): "parseActuatorFault/parseSensorFault: parsers, move them to io/",
 }
@@ -222,7 +216,7 @@ def check(root, quiet=False):
     text = open(design, encoding="utf-8").read() if os.path.isfile(design) else ""
     if header_map(readmes) not in text:
         problems.append("doc/design.md: section 1.1's header map is not the current one "
-                        "(replace it with the output of scripts/check_layers.py --header-map)")
+                        "(replace it with the output of scripts/check_layers.py --write-header-map)")
     if not quiet:
         for p in problems:
             print(f"check_layers: {p}")
