@@ -54,8 +54,7 @@ NoiseEstimator::NoiseEstimator(const ObserverConfig& config, double window)
     : config_(config),
       window_(window),
       gate_window_(noiseGateWindow(config.cuio.N)),
-      hold_time_(16.0 * gate_window_),  // 4 / |α(N)|: the outlier's tail is down to e^{-4}
-      flow_(config.cuio.N, Matrix::Zero(config.cuio.N.rows(), 0)) {
+      hold_time_(16.0 * gate_window_) {  // 4 / |α(N)|: the outlier's tail is down to e^{-4}
   if (!(std::isfinite(window) && window > 0.0))
     throw Error(ErrorKind::kConfig, "noise_sigma_window",
                 "must be a finite number of seconds > 0, got " + std::to_string(window));
@@ -63,17 +62,16 @@ NoiseEstimator::NoiseEstimator(const ObserverConfig& config, double window)
 }
 
 void NoiseEstimator::restart(const Matrix& vertex_errors) {
-  vertices_ = vertex_errors;
   started_ = vertex_errors.size() > 0 && vertex_errors.rows() == config_.cuio.N.rows() &&
              vertex_errors.allFinite();
   gate_open_ = false;
   gate_count_ = 0;
   S_ = B_ = hold_left_ = 0.0;
-  b2_ = started_ ? outputBound() : 0.0;
+  b2_ = started_ ? outputBound(vertex_errors) : 0.0;
 }
 
-double NoiseEstimator::outputBound() {
-  cv_.noalias() = config_.plant.C * vertices_;
+double NoiseEstimator::outputBound(const Matrix& vertex_errors) {
+  cv_.noalias() = config_.plant.C * vertex_errors;
   return cv_.colwise().squaredNorm().maxCoeff();  // max_i ‖C e_vi‖²
 }
 
@@ -85,13 +83,12 @@ double NoiseEstimator::gain(double h) {
   return rho_;
 }
 
-bool NoiseEstimator::add(double dt, const Vector& residual) {
+bool NoiseEstimator::add(double dt, const Vector& residual, const Matrix& vertex_errors) {
   gate_open_ = false;
   if (!started_ || !(std::isfinite(dt) && dt > 0.0)) return false;
+  if (vertex_errors.rows() != config_.cuio.N.rows() || vertex_errors.cols() == 0) return false;
   h_mean_ += weight(++h_count_, dt, kPeriodWindow) * (dt - h_mean_);  // ρ's period, jitter smoothed
-  work_.noalias() = flow_.step(dt).Phi * vertices_;  // e_vi ← e^{N dt} e_vi
-  vertices_.swap(work_);
-  b2_ = outputBound();  // ‖C e_k‖² ≤ b_k²
+  b2_ = outputBound(vertex_errors);  // ‖C e_k‖² ≤ b_k², e_k in the hull of the e_vi (Theorem 3)
   if (residual.size() != config_.plant.p() || !residual.allFinite() || !std::isfinite(b2_))
     return false;
   const double r2 = residual.squaredNorm();

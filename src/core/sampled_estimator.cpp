@@ -197,7 +197,8 @@ double SampledEstimator::resolveFloor(const EstimatorOptions& o) const {
 }
 
 void SampledEstimator::updateNoiseEstimate(double dt, const Vector& y) {
-  noise_->add(dt, y - config_.plant.C * x_hat_baseline_);  // the C-UIO's residual y - C x̂
+  // the C-UIO's residual y - C x̂, judged by the C-UIO's vertex errors at t_k (advance flowed them)
+  noise_->add(dt, y - config_.plant.C * x_hat_baseline_, baseline_vertices_);
   if (!options_.noise_sigma_auto || options_.reset_floor || !noise_->valid()) return;
   if (floor_from_estimate_ && t_last_ >= t_floor_update_ &&
       t_last_ - t_floor_update_ < kNoiseFloorUpdatePeriod)

@@ -339,14 +339,17 @@ TEST(NoiseEstimate, BadInputsAreNamedErrorsAndSamplesNeverThrow) {
   expectErrorNaming("dt", [&] { residualCovariance(config, 0.0); });
   expectErrorNaming("dt", [&] { residualCovariance(config, nan); });
 
-  // Samples: a bad dt or residual, or none before restart(), is skipped, never a throw/NaN.
+  // Samples: a bad dt, residual or vertex set, or none before restart(), is skipped, never a throw/NaN.
   NoiseEstimator noise(config);
-  EXPECT_FALSE(noise.add(0.01, Vector::Zero(2)));  // no restart() yet
-  noise.restart(initialVertexErrors(Vector::Zero(3), paperOptions().box_lower, paperOptions().box_upper));
-  EXPECT_FALSE(noise.add(nan, Vector::Zero(2)));
-  EXPECT_FALSE(noise.add(-0.01, Vector::Zero(2)));
-  EXPECT_FALSE(noise.add(0.01, Vector::Constant(2, nan)));
-  EXPECT_FALSE(noise.add(0.01, Vector::Zero(3)));
+  const Matrix E0 = initialVertexErrors(Vector::Zero(3), paperOptions().box_lower, paperOptions().box_upper);
+  EXPECT_FALSE(noise.add(0.01, Vector::Zero(2), E0));  // no restart() yet
+  noise.restart(E0);
+  EXPECT_FALSE(noise.add(nan, Vector::Zero(2), E0));
+  EXPECT_FALSE(noise.add(-0.01, Vector::Zero(2), E0));
+  EXPECT_FALSE(noise.add(0.01, Vector::Constant(2, nan), E0));
+  EXPECT_FALSE(noise.add(0.01, Vector::Zero(3), E0));
+  EXPECT_FALSE(noise.add(0.01, Vector::Zero(2), Matrix::Zero(2, 2)));  // vertices of the wrong size
+  EXPECT_FALSE(noise.add(0.01, Vector::Zero(2), Matrix::Constant(3, 2, nan)));
   EXPECT_EQ(noise.sigma(), 0.0);
   EXPECT_FALSE(noise.valid());
 

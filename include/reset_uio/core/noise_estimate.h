@@ -82,10 +82,12 @@ class NoiseEstimator {
 
   // The C-UIO's vertex errors e_vi (columns, as initialVertexErrors()) at a (re)start.
   void restart(const Matrix& vertex_errors);
-  // One sample dt seconds after the last: flows the vertex trajectories, then uses r (the
-  // C-UIO's y - C x̂) if the transient is over. Never throws: a bad dt or r (size, NaN),
-  // or no restart() yet, skips the sample; returns whether r was used.
-  bool add(double dt, const Vector& residual);
+  // One sample dt seconds after the last: r (the C-UIO's y - C x̂) is used if the transient
+  // is over, judged by the C-UIO's vertex errors at this sample, e^{N (t_k - t_0)} e_vi(0)
+  // (SampledEstimator::baselineVertices(): the estimator flows them, this class does not keep
+  // a second copy). Never throws: a bad dt, r (size, NaN) or vertex set, or no restart() yet,
+  // skips the sample; returns whether r was used.
+  bool add(double dt, const Vector& residual, const Matrix& vertex_errors);
 
   bool valid() const { return used_ >= kNoiseMinSamples; }
   double sigma() const;                     // σ̂ (units of y); 0 until valid
@@ -98,12 +100,11 @@ class NoiseEstimator {
  private:
   double gain(double h);                    // ρ(h), cached within 5 % of h (ρ moves O(h)),
                                             // at the 1 s EWMA of the period (jitter costs nothing)
-  double outputBound();                     // b² = max_i ‖C e_vi‖²
+  double outputBound(const Matrix& vertex_errors);  // b² = max_i ‖C e_vi‖²
 
   ObserverConfig config_;
   double window_, gate_window_, hold_time_;
-  CachedDiscretizer flow_;                  // of N (no input): e_vi' = N e_vi
-  Matrix vertices_, work_, cv_;
+  Matrix cv_;
   bool started_ = false, gate_open_ = false;
   long used_ = 0, gate_count_ = 0, outliers_ = 0;
   double v_ = 0.0, S_ = 0.0, B_ = 0.0, b2_ = 0.0, hold_left_ = 0.0;
