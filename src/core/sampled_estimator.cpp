@@ -43,6 +43,8 @@ const char* toString(RejectReason reason) {
     case RejectReason::kInputMissing: return "input_missing";
     case RejectReason::kInputStampNotIncreasing: return "input_stamp_not_increasing";
     case RejectReason::kSourceMissing: return "source_missing";
+    case RejectReason::kOrientationInvalid: return "orientation_invalid";
+    case RejectReason::kJointStateMalformed: return "joint_state_malformed";
     case RejectReason::kStampNonFinite: return "stamp_non_finite";
     case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
     case RejectReason::kStampInFuture: return "stamp_in_future";
@@ -85,10 +87,8 @@ SampledEstimator::SampledEstimator(const ObserverConfig& config, const Estimator
       supervisor_(config.cuio.N, config.reset.P, config.reset.F, config.H, options.supervisor),
       t_last_reset_(std::numeric_limits<double>::quiet_NaN()) {
   if (options_.x_hat0.size() == 0) options_.x_hat0 = Vector::Zero(n());
-  options_.validate(n());
-  max_abs_value_ = checkMagnitudes(options_);
-  setNoiseSigmaAuto(options_.noise_sigma_auto);
-  setNoiseOptions(options_.noise_sigma, options_.reset_floor, options_.reset_floor_kappa);
+  const EstimatorOptions first = options_;
+  commit(first, derive(first));  // the start-up options by the same checks as any change
   x_hat_ = options_.x_hat0;
   x_hat_baseline_ = options_.x_hat0;
   vertex_flow_ = CachedDiscretizer(config_.cuio.N, Matrix::Zero(n(), 0));
@@ -138,20 +138,15 @@ void SampledEstimator::reinitialize(const Vector& x_hat0, const Vector& box_lowe
   }
   if (box_lower.size() != 0) next.box_lower = box_lower;
   if (box_upper.size() != 0) next.box_upper = box_upper;
-  next.validate(n());  // throws before anything changes
-  const double M = checkMagnitudes(next);
-  checkStart(next);
-  options_ = next;
-  max_abs_value_ = M;
+  setOptions(next);  // throws before anything changes
   restart_pending_ = true;
 }
 
 void SampledEstimator::setSupervisorOptions(const SupervisorOptions& options) {
-  options.validate();
-  const double v_floor = options_.supervisor.v_floor;  // the floor is setNoiseOptions' to set
-  options_.supervisor = options;
-  options_.supervisor.v_floor = v_floor;
-  supervisor_.setOptions(options_.supervisor);
+  options.validate();  // the caller's own v_floor too (then not used: the floor is derived)
+  EstimatorOptions next = options_;
+  next.supervisor = options;
+  setOptions(next);
 }
 
 void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double> reset_floor,
@@ -160,39 +155,73 @@ void SampledEstimator::setNoiseOptions(double noise_sigma, std::optional<double>
   next.noise_sigma = noise_sigma;
   next.reset_floor = reset_floor;
   next.reset_floor_kappa = kappa;
-  next.validate(n());
-  checkStart(next);  // σ sets from_output's slab: its work limit
-  next.supervisor.v_floor = resolveFloor(next);
-  options_ = next;
-  supervisor_.setOptions(options_.supervisor);
-  floor_from_estimate_ = false;  // the estimate's floor is re-resolved at the next sample
+  setOptions(next);
 }
 
 void SampledEstimator::setNoiseSigmaAuto(bool on) {
   EstimatorOptions next = options_;
   next.noise_sigma_auto = on;
-  checkStart(next);  // auto changes from_output's slab: its work limit, before any change
-  if (on && !noise_) {
-    NoiseEstimator fresh(config_, options_.noise_sigma_window);  // throws before any change
-    unit_floor_ = autoResetFloor(config_, 1.0, 1.0);             // trace(P Σ) at σ = 1 (Σ ∝ σ²)
-    if (initialized_)  // the C-UIO's vertex trajectories now: e^{N (t - t_0)} e_vi(0)
-      fresh.restart(baseline_vertices_);
-    noise_ = std::move(fresh);
-  } else if (!on) {
-    noise_.reset();
-  }
-  options_.noise_sigma_auto = on;
-  options_.supervisor.v_floor = resolveFloor(options_);
-  supervisor_.setOptions(options_.supervisor);
-  floor_from_estimate_ = false;
+  setOptions(next);
 }
 
-double SampledEstimator::resolveFloor(const EstimatorOptions& o) const {
+void SampledEstimator::setOptions(const EstimatorOptions& next) { commit(next, derive(next)); }
+
+SampledEstimator::Derived SampledEstimator::derive(const EstimatorOptions& next) const {
+  next.validate(n());
+  Derived d;
+  d.max_abs_value = checkMagnitudes(next);  // x̂(0), the box within M
+  checkStart(next);                         // σ (auto: σ̂ > 0) sets from_output's slab: its work limit
+  const NoiseEstimator* noise = nullptr;
+  d.unit_floor = unit_floor_;
+  if (next.noise_sigma_auto) {
+    if (noise_ && noise_->window() == next.noise_sigma_window) {
+      noise = &*noise_;  // the running estimate goes on
+    } else {
+      d.fresh_noise.emplace(config_, next.noise_sigma_window);  // Error(noise_sigma) for a blind design
+      if (initialized_)  // the C-UIO's vertex trajectories now: e^{N (t - t_0)} e_vi(0)
+        d.fresh_noise->restart(baseline_vertices_);
+      noise = &*d.fresh_noise;
+    }
+    if (d.unit_floor == 0.0) d.unit_floor = autoResetFloor(config_, 1.0, 1.0);  // trace(P Σ) at σ = 1
+  }
+  d.v_floor = resolveFloor(next, noise, d.unit_floor);
+  // The derived floor, as the start-up path checks it: κ trace(P Σ) overflows for κ = 1e300 and
+  // σ = 1e5 (both in range alone); with auto, κ trace(P Σ₁) must be finite for σ̂ to scale it.
+  const bool auto_floor = !next.reset_floor.has_value();
+  const double per_unit = next.reset_floor_kappa * d.unit_floor;
+  if (auto_floor && !(std::isfinite(d.v_floor) && (!next.noise_sigma_auto || std::isfinite(per_unit)))) {
+    std::ostringstream out;
+    out << "the auto reset floor kappa trace(P Sigma) = "
+        << (next.noise_sigma_auto ? per_unit : d.v_floor) << " with reset_floor_kappa = " << next.reset_floor_kappa
+        << (next.noise_sigma_auto ? std::string(" per unit sigma^2 (noise_sigma auto)")
+                                  : ", noise_sigma = " + std::to_string(next.noise_sigma))
+        << " is no finite V: lower reset_floor_kappa or noise_sigma, or give reset_floor a number";
+    throw Error(ErrorKind::kConfig, "reset_floor", out.str());
+  }
+  SupervisorOptions supervisor = next.supervisor;
+  supervisor.v_floor = d.v_floor;
+  supervisor.validate();
+  return d;
+}
+
+void SampledEstimator::commit(const EstimatorOptions& next, Derived d) {
+  options_ = next;
+  options_.supervisor.v_floor = d.v_floor;
+  max_abs_value_ = d.max_abs_value;
+  unit_floor_ = d.unit_floor;
+  if (!options_.noise_sigma_auto)
+    noise_.reset();
+  else if (d.fresh_noise)
+    noise_ = std::move(d.fresh_noise);
+  supervisor_.setOptions(options_.supervisor);  // validated by derive()
+  floor_from_estimate_ = false;  // the estimate's floor is re-resolved at the next sample
+}
+
+double SampledEstimator::resolveFloor(const EstimatorOptions& o, const NoiseEstimator* noise,
+                                      double unit_floor) const {
   if (o.reset_floor) return *o.reset_floor;  // the number given (0 = off)
   if (o.noise_sigma_auto)  // κ σ̂² trace(P Σ₁); 0 (the paper's rule) until σ̂ is valid
-    return noise_ && noise_->valid()
-               ? o.reset_floor_kappa * noise_->sigma() * noise_->sigma() * unit_floor_
-               : 0.0;
+    return noise && noise->valid() ? o.reset_floor_kappa * noise->sigma() * noise->sigma() * unit_floor : 0.0;
   return autoResetFloor(config_, o.noise_sigma, o.reset_floor_kappa);  // κ trace(P Σ), 0 for σ = 0
 }
 
@@ -203,7 +232,11 @@ void SampledEstimator::updateNoiseEstimate(double dt, const Vector& y) {
   if (floor_from_estimate_ && t_last_ >= t_floor_update_ &&
       t_last_ - t_floor_update_ < kNoiseFloorUpdatePeriod)
     return;
-  options_.supervisor.v_floor = resolveFloor(options_);  // from the next sample's decision on
+  const double v_floor = resolveFloor(options_, &*noise_, unit_floor_);
+  // κ σ̂² trace(P Σ₁) is finite for the σ̂ of setOptions; should σ̂ grow past what a double
+  // holds, the floor in force is kept (process() never throws)
+  if (!std::isfinite(v_floor)) return;
+  options_.supervisor.v_floor = v_floor;  // from the next sample's decision on
   supervisor_.setOptions(options_.supervisor);
   t_floor_update_ = t_last_;
   floor_from_estimate_ = true;

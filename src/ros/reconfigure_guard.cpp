@@ -46,18 +46,20 @@ bool restoreField(ResetUIOConfig& c, const ResetUIOConfig& effective, const std:
   return false;
 }
 
+// The whole request as one options change: validated whole (derived values included) before
+// anything is committed (SampledEstimator::setOptions), so a refusal changes nothing.
 void apply(const ResetUIOConfig& c, SampledEstimator& est) {
-  SupervisorOptions options = est.options().supervisor;
-  options.law = resetLawFromInt(c.reset_law, "reset_law");
-  options.epsilon = c.epsilon;
-  options.enable_reset = c.enable_reset;
-  options.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
-  options.min_reset_interval = c.min_reset_interval;
-  est.setSupervisorOptions(options);
-  if (c.noise_sigma_auto != est.options().noise_sigma_auto)
-    est.setNoiseSigmaAuto(c.noise_sigma_auto);  // on: a fresh estimate
-  est.setNoiseOptions(c.noise_sigma, c.reset_floor_auto ? std::nullopt : std::optional(c.reset_floor),
-                      c.reset_floor_kappa);
+  EstimatorOptions next = est.options();
+  next.supervisor.law = resetLawFromInt(c.reset_law, "reset_law");
+  next.supervisor.epsilon = c.epsilon;
+  next.supervisor.enable_reset = c.enable_reset;
+  next.supervisor.rearm = c.rearm_on_fresh_entry ? TauRearm::kFreshEntry : TauRearm::kImmediate;
+  next.supervisor.min_reset_interval = c.min_reset_interval;
+  next.noise_sigma_auto = c.noise_sigma_auto;  // turned on: a fresh estimate
+  next.noise_sigma = c.noise_sigma;
+  next.reset_floor = c.reset_floor_auto ? std::nullopt : std::optional(c.reset_floor);
+  next.reset_floor_kappa = c.reset_floor_kappa;
+  est.setOptions(next);
 }
 
 }  // namespace
@@ -90,6 +92,7 @@ std::vector<std::string> applyReconfigure(ResetUIOConfig& requested, SampledEsti
                         " refused: must be a finite number; keeps " + valueText(effective, f.name));
       requested.*f.value = effective.*f.value;
     }
+  std::string blame;  // the derived value that failed, when no field of the request is to blame
   // One refused field per pass: the others are applied on the next.
   for (size_t pass = 0; pass <= std::size(kDoubleFields) + 1; ++pass) {
     try {
@@ -99,18 +102,20 @@ std::vector<std::string> applyReconfigure(ResetUIOConfig& requested, SampledEsti
       std::string field = err.field();
       if (const size_t slash = field.rfind('/'); slash != std::string::npos) field = field.substr(slash + 1);
       const std::string was = valueText(requested, field);
-      if (!restoreField(requested, effective, field)) break;
+      // A derived value (the auto floor from noise_sigma and κ) names a field the request may
+      // not have changed: putting it back would change nothing, the request is refused whole.
+      if (was == valueText(effective, field) || !restoreField(requested, effective, field)) {
+        blame = field + ": " + err.reason();
+        break;
+      }
       refused.push_back(field + " = " + was + " refused: " + err.reason() + "; keeps " +
                         valueText(effective, field));
     }
   }
   // Not one field to blame (or a combination): nothing of this request applies.
-  refused.push_back("the request as a whole refused: it keeps the effective config");
-  requested = effective;
-  try {
-    apply(requested, est);
-  } catch (const Error&) {  // the effective config was applied once: it cannot fail
-  }
+  refused.push_back("the request as a whole refused" + (blame.empty() ? std::string() : " (" + blame + ")") +
+                    ": it keeps the effective config");
+  requested = effective;  // in force still: a refused setOptions commits nothing
   return refused;
 }
 

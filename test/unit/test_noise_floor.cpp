@@ -164,6 +164,95 @@ TEST(ResetFloor, AutoFloorIsKappaTracePSigmaWithSigmaSolvingTheLyapunovEquation)
   EXPECT_EQ(est.options().supervisor.law, ResetLaw::kSum);
 }
 
+// Validate-then-commit: κ and σ each in range but κ trace(P Σ) overflowing to inf. Before,
+// setNoiseOptions committed the options before the supervisor refused the floor: the floor
+// read inf and every later change (and reinitialize) was refused. Now the derived floor is
+// checked first, the refusal names it, and the estimator is exactly as before: a twin that
+// never got the request runs bit-identically afterwards, and later changes still apply.
+TEST(ResetFloor, AnOverflowingDerivedFloorIsRefusedBeforeAnythingChanges) {
+  const ObserverConfig config = test::paperObserver();
+  SampledEstimator est(config, paperOptions()), twin(config, paperOptions());  // σ = 0: floor 0
+  est.setNoiseOptions(0.0, std::nullopt, 1e300);  // accepted: κ · 0 = 0
+  twin.setNoiseOptions(0.0, std::nullopt, 1e300);
+  SampledPlant plant(config.plant, 0.01, (Vector(3) << -5, -5, 10).finished(), 0.05, 7);
+  Vector u_prev;
+  const auto step = [&](long k) {
+    const Vector y = plant.output();
+    const EstimatorStep a = est.process(Sample{k * 0.01, u_prev, y}), b = twin.process(Sample{k * 0.01, u_prev, y});
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(est.estimate(), twin.estimate()) << "k = " << k;
+    EXPECT_TRUE(est.estimate().allFinite());
+    u_prev = Vector::Constant(1, std::sin(k * 0.01));
+    plant.step(u_prev, Vector::Constant(1, 0.2));
+  };
+  for (long k = 0; k < 100; ++k) step(k);
+  const EstimatorOptions before = est.options();
+  try {
+    est.setNoiseOptions(1e5, std::nullopt, 1e300);  // the sequence: σ = 1e5 after κ = 1e300
+    ADD_FAILURE() << "an infinite auto floor was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "reset_floor");
+    EXPECT_NE(std::string(e.what()).find("inf"), std::string::npos) << e.what();  // says which value
+    EXPECT_NE(std::string(e.what()).find("reset_floor_kappa"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(est.resetFloor(), 0.0);
+  EXPECT_EQ(est.supervisor().options().v_floor, 0.0);
+  EXPECT_EQ(est.options().noise_sigma, before.noise_sigma);
+  EXPECT_EQ(est.options().reset_floor_kappa, 1e300);
+  for (long k = 100; k < 200; ++k) step(k);  // the same run as the twin's
+  // σ = 1 then κ = 1e308: refused the same way; every later valid change and reinitialize apply.
+  est.setNoiseOptions(1.0, std::nullopt, 1.0);
+  expectErrorNaming("reset_floor", [&] { est.setNoiseOptions(1.0, std::nullopt, 1e308); });
+  EXPECT_NEAR(est.resetFloor(), autoResetFloor(config, 1.0, 1.0), 1e-12);
+  est.setNoiseOptions(0.0, std::nullopt, 1.0);
+  EXPECT_EQ(est.resetFloor(), 0.0);
+  est.reinitialize();
+  EXPECT_EQ(est.process(Sample{2.0, u_prev, plant.output()}).status, SampleStatus::kInitialized);
+  EXPECT_TRUE(est.estimate().allFinite());
+  // The start-up path refuses the same values (it always did): the same check.
+  EstimatorOptions o = paperOptions();
+  o.noise_sigma = 1e5;
+  o.reset_floor_kappa = 1e300;
+  expectErrorNaming("reset_floor", [&] { SampledEstimator refused(config, o); });
+  // With auto, κ trace(P Σ₁) per unit σ̂² must be finite, else σ̂ would overflow it later.
+  o = paperOptions();
+  o.noise_sigma_auto = true;
+  o.reset_floor_kappa = 1e308;
+  ASSERT_FALSE(std::isfinite(1e308 * autoResetFloor(config, 1.0, 1.0)));
+  expectErrorNaming("reset_floor", [&] { SampledEstimator refused(config, o); });
+}
+
+// One change is one commit: a request that turns noise_sigma_auto off and sets an overflowing
+// floor is refused whole, and the running σ̂ is still there (before, auto was switched off, and
+// the estimate lost, before the floor was refused).
+TEST(ResetFloor, ARefusedChangeKeepsTheRunningNoiseEstimate) {
+  const ObserverConfig config = test::paperObserver();
+  EstimatorOptions o = paperOptions();
+  o.noise_sigma_auto = true;
+  SampledEstimator est(config, o);
+  SampledPlant plant(config.plant, 0.01, (Vector(3) << -5, -5, 10).finished(), 0.05, 3);
+  Vector u_prev;
+  for (long k = 0; k <= 2000; ++k) {
+    est.process(Sample{k * 0.01, u_prev, plant.output()});
+    u_prev = Vector::Constant(1, std::sin(k * 0.01));
+    plant.step(u_prev, Vector::Constant(1, 0.2));
+  }
+  ASSERT_TRUE(est.noiseSigmaEstimateValid());
+  const double sigma_hat = est.noiseSigmaEstimate(), floor = est.resetFloor();
+  EstimatorOptions next = est.options();
+  next.noise_sigma_auto = false;
+  next.noise_sigma = 1e5;
+  next.reset_floor_kappa = 1e300;
+  next.supervisor.epsilon = 0.02;
+  expectErrorNaming("reset_floor", [&] { est.setOptions(next); });
+  ASSERT_NE(est.noiseEstimator(), nullptr);
+  EXPECT_EQ(est.noiseSigmaEstimate(), sigma_hat);
+  EXPECT_EQ(est.resetFloor(), floor);
+  EXPECT_TRUE(est.options().noise_sigma_auto);
+  EXPECT_EQ(est.options().supervisor.epsilon, paperOptions().supervisor.epsilon);
+  EXPECT_EQ(est.supervisor().options().epsilon, paperOptions().supervisor.epsilon);
+}
+
 TEST(ResetFloor, WithNoiseResetsBelowTheFloorAreSuppressedAndCounted) {
   const ObserverConfig config = test::paperObserver();
   const double sigma = 0.05;

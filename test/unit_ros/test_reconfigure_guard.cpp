@@ -133,5 +133,48 @@ TEST_F(ReconfigureGuard, NoiseAndFloorFields) {
   EXPECT_FALSE(est_.options().reset_floor.has_value() && *est_.options().reset_floor < 0.0);
 }
 
+// The red-team sequence: σ = 0, κ = 1e300 (accepted: the floor is 0), then noise_sigma = 1e5 (or
+// σ = 1, then κ = 1e308). Each alone is in range, the auto floor κ trace(P Σ) overflows. Before,
+// the floor went to inf and every later request, even noise_sigma 0, was refused. Now the request
+// is refused whole, naming the derived floor, the effective config stays, and the next requests apply.
+TEST_F(ReconfigureGuard, AnOverflowingAutoFloorIsRefusedAndReconfigureKeepsWorking) {
+  ResetUIOConfig c = start_;
+  c.noise_sigma = 0.0;
+  c.reset_floor_kappa = 1e300;
+  EXPECT_TRUE(applyReconfigure(c, est_).empty());
+  EXPECT_EQ(est_.resetFloor(), 0.0);
+  ResetUIOConfig big = c;
+  big.noise_sigma = 1e5;
+  big.epsilon = 0.02;  // in the same request: refused with it (one change, one commit)
+  const std::vector<std::string> refused = applyReconfigure(big, est_);
+  ASSERT_FALSE(refused.empty());
+  std::string all;
+  for (const std::string& r : refused) all += r + "\n";
+  EXPECT_NE(all.find("reset_floor"), std::string::npos) << all;
+  EXPECT_NE(all.find("inf"), std::string::npos) << all;
+  EXPECT_EQ(big.noise_sigma, 0.0);  // the server publishes back the effective config
+  EXPECT_EQ(big.epsilon, c.epsilon);
+  EXPECT_EQ(est_.resetFloor(), 0.0);
+  EXPECT_TRUE(std::isfinite(est_.resetFloor()));
+  EXPECT_EQ(est_.options().noise_sigma, 0.0);
+  EXPECT_EQ(est_.options().supervisor.epsilon, c.epsilon);
+  // Later requests and ~reinitialize work
+  ResetUIOConfig sane = start_;
+  sane.noise_sigma = 0.05;
+  EXPECT_TRUE(applyReconfigure(sane, est_).empty());
+  EXPECT_GT(est_.resetFloor(), 0.0);
+  EXPECT_TRUE(std::isfinite(est_.resetFloor()));
+  EXPECT_NO_THROW(est_.reinitialize());
+  // σ = 1, then κ = 1e308
+  ResetUIOConfig one = start_;
+  one.noise_sigma = 1.0;
+  EXPECT_TRUE(applyReconfigure(one, est_).empty());
+  const double floor = est_.resetFloor();
+  one.reset_floor_kappa = 1e308;
+  EXPECT_FALSE(applyReconfigure(one, est_).empty());
+  EXPECT_EQ(one.reset_floor_kappa, 1.0);
+  EXPECT_EQ(est_.resetFloor(), floor);
+}
+
 }  // namespace
 }  // namespace reset_uio::ros_io

@@ -83,6 +83,10 @@ enum class RejectReason {
                              // HeldInput::push refused it)
   kSourceMissing,     // a standard-message source gave no value: a field absent from its
                       // message, or no sample at the y stamp (set by the caller: input_sources.h)
+  kOrientationInvalid,  // a source's orientation is none: a zero/near-zero quaternion, or an Imu
+                        // without one (REP 145) (set by the caller: message_fields.h)
+  kJointStateMalformed, // a JointState naming a joint twice, or an array neither empty nor one
+                        // entry per name (set by the caller: message_fields.h)
   kStampNonFinite,    // t is NaN/Inf
   kStampNotIncreasing,// t ≤ the last accepted t
   kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)
@@ -114,13 +118,21 @@ class SampledEstimator {
   // A given x̂(0) also sets x_hat0_mode to given; without one the mode is kept.
   void reinitialize(const Vector& x_hat0 = Vector(), const Vector& box_lower = Vector(),
                     const Vector& box_upper = Vector());
-  void setSupervisorOptions(const SupervisorOptions& options);  // from the next sample on
-                                                                // (its v_floor is not used)
-  // noise_sigma, reset_floor (empty = auto) and κ as in EstimatorOptions; validated (Error
-  // naming the option), the floor resolved, in force from the next sample on.
+  // Every change of the options goes through here (reinitialize and the setters below, the
+  // node's dynamic_reconfigure and ~reinitialize): `next` is validated whole, the values
+  // derived from it included (M of value_bound.h, from_output's work limit, the noise
+  // estimate it needs, the resolved V_floor, e.g. κ trace(P Σ) overflowing to inf), before
+  // anything is committed. A refused change throws Error naming the option, or "reset_floor"
+  // with the derived value and what it came from, and leaves the estimator exactly as it
+  // was. next.supervisor.v_floor is not used (the floor is derived). noise_sigma_auto on
+  // starts a fresh estimate (the floor 0 until it is valid), a new noise_sigma_window too;
+  // x̂(0), the box and x_hat0_mode are used from the next (re)start, the rest from the next sample.
+  void setOptions(const EstimatorOptions& next);
+  void setSupervisorOptions(const SupervisorOptions& options);  // setOptions with these
+  // noise_sigma, reset_floor (empty = auto) and κ as in EstimatorOptions (setOptions).
   void setNoiseOptions(double noise_sigma, std::optional<double> reset_floor, double kappa);
-  // noise_sigma_auto on (a fresh estimate, the floor 0 until it is valid) or off (back to
-  // noise_sigma). Error(kConfig, "noise_sigma") if the design's residual has no direct noise.
+  // noise_sigma_auto on or off (setOptions). Error(kConfig, "noise_sigma") if the design's
+  // residual has no direct noise.
   void setNoiseSigmaAuto(bool on);
   double resetFloor() const { return options_.supervisor.v_floor; }  // V_floor in force
   double maxAbsValue() const { return max_abs_value_; }  // M of value_bound.h (resolved)
@@ -178,7 +190,15 @@ class SampledEstimator {
   void checkStart(const EstimatorOptions& options) const;        // from_output's work limit
   double checkMagnitudes(const EstimatorOptions& options) const; // M; x̂(0), box within it
   EstimatorStep advance(const Sample& sample, const Vector& u);
-  double resolveFloor(const EstimatorOptions& options) const;  // V_floor the options ask for
+  // What setOptions derives from `next` before it commits anything (throws Error if refused).
+  struct Derived {
+    double max_abs_value = 0.0, v_floor = 0.0, unit_floor = 0.0;
+    std::optional<NoiseEstimator> fresh_noise;  // a new estimate to take (auto turned on)
+  };
+  Derived derive(const EstimatorOptions& next) const;
+  void commit(const EstimatorOptions& next, Derived derived);  // never throws
+  // V_floor `options` ask for, with σ̂ from `noise` (auto) and trace(P Σ₁) = unit_floor
+  double resolveFloor(const EstimatorOptions& options, const NoiseEstimator* noise, double unit_floor) const;
   void updateNoiseEstimate(double dt, const Vector& y);        // after an accepted flow
   StateInterval bareHull(const Vector& x_hat, const Matrix& vertices) const;  // the box before a start
   StateInterval widened(const Vector& x_hat, const Matrix& vertices, const Vector& sampling) const;
