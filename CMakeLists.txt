@@ -27,7 +27,7 @@ endif()
 
 set(RUIO_CATKIN_DEPS
   diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation
-  nav_msgs nodelet pluginlib rosgraph_msgs roscpp sensor_msgs std_msgs tf2_ros visualization_msgs)
+  nav_msgs nodelet pluginlib rosgraph_msgs roscpp sensor_msgs std_msgs tf2 tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RUIO_CATKIN_DEPS})
 
 find_package(Eigen3 REQUIRED)
@@ -50,7 +50,7 @@ catkin_package(
   LIBRARIES reset_uio_core reset_uio_ros
   CATKIN_DEPENDS diagnostic_msgs diagnostic_updater dynamic_reconfigure geometry_msgs
                  message_runtime nav_msgs nodelet pluginlib rosgraph_msgs roscpp sensor_msgs
-                 std_msgs tf2_ros
+                 std_msgs tf2 tf2_ros
                  visualization_msgs
   DEPENDS EIGEN3)
 

@@ -54,6 +54,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>tf2</depend>  <!-- tf2::Matrix3x3::getRPY: quaternion fields (message_fields.cpp) -->
   <depend>tf2_ros</depend>
   <!-- reset_uio/ResetUioNodelet (nodelet_plugins.xml) -->
   <depend>nodelet</depend>

@@ -132,9 +132,9 @@ void InputSources::subscribe(int index, const SourceSpec& spec, int queue_size) 
             sinks_.stamped_on_arrival();
           }
           Vector values(reader->size());
-          std::string missing;
-          if (!reader->read(*msg, values, missing))
-            return sourceMissing(config_.sources[index], "has no field '" + missing + "'");
+          std::string detail;
+          if (const RejectReason why = reader->read(*msg, values, detail); why != RejectReason::kNone)
+            return rejectSample(config_.sources[index], why, detail);
           deliver(index, t, values);
         } catch (const std::exception& err) {  // nothing may leave a callback (the node's rule)
           ROS_ERROR_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: input source " << config_.sources[index].key
@@ -156,7 +156,7 @@ void InputSources::flush() {
       std::ostringstream detail;
       detail.precision(15);
       detail << "has no sample at or before t = " << s.t << " s";
-      sourceMissing(config_.sources[s.missing_source], detail.str());
+      rejectSample(config_.sources[s.missing_source], RejectReason::kSourceMissing, detail.str());
       continue;
     }
     if (s.status == AssembledStatus::kTimedOut) sinks_.wait_timed_out();
@@ -164,9 +164,9 @@ void InputSources::flush() {
   }
 }
 
-void InputSources::sourceMissing(const SourceSpec& spec, const std::string& detail) {
+void InputSources::rejectSample(const SourceSpec& spec, RejectReason reason, const std::string& detail) {
   EstimatorStep step;
-  step.reason = RejectReason::kSourceMissing;
+  step.reason = reason;
   step.detail = spec.topic + " (" + toString(spec.type) + ", " + spec.key + ") " + detail;
   sinks_.reject(step);
 }

@@ -1,10 +1,13 @@
 #include "reset_uio/ros/message_fields.h"
 
 #include <cmath>
+#include <sstream>
 #include <type_traits>
 #include <utility>
 
 #include <ros/message_traits.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
 
 #include "reset_uio/core/errors.h"
 
@@ -44,22 +47,87 @@ Table<V> xyz() {
           {"z", [](const V& v) { return v.z; }}};
 }
 
-// x, y, z, w and the ZYX Euler angles (tf2 Matrix3x3::getRPY for a unit quaternion)
+// The ZYX Euler angle `which` (0 roll, 1 pitch, 2 yaw) of q by tf2 itself: Matrix3x3(q) scales
+// by 2 / |q|², so a quaternion of any norm > 0 gives its rotation's angles (zero and near-zero
+// norms never get here: orientationProblem()).
+double eulerAngle(const geometry_msgs::Quaternion& q, int which) {
+  double rpy[3];
+  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(rpy[0], rpy[1], rpy[2]);
+  return rpy[which];
+}
+
+// x, y, z, w as sent and the ZYX Euler angles (tf2 Matrix3x3::getRPY)
 Table<geometry_msgs::Quaternion> quaternion() {
   using Q = geometry_msgs::Quaternion;
   Table<Q> t = xyz<Q>();
   t.emplace_back("w", [](const Q& q) { return q.w; });
-  t.emplace_back("roll", [](const Q& q) {
-    return std::atan2(2.0 * (q.w * q.x + q.y * q.z), 1.0 - 2.0 * (q.x * q.x + q.y * q.y));
-  });
-  t.emplace_back("pitch", [](const Q& q) {
-    const double s = 2.0 * (q.w * q.y - q.z * q.x);
-    return std::asin(s > 1.0 ? 1.0 : (s < -1.0 ? -1.0 : s));
-  });
-  t.emplace_back("yaw", [](const Q& q) {
-    return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  });
+  t.emplace_back("roll", [](const Q& q) { return eulerAngle(q, 0); });
+  t.emplace_back("pitch", [](const Q& q) { return eulerAngle(q, 1); });
+  t.emplace_back("yaw", [](const Q& q) { return eulerAngle(q, 2); });
   return t;
+}
+
+// Why q is no orientation: a norm not finite or below kMinQuaternionNorm (a zero quaternion has no
+// rotation; tf2 would divide by 0); empty if it is one.
+std::string quaternionProblem(const geometry_msgs::Quaternion& q) {
+  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (std::isfinite(norm) && norm >= kMinQuaternionNorm) return {};
+  std::ostringstream out;
+  out << "orientation (" << q.x << ", " << q.y << ", " << q.z << ", " << q.w << ") has norm " << norm
+      << (std::isfinite(norm) ? ", no rotation" : "") << " (needs a finite norm >= " << kMinQuaternionNorm << ")";
+  return out.str();
+}
+
+template <class M>
+constexpr bool kHasOrientation = std::is_same_v<M, geometry_msgs::PoseStamped> ||
+                                 std::is_same_v<M, nav_msgs::Odometry> || std::is_same_v<M, sensor_msgs::Imu>;
+
+// The orientation of M, for the types that carry one (nullptr otherwise).
+template <class M>
+const geometry_msgs::Quaternion* orientationOf(const M& m) {
+  if constexpr (std::is_same_v<M, geometry_msgs::PoseStamped>) return &m.pose.orientation;
+  else if constexpr (std::is_same_v<M, nav_msgs::Odometry>) return &m.pose.pose.orientation;
+  else if constexpr (std::is_same_v<M, sensor_msgs::Imu>) return &m.orientation;
+  else return nullptr;
+}
+
+// kOrientationInvalid for a message whose orientation is read but is none: REP 145's "no
+// orientation" Imu (orientation_covariance[0] = -1), a zero/near-zero or non-finite quaternion.
+template <class M>
+RejectReason orientationProblem(const M& m, std::string& detail) {
+  if constexpr (std::is_same_v<M, sensor_msgs::Imu>) {
+    if (m.orientation_covariance[0] == -1.0) {
+      detail = "Imu without orientation (orientation_covariance[0] = -1, REP 145)";
+      return RejectReason::kOrientationInvalid;
+    }
+  }
+  const geometry_msgs::Quaternion* q = orientationOf(m);
+  if (!q) return RejectReason::kNone;
+  detail = quaternionProblem(*q);
+  return detail.empty() ? RejectReason::kNone : RejectReason::kOrientationInvalid;
+}
+
+// kJointStateMalformed for a JointState whose fields cannot be looked up by name without a guess:
+// a joint name twice, or a position/velocity/effort array neither empty nor one per name (the
+// message's own rule: "all arrays ... should have the same size, or be empty").
+RejectReason jointStateProblem(const sensor_msgs::JointState& m, std::string& detail) {
+  std::ostringstream out;
+  for (size_t i = 0; i < m.name.size(); ++i)
+    for (size_t j = i + 1; j < m.name.size(); ++j)
+      if (m.name[i] == m.name[j]) {
+        out << "joint '" << m.name[i] << "' named twice (entries " << i << " and " << j << ")";
+        detail = out.str();
+        return RejectReason::kJointStateMalformed;
+      }
+  const std::pair<const char*, const std::vector<double>*> arrays[] = {
+      {"position", &m.position}, {"velocity", &m.velocity}, {"effort", &m.effort}};
+  for (const auto& [what, values] : arrays)
+    if (!values->empty() && values->size() != m.name.size()) {
+      out << what << " has " << values->size() << " entries for " << m.name.size() << " names";
+      detail = out.str();
+      return RejectReason::kJointStateMalformed;
+    }
+  return RejectReason::kNone;
 }
 
 Table<geometry_msgs::Pose> pose() {
@@ -227,6 +295,7 @@ std::string validFields(MessageType type) {
 template <class M>
 FieldReader<M>::FieldReader(const std::vector<std::string>& paths, const std::string& key) : paths_(paths) {
   for (size_t i = 0; i < paths.size(); ++i) {
+    if (kHasOrientation<M> && paths[i].find("orientation.") != std::string::npos) reads_orientation_ = true;
     Getter getter = resolve<M>(paths[i]);
     if (!getter)
       throw Error(ErrorKind::kConfig, key + "[" + std::to_string(i) + "]",
@@ -237,13 +306,18 @@ FieldReader<M>::FieldReader(const std::vector<std::string>& paths, const std::st
 }
 
 template <class M>
-bool FieldReader<M>::read(const M& msg, Vector& out, std::string& missing) const {
+RejectReason FieldReader<M>::read(const M& msg, Vector& out, std::string& detail) const {
+  if constexpr (std::is_same_v<M, sensor_msgs::JointState>) {
+    if (const RejectReason why = jointStateProblem(msg, detail); why != RejectReason::kNone) return why;
+  }
+  if (reads_orientation_)
+    if (const RejectReason why = orientationProblem(msg, detail); why != RejectReason::kNone) return why;
   for (size_t i = 0; i < getters_.size(); ++i)
     if (!getters_[i](msg, out(static_cast<long>(i)))) {
-      missing = paths_[i];
-      return false;
+      detail = "has no field '" + paths_[i] + "'";
+      return RejectReason::kSourceMissing;
     }
-  return true;
+  return RejectReason::kNone;
 }
 
 void checkFields(MessageType type, const std::vector<std::string>& paths, const std::string& key) {

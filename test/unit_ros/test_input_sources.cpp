@@ -20,8 +20,8 @@ template <class M>
 Vector readAll(const M& msg, const std::vector<std::string>& paths) {
   const FieldReader<M> reader(paths, "~y_sources[0]/fields");
   Vector out(reader.size());
-  std::string missing;
-  EXPECT_TRUE(reader.read(msg, out, missing)) << missing;
+  std::string detail;
+  EXPECT_EQ(reader.read(msg, out, detail), RejectReason::kNone) << detail;
   return out;
 }
 
@@ -100,17 +100,124 @@ TEST(MessageFields, AMessageWithoutTheFieldIsNoSample) {
   joints.position = {1};  // velocity left empty, as JointState allows
   const FieldReader<sensor_msgs::JointState> reader({"position.left", "velocity.left", "position.right"}, "k");
   Vector out(3);
-  std::string missing;
-  EXPECT_FALSE(reader.read(joints, out, missing));
-  EXPECT_EQ(missing, "velocity.left");
+  std::string detail;
+  EXPECT_EQ(reader.read(joints, out, detail), RejectReason::kSourceMissing);
+  EXPECT_EQ(detail, "has no field 'velocity.left'");
   joints.velocity = {2};
-  EXPECT_FALSE(reader.read(joints, out, missing));
-  EXPECT_EQ(missing, "position.right");  // no such joint
+  EXPECT_EQ(reader.read(joints, out, detail), RejectReason::kSourceMissing);
+  EXPECT_EQ(detail, "has no field 'position.right'");  // no such joint
   const FieldReader<std_msgs::Float64MultiArray> short_array({"data[3]"}, "k");
   std_msgs::Float64MultiArray array;
   array.data = {1, 2, 3};
-  EXPECT_FALSE(short_array.read(array, out, missing));
-  EXPECT_EQ(missing, "data[3]");
+  EXPECT_EQ(short_array.read(array, out, detail), RejectReason::kSourceMissing);
+  EXPECT_EQ(detail, "has no field 'data[3]'");
+}
+
+// The yaw of a rotation by `angle` about the unit axis (ax, ay, az), as a quaternion scaled by `scale`.
+geometry_msgs::Quaternion rotation(double angle, double ax, double ay, double az, double scale = 1.0) {
+  geometry_msgs::Quaternion q;
+  q.x = scale * ax * std::sin(angle / 2), q.y = scale * ay * std::sin(angle / 2);
+  q.z = scale * az * std::sin(angle / 2), q.w = scale * std::cos(angle / 2);
+  return q;
+}
+
+// Quaternions as tf2's getRPY reads them: normalised, so a quaternion scaled by 2 gives its
+// rotation's yaw (before: 1.72 rad off for yaw 0.3 scaled by 2, the formula assumed |q| = 1);
+// no orientation (a zero quaternion, REP 145's Imu with orientation_covariance[0] = -1) is
+// rejected as orientation_invalid (before: yaw 0 taken silently, error 0.88-1.72 rad).
+TEST(MessageFields, QuaternionsAreNormalisedAndNoOrientationIsRejected) {
+  geometry_msgs::PoseStamped pose;
+  pose.pose.orientation = rotation(0.3, 0, 0, 1, 2.0);  // yaw 0.3, |q| = 2
+  EXPECT_NEAR(readAll(pose, {"pose.orientation.yaw"})(0), 0.3, 1e-15);
+  pose.pose.orientation = rotation(-2.5, 0, 0, 1, 0.01);  // |q| = 0.01, still a rotation
+  EXPECT_NEAR(readAll(pose, {"pose.orientation.yaw"})(0), -2.5, 1e-14);
+  // a tilted rotation: yaw 1.1 then pitch 0.2 then roll -0.4 (ZYX), scaled by 3; the
+  // independent composition q = q_z(yaw) q_y(pitch) q_x(roll)
+  const double cy = std::cos(0.55), sy = std::sin(0.55), cp = std::cos(0.1), sp = std::sin(0.1);
+  const double cr = std::cos(-0.2), sr = std::sin(-0.2);
+  nav_msgs::Odometry odom;
+  odom.pose.pose.orientation.w = 3 * (cr * cp * cy + sr * sp * sy);
+  odom.pose.pose.orientation.x = 3 * (sr * cp * cy - cr * sp * sy);
+  odom.pose.pose.orientation.y = 3 * (cr * sp * cy + sr * cp * sy);
+  odom.pose.pose.orientation.z = 3 * (cr * cp * sy - sr * sp * cy);
+  const Vector rpy = readAll(odom, {"pose.pose.orientation.roll", "pose.pose.orientation.pitch",
+                                    "pose.pose.orientation.yaw", "pose.pose.orientation.w"});
+  EXPECT_NEAR(rpy(0), -0.4, 1e-14);
+  EXPECT_NEAR(rpy(1), 0.2, 1e-14);
+  EXPECT_NEAR(rpy(2), 1.1, 1e-14);
+  EXPECT_EQ(rpy(3), odom.pose.pose.orientation.w);  // the components as sent
+
+  const FieldReader<geometry_msgs::PoseStamped> yaw({"pose.position.x", "pose.orientation.yaw"}, "k");
+  Vector out(2);
+  std::string detail;
+  pose.pose.orientation = geometry_msgs::Quaternion();  // all zero
+  pose.pose.orientation.w = 0.0;
+  EXPECT_EQ(yaw.read(pose, out, detail), RejectReason::kOrientationInvalid);
+  EXPECT_NE(detail.find("norm 0"), std::string::npos) << detail;
+  pose.pose.orientation.z = 1e-9;  // near zero
+  EXPECT_EQ(yaw.read(pose, out, detail), RejectReason::kOrientationInvalid);
+  pose.pose.orientation.z = std::nan("");
+  EXPECT_EQ(yaw.read(pose, out, detail), RejectReason::kOrientationInvalid);
+  // no orientation field read: the zero quaternion does not matter
+  const FieldReader<geometry_msgs::PoseStamped> position({"pose.position.x"}, "k");
+  EXPECT_EQ(position.read(pose, out, detail), RejectReason::kNone);
+
+  sensor_msgs::Imu imu;  // REP 145: no orientation estimate
+  imu.orientation_covariance[0] = -1.0;
+  imu.orientation.w = 1.0;  // whatever the quaternion says
+  imu.angular_velocity.z = 0.5;
+  const FieldReader<sensor_msgs::Imu> imu_yaw({"angular_velocity.z", "orientation.yaw"}, "k");
+  EXPECT_EQ(imu_yaw.read(imu, out, detail), RejectReason::kOrientationInvalid);
+  EXPECT_NE(detail.find("REP 145"), std::string::npos) << detail;
+  imu.orientation.w = 0.0;  // and the usual zero quaternion with it
+  EXPECT_EQ(imu_yaw.read(imu, out, detail), RejectReason::kOrientationInvalid);
+  const FieldReader<sensor_msgs::Imu> rate({"angular_velocity.z"}, "k");  // the rate is still there
+  EXPECT_EQ(rate.read(imu, out, detail), RejectReason::kNone);
+  EXPECT_EQ(out(0), 0.5);
+  imu.orientation_covariance[0] = 0.01;
+  imu.orientation = rotation(0.7, 0, 0, 1);
+  EXPECT_EQ(imu_yaw.read(imu, out, detail), RejectReason::kNone);
+  EXPECT_NEAR(out(1), 0.7, 1e-15);
+  EXPECT_STREQ(toString(RejectReason::kOrientationInvalid), "orientation_invalid");
+}
+
+// A JointState whose fields would be a guess is rejected as joint_state_malformed: a joint
+// named twice (before: the first taken silently, a junk 999 there gave an x̂ error of 1130),
+// an array with more or fewer entries than names (before: more positions than names taken).
+TEST(MessageFields, DuplicateJointNamesAndLengthMismatchesAreRejected) {
+  const FieldReader<sensor_msgs::JointState> reader({"position.right", "velocity.left"}, "k");
+  Vector out(2);
+  std::string detail;
+  sensor_msgs::JointState joints;
+  joints.name = {"left", "right"};
+  joints.position = {1, 2};
+  joints.velocity = {3, 4};
+  EXPECT_EQ(reader.read(joints, out, detail), RejectReason::kNone);
+  EXPECT_EQ(out, (Vector(2) << 2, 3).finished());
+
+  sensor_msgs::JointState twice = joints;
+  twice.name = {"right", "left", "right"};
+  twice.position = {999, 1, 2};
+  twice.velocity = {5, 3, 4};
+  EXPECT_EQ(reader.read(twice, out, detail), RejectReason::kJointStateMalformed);
+  EXPECT_NE(detail.find("'right' named twice"), std::string::npos) << detail;
+  twice.name = {"left", "right", "left"};  // a duplicate of a joint read second
+  EXPECT_EQ(reader.read(twice, out, detail), RejectReason::kJointStateMalformed);
+
+  sensor_msgs::JointState more = joints;
+  more.position = {1, 2, 3};  // more positions than names
+  EXPECT_EQ(reader.read(more, out, detail), RejectReason::kJointStateMalformed);
+  EXPECT_EQ(detail, "position has 3 entries for 2 names");
+  sensor_msgs::JointState fewer = joints;
+  fewer.velocity = {3};  // fewer velocities than names (not empty)
+  EXPECT_EQ(reader.read(fewer, out, detail), RejectReason::kJointStateMalformed);
+  EXPECT_EQ(detail, "velocity has 1 entries for 2 names");
+  sensor_msgs::JointState effort = joints;
+  effort.effort = {1, 2, 3, 4};  // an array not read is still the message's rule
+  EXPECT_EQ(reader.read(effort, out, detail), RejectReason::kJointStateMalformed);
+  sensor_msgs::JointState empty_effort = joints;  // an empty array is allowed
+  EXPECT_EQ(reader.read(empty_effort, out, detail), RejectReason::kNone);
+  EXPECT_STREQ(toString(RejectReason::kJointStateMalformed), "joint_state_malformed");
 }
 
 TEST(InputSources, ParsesEveryTypeAndKeepsOrder) {

@@ -54,7 +54,8 @@ InputSourcesConfig parseInputSources(const YAML::Node& root, const std::string& 
 // What the sources feed: the node's handleU/handleY, its reject path, its diagnostics.
 struct SourceSinks {
   std::function<void(double t, const Vector& value)> sample;
-  std::function<void(const EstimatorStep& step)> reject;  // kSourceMissing, with a detail
+  // kSourceMissing, kOrientationInvalid or kJointStateMalformed, with a detail
+  std::function<void(const EstimatorStep& step)> reject;
   std::function<void()> stamped_on_arrival;
   std::function<void()> wait_timed_out;
   // header.seq of each stamped message, keyed "publisher topic" (null: not counted)
@@ -74,7 +75,9 @@ class InputSources {
   void subscribe(int index, const SourceSpec& spec, int queue_size);
   void deliver(int index, double t, const Vector& values);
   void flush();
-  void sourceMissing(const SourceSpec& spec, const std::string& detail);
+  // The sample of `spec` is none: `reason` (source_missing, orientation_invalid,
+  // joint_state_malformed) counted through sinks_.reject with the source named in the detail.
+  void rejectSample(const SourceSpec& spec, RejectReason reason, const std::string& detail);
 
   InputSourcesConfig config_;
   SourceSinks sinks_;

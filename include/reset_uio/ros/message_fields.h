@@ -4,12 +4,19 @@
 // message:
 //   geometry types        the message's own names: pose.pose.position.x, twist.twist.angular.z,
 //                         wrench.force.y, vector.x, ...; a quaternion also gives roll, pitch,
-//                         yaw (ZYX Euler angles, rad, as tf2's getRPY): pose.pose.orientation.yaw
+//                         yaw (ZYX Euler angles, rad, by tf2's getRPY, which normalises q):
+//                         pose.pose.orientation.yaw
 //   sensor_msgs/JointState   position.<joint>, velocity.<joint>, effort.<joint>: the joint
 //                         looked up by name in each message (the order may change)
 //   std_msgs/Float64MultiArray, reset_uio/Signal   data[<index>], 0-based
 // A message that lacks a field (a JointState without the joint or its velocity array, a
-// short data array) is no sample: read() says which field.
+// short data array) is no sample: read() says which field (source_missing). Nor is, counted
+// apart, a message whose values would be a guess:
+//   orientation_invalid     an orientation field read from a quaternion of norm < 1e-6 or not
+//                           finite, or from an Imu saying it has none (REP 145:
+//                           orientation_covariance[0] = -1)
+//   joint_state_malformed   a JointState with a joint name twice, or a position/velocity/effort
+//                           array neither empty nor one entry per name
 #include <functional>
 #include <optional>
 #include <string>
@@ -28,6 +35,7 @@
 
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/linear_system.h"
+#include "reset_uio/core/sampled_estimator.h"
 
 namespace reset_uio::ros_io {
 
@@ -45,6 +53,8 @@ enum class MessageType {
   kImu                  // sensor_msgs/Imu
 };
 
+constexpr double kMinQuaternionNorm = 1e-6;  // below it a quaternion is no orientation
+
 const char* toString(MessageType type);                       // "nav_msgs/Odometry"
 std::optional<MessageType> parseMessageType(const std::string& name);
 std::string messageTypeNames();                               // all, comma-separated
@@ -56,15 +66,17 @@ template <class M>
 class FieldReader {
  public:
   FieldReader(const std::vector<std::string>& paths, const std::string& key);
-  // The fields of msg into out[0..size()); false with `missing` set to the first path the
-  // message lacks. Never throws.
-  bool read(const M& msg, Vector& out, std::string& missing) const;
+  // The fields of msg into out[0..size()): kNone, or why the message is no sample with
+  // `detail` saying what (kSourceMissing "has no field 'velocity.left'", kOrientationInvalid,
+  // kJointStateMalformed). Never throws.
+  RejectReason read(const M& msg, Vector& out, std::string& detail) const;
   int size() const { return static_cast<int>(getters_.size()); }
 
  private:
   using Getter = std::function<bool(const M&, double&)>;  // false: not in this message
   std::vector<Getter> getters_;
   std::vector<std::string> paths_;
+  bool reads_orientation_ = false;  // a path under an orientation: checked per message
 };
 
 template <class M>
