@@ -1,6 +1,7 @@
 #include "reset_uio/core/noise_estimate.h"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <string>
 
@@ -13,6 +14,10 @@ namespace {
 
 constexpr double kGainTolerance = 0.05;  // relative change of h before ρ(h) is recomputed
 constexpr double kPeriodWindow = 1.0;    // s, the EWMA of the sample period ρ is taken at
+constexpr int kMedianRefreshes = 64;     // the level's median is refreshed every T_w / 64
+// The median of χ²₁ over its mean: the smallest median/mean ratio of s = ‖r‖²/ρ (one degree
+// of freedom; more give up to 1), so median / this ≥ σ² for Gaussian noise.
+constexpr double kChi2OneMedian = 0.45493642311957283;
 
 // I + C E, the direct path of the noise into y - C x̂; refused when it vanishes.
 Matrix directNoiseMap(const ObserverConfig& config) {
@@ -97,15 +102,10 @@ bool NoiseEstimator::add(double dt, const Vector& residual, const Matrix& vertex
   // a spike moves S by 16 a S at most).
   const double lower = std::max(0.0, std::sqrt(S_) - std::sqrt(B_));  // RMS of the noise part ≥
   gate_open_ = gate_count_ > 0 && b2_ <= kNoiseGateDelta * lower * lower;  // b² ≤ δ ℓ
-  const double S_before = S_;
   const double a = weight(++gate_count_, dt, gate_window_);
   S_ += a * ((S_ > 0.0 ? std::min(r2, kNoiseOutlier * S_) : r2) - S_);
   B_ += a * (b2_ - B_);
   if (!gate_open_) return false;
-  if (hold_left_ > 0.0) {  // the tail of an outlier
-    hold_left_ -= dt;
-    return false;
-  }
   double rho = 0.0;
   try {
     rho = gain(h_mean_);
@@ -114,16 +114,39 @@ bool NoiseEstimator::add(double dt, const Vector& residual, const Matrix& vertex
   }
   if (!(rho > 0.0 && std::isfinite(rho))) return false;
   const double s = r2 / rho;  // E s = σ² at stationarity
-  // An outlier (once v rests on enough samples): beyond 16 × the larger of v and the gate's
-  // level (which follows a rise of σ within T_g), dropped with the hold-off that follows it.
-  const double level = std::max(v_, S_before / rho);
+  const double level = robustLevel(dt, s);
+  // An outlier (once v rests on enough samples): beyond 16 × the robust level. Every outlier
+  // (re)starts the hold-off, so a burst and the tail the C-UIO spreads it into are held until
+  // 4/|α(N)| after the last sample beyond 16 × the level.
   if (valid() && level > 0.0 && s > kNoiseOutlier * level) {
     hold_left_ = hold_time_;
     ++outliers_;
     return false;
   }
+  if (hold_left_ > 0.0) {  // the tail of an outlier, below 16 × the level by now
+    hold_left_ -= dt;
+    return false;
+  }
   v_ += weight(++used_, dt, window_) * (s - v_);
   return true;
+}
+
+double NoiseEstimator::robustLevel(double dt, double s) {
+  clock_ += dt;
+  recent_.emplace_back(clock_, s);
+  while (!recent_.empty() && recent_.front().first < clock_ - window_) recent_.pop_front();
+  // The median over the window, refreshed every T_w / 64 (cost O(count) then, not per sample)
+  if (median_at_ < 0.0 || clock_ - median_at_ >= window_ / kMedianRefreshes ||
+      recent_.size() < static_cast<size_t>(kMedianRefreshes)) {
+    sorted_.clear();
+    for (const auto& entry : recent_) sorted_.push_back(entry.second);
+    auto mid = sorted_.begin() + static_cast<long>(sorted_.size() / 2);
+    std::nth_element(sorted_.begin(), mid, sorted_.end());
+    median_ = *mid;
+    median_at_ = clock_;
+  }
+  // Before the window holds kNoiseMinSamples samples: v alone (valid() needs as many anyway)
+  return recent_.size() >= static_cast<size_t>(kNoiseMinSamples) ? median_ / kChi2OneMedian : v_;
 }
 
 double NoiseEstimator::sigma() const { return valid() ? std::sqrt(std::max(0.0, v_)) : 0.0; }

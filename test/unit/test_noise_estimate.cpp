@@ -265,6 +265,41 @@ TEST(NoiseEstimate, OutliersAreDroppedWithTheirTailAndARestartKeepsTheEstimate) 
   EXPECT_NEAR(gap.resetFloor(), autoResetFloor(config, before, 1.0), 1e-9 * gap.resetFloor());
 }
 
+// A burst, not a single spike: y + 1e6 for 0.5 s (below max_abs_value). Before, the gate's level S
+// followed the burst (16× per sample), the hold-off ran out inside the C-UIO's long tail, and σ̂
+// went 0.05 -> 20 (401 at 60 s; 0.11 -> 955 in the red-team run). The outlier level is now the
+// median of s over T_w and every outlier re-arms the hold: σ̂ stays within 10 % throughout
+// (measured 2.3 %). A real rise of σ (×4, persistent) is no burst: σ̂ follows it once it fills
+// half the window (outliers till then), then at the EWMA's pace (T_w = 30 s): measured 12.8 %
+// low 70 s after the rise, within 10 % from 90 s after it.
+TEST(NoiseEstimate, ABurstOfOutliersIsHeldAndARealRiseOfSigmaIsFollowed) {
+  const ObserverConfig config = test::paperObserver();
+  SampledEstimator est(config, autoOptions());
+  const double sigma = 0.05;
+  SampledPlant plant(config.plant, 0.01, kX0, sigma, 5);
+  std::mt19937 extra_noise(17);
+  std::normal_distribution<double> normal(0.0, std::sqrt(0.2 * 0.2 - sigma * sigma));  // σ → 0.2 at 70 s
+  Vector u_prev;
+  double worst_burst = 0.0, worst_rise_late = 0.0;
+  for (long k = 0; k <= 17000; ++k) {
+    const double t = k / 100.0;
+    Vector y = plant.output();
+    if (t >= 20.0 && t < 20.5) y.array() += 1e6;
+    if (t >= 70.0) y += Vector::NullaryExpr(2, [&] { return normal(extra_noise); });
+    ASSERT_NE(est.process(Sample{t, u_prev, y}).status, SampleStatus::kRejected);
+    if (t >= 15.0 && t < 70.0) worst_burst = std::max(worst_burst, std::abs(est.noiseSigmaEstimate() / sigma - 1.0));
+    if (t >= 160.0) worst_rise_late = std::max(worst_rise_late, std::abs(est.noiseSigmaEstimate() / 0.2 - 1.0));
+    u_prev = Vector::Constant(1, std::sin(t));
+    plant.step(u_prev, Vector::Constant(1, 0.5 * std::sin(2.0 * t) + 0.2));
+  }
+  EXPECT_LT(worst_burst, 0.10);  // measured 0.023
+  EXPECT_GT(est.noiseEstimator()->outliers(), 50);  // the burst and its tail, held
+  EXPECT_LT(worst_rise_late, 0.10);
+  RecordProperty("worst_burst", std::to_string(worst_burst));
+  RecordProperty("worst_rise_late", std::to_string(worst_rise_late));
+  std::printf("burst: worst |sigma_hat/sigma - 1| %.4f; rise: from 90 s after it %.4f\n", worst_burst, worst_rise_late);
+}
+
 // x_hat0: from_output with auto: σ unknown is no σ = 0 (the face through y(0) would miss x(0)
 // under noise), so the first start takes the whole box (its 8 corners, x̂(0) = (y_1, 0, y_2)
 // from y(0)); once σ̂ is valid a restart cuts the box by |C x - y| <= slab_k σ̂.

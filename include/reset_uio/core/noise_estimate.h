@@ -40,15 +40,21 @@
 // The estimate. s_k = ‖r_k‖² / ρ(h̄) on the used samples (h̄ the 1 s EWMA of the period);
 // v ← v + α (s - v) with α = max(1/count, 1 - e^{-h/T_w}): the running mean of the first
 // T_w/h samples, then an EWMA of time constant T_w = noise_sigma_window.
-// Outliers. One bad y is no single bad r: the C-UIO spreads it over its impulse response
-// C Φ^j B_ξ, which decays like e^{α(N) t}. So once valid, a sample with s > 16 v (4σ in
-// amplitude; v here the larger of v and the gate's level S/ρ, which follows a real rise of σ
-// within T_g) is dropped, and so are the next 4/|α(N)| seconds (the tail is then below e^{-4}
-// of the outlier).
-// For Gaussian noise this drops E[χ²₁; χ²₁ > 16] = 0.11 % of σ² (σ̂ 0.06 % low) and a sample
-// with probability P(χ²₁ > 16) = 6.3e-5 (one degree of freedom, the worst case): at 100 Hz
-// one hold-off (4.2 s on the paper example) per ~160 s. A clip alone would let the tail in;
-// a median/MAD would need a buffer and a sort per sample.
+// Outliers and bursts. One bad y is no single bad r: the C-UIO spreads it over its impulse
+// response C Φ^j B_ξ, which decays like e^{α(N) t}. So once valid, a sample with s > 16 ℓ is
+// an outlier, ℓ the robust level: the median of s over the gate-open samples of the last T_w
+// seconds (outliers included, so a real rise of σ moves it), divided by the median of χ²₁
+// (0.455: the smallest median/mean ratio of s, so ℓ ≥ σ² for Gaussian noise). Each outlier
+// (re)starts a hold-off of 4/|α(N)| seconds (the tail then below e^{-4} of the last outlier):
+// a burst and the long tail it leaves are held as a whole. The median's breakdown point is
+// 50 %: σ̂ holds while the burst with its tail above ℓ fills less than half the window's
+// samples (measured, paper example, σ = 0.05, 100 Hz, T_w = 30 s, burst at 20 s with 12 s of
+// gate-open samples before it: y + 1e6 for 0.5 s / 1 s / 2 s: σ̂ within 2.3 / 5.8 / 44 %;
+// y + 1e3 up to 5 s: within 2 %; doc/noise.md). A persistent rise of σ by more than 4× is
+// outliers until it fills half the window, then taken in at the EWMA's pace. For Gaussian
+// noise s > 16 ℓ ≥ 16 σ² has probability ≤ P(χ²₁ > 35) ≈ 3e-9 (one degree of freedom): no
+// bias, hardly ever a hold-off. The median is refreshed every T_w/64 (a copy and nth_element
+// of the window's samples: at 1 kHz, T_w = 30 s, 30000 values twice a second).
 // σ̂ = √v, valid after kNoiseMinSamples = 50 used samples: relative std ≤ 1/√(2·50) = 10 %
 // (one degree of freedom), ample for the floor, which needs σ only to a factor ~3 (the
 // results are flat for κ ∈ [1e-3, 10], doc/noise.md); the estimate then keeps converging, to
@@ -56,6 +62,10 @@
 // T_w = 30 s). Before that sigma() is 0 and valid() false. On a restart the vertex
 // trajectories start again from the box (the gate closes until the new transient is over);
 // the estimate is kept: σ belongs to the sensor, not to the run.
+#include <deque>
+#include <utility>
+#include <vector>
+
 #include "reset_uio/core/discretization.h"
 #include "reset_uio/core/observer_config.h"
 
@@ -101,6 +111,9 @@ class NoiseEstimator {
   double gain(double h);                    // ρ(h), cached within 5 % of h (ρ moves O(h)),
                                             // at the 1 s EWMA of the period (jitter costs nothing)
   double outputBound(const Matrix& vertex_errors);  // b² = max_i ‖C e_vi‖²
+  // The outlier level: the median of s over the last T_w (this sample's s in), / the median
+  // of χ²₁; v until the window holds kNoiseMinSamples samples.
+  double robustLevel(double dt, double s);
 
   ObserverConfig config_;
   double window_, gate_window_, hold_time_;
@@ -111,6 +124,10 @@ class NoiseEstimator {
   double rho_h_ = 0.0, rho_ = 0.0;          // ρ at period rho_h_ (0: not yet)
   double h_mean_ = 0.0;                     // EWMA of the sample period
   long h_count_ = 0;
+  double clock_ = 0.0;                      // s of samples seen (the window's time axis)
+  std::deque<std::pair<double, double>> recent_;  // (clock, s) of the gate-open samples in T_w
+  std::vector<double> sorted_;              // scratch of the median
+  double median_ = 0.0, median_at_ = -1.0;  // the median of s, and the clock it was taken at
 };
 
 }  // namespace reset_uio
