@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <sstream>
 
 #include <boost/make_shared.hpp>
 
@@ -157,8 +158,10 @@ bool ResetUioNode::stampInFuture(double t, const char* topic) {
 void ResetUioNode::checkTimeJump() {
   const ros::Time now = ros::Time::now();
   if (!last_now_.isZero() && now.toSec() < last_now_.toSec() - kTimeJumpTolerance) {
-    ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
-                    << last_now_.toSec() << " to " << now.toSec() << " s: reinitialising at the next y");
+    std::ostringstream text;
+    text << "reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
+         << last_now_.toSec() << " to " << now.toSec() << " s: reinitialising at the next y [time_jump_back in /diagnostics]";
+    logSummarised(time_jump_log_, text.str());
     diagnostics_.countTimeJumpBack();
     sync_.flush(steadyNow(), released_);  // the old time line's y's, with its u's
     processReleased();
@@ -326,11 +329,12 @@ void ResetUioNode::publish(const EstimatorStep& step, const Sample& sample) {
   if (step.status == SampleStatus::kInitialized) {
     restartViews();
     const InitialVertexSet& start = estimator_.initialSet();
-    ROS_INFO_STREAM("reset_uio_node: observer (re)started at t = " << std::fixed << std::setprecision(6)
-                    << stamp.toSec() << std::defaultfloat << " s, x_hat(0) = "
-                    << start.x_hat0.transpose() << " (" << toString(estimator_.options().x_hat0_mode) << "), "
-                    << start.vertices.cols() << " vertices");
-    if (!start.note.empty()) ROS_WARN_STREAM("reset_uio_node: " << start.note);
+    std::ostringstream text;
+    text << "reset_uio_node: observer (re)started at t = " << std::fixed << std::setprecision(6)
+         << stamp.toSec() << std::defaultfloat << " s, x_hat(0) = " << start.x_hat0.transpose() << " ("
+         << toString(estimator_.options().x_hat0_mode) << "), " << start.vertices.cols() << " vertices";
+    logSummarised(restart_log_, text.str());
+    if (!start.note.empty()) logSummarised(restart_note_log_, "reset_uio_node: " + start.note);
   }
   publishResets(step, header);
   // Not latched: a message nobody subscribes is dropped by publish(), so it is not built
@@ -362,13 +366,16 @@ void ResetUioNode::publishResets(const EstimatorStep& step, const std_msgs::Head
 void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header) {
   const ResidualStatus& alarm = diagnosis_.detector().status();
   const bool changed = alarm.active != fault_published_active_ || !fault_published_;
-  if (alarm.active && changed)
-    ROS_WARN_STREAM("reset_uio_node: fault alarm at t = " << std::fixed << std::setprecision(6)
-                    << alarm.since << std::defaultfloat << " s: ||r|| = " << alarm.residual_norm
-                    << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")");
-  else if (changed && fault_published_)
-    ROS_INFO_STREAM("reset_uio_node: fault alarm cleared at t = " << std::fixed << std::setprecision(6)
-                    << estimator_.lastTime() << " s");
+  if (changed && (alarm.active || fault_published_)) {  // an alarm toggling at the sample rate: summarised
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(6);
+    if (alarm.active)
+      text << "reset_uio_node: fault alarm at t = " << alarm.since << std::defaultfloat << " s: ||r|| = "
+           << alarm.residual_norm << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")";
+    else
+      text << "reset_uio_node: fault alarm cleared at t = " << estimator_.lastTime() << " s";
+    logSummarised(alarm.active ? alarm_log_ : alarm_clear_log_, text.str());
+  }
   // The detector runs on every sample; its messages are built only for a subscriber (three
   // more publishes per sample would be the node's largest new cost), but every change of the
   // alarm goes out on the latched ~fault, so a late subscriber still gets the current state.
@@ -402,7 +409,23 @@ void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
 
 void ResetUioNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
   const std::lock_guard<std::mutex> lock(state_mutex_);
-  guarded("diagnostics", [&] { diagnostics_.update(); });
+  guarded("diagnostics", [&] {
+    diagnostics_.update();
+    flushLogs();
+  });
+}
+
+void ResetUioNode::logSummarised(SummarisedLog& log, const std::string& text) {
+  if (const std::optional<std::string> line = log.summary.add(ros::WallTime::now().toSec(), text))
+    ROS_LOG_STREAM(log.level, ROSCONSOLE_DEFAULT_NAME, *line);
+}
+
+void ResetUioNode::flushLogs() {
+  const double now = ros::WallTime::now().toSec();
+  for (SummarisedLog* log : {&time_jump_log_, &restart_log_, &restart_note_log_, &alarm_log_, &alarm_clear_log_,
+                             &reinit_log_, &reconfigure_log_, &reconfigure_refusal_log_})
+    if (const std::optional<std::string> line = log->summary.flush(now))
+      ROS_LOG_STREAM(log->level, ROSCONSOLE_DEFAULT_NAME, *line);
 }
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
@@ -410,15 +433,16 @@ void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
   const std::lock_guard<std::mutex> lock(state_mutex_);
   // A refused field keeps its effective value in c, which the server then publishes back.
   for (const std::string& refusal : applyReconfigure(c, estimator_))
-    ROS_WARN_STREAM("reset_uio_node: reconfigure: " << refusal);
+    logSummarised(reconfigure_refusal_log_, "reset_uio_node: reconfigure: " + refusal);
   const SupervisorOptions& options = estimator_.options().supervisor;
   publish_baseline_ = c.publish_baseline;
-  ROS_INFO_STREAM("reset_uio_node: from the next sample: law " << describe(options.law)
-                  << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset
-                  << ", rearm_on_fresh_entry " << c.rearm_on_fresh_entry << ", publish_baseline "
-                  << publish_baseline_ << ", reset floor " << estimator_.resetFloor()
-                  << (c.noise_sigma_auto ? " (noise sigma auto)" : "")
-                  << ", min_reset_interval " << options.min_reset_interval);
+  std::ostringstream text;
+  text << "reset_uio_node: from the next sample: law " << describe(options.law) << ", epsilon "
+       << options.epsilon << ", enable_reset " << options.enable_reset << ", rearm_on_fresh_entry "
+       << c.rearm_on_fresh_entry << ", publish_baseline " << publish_baseline_ << ", reset floor "
+       << estimator_.resetFloor() << (c.noise_sigma_auto ? " (noise sigma auto)" : "")
+       << ", min_reset_interval " << options.min_reset_interval;
+  logSummarised(reconfigure_log_, text.str());
   if (design_pub_) publishDesign();  // not yet advertised during the start-up call
 }
 
@@ -434,7 +458,7 @@ bool ResetUioNode::onReinitialize(Reinitialize::Request& req, Reinitialize::Resp
   publishDesign();
   res.success = true;
   res.message = "the observer restarts at the next y sample";
-  ROS_INFO("reset_uio_node: ~reinitialize: %s", res.message.c_str());
+  logSummarised(reinit_log_, "reset_uio_node: ~reinitialize: " + res.message);
   return true;
 }
 

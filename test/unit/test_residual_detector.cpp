@@ -379,6 +379,13 @@ TEST(ResidualDetector, BadOptionsNameTheParam) {
   expectErrorNaming("~residual_threshold", [&] { parse("{residual_threshold: autom}"); });
   expectErrorNaming("~residual_threshold", [&] { parse("{residual_threshold: .nan}"); });
   expectErrorNaming("~residual_hold_time", [&] { parse("{residual_hold_time: -0.1}"); });
+  // 0 lets the alarm toggle at the sample rate under noise near the threshold: refused, why said
+  expectErrorNaming("~residual_hold_time", [&] { parse("{residual_hold_time: 0}"); });
+  try {
+    parse("{residual_hold_time: 0.0}");
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("every sample"), std::string::npos) << e.what();
+  }
   expectErrorNaming("~residual_hold_time", [&] { parse("{residual_hold_time: .inf}"); });
   expectErrorNaming("~residual_false_alarm_rate", [&] { parse("{residual_false_alarm_rate: 0}"); });
   expectErrorNaming("~residual_false_alarm_rate", [&] { parse("{residual_false_alarm_rate: 0.9}"); });

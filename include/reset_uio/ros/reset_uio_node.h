@@ -53,6 +53,7 @@
 #include "reset_uio/core/sampled_estimator.h"
 #include "reset_uio/ros/estimator_diagnostics.h"
 #include "reset_uio/ros/input_sources.h"
+#include "reset_uio/ros/log_summary.h"
 #include "reset_uio/ros/node_config.h"
 #include "reset_uio/ros/state_transform.h"
 #include "reset_uio/ros/vertex_markers.h"
@@ -98,6 +99,14 @@ class ResetUioNode {
   void logResetSummary(const ResetRecord& last, int new_resets);  // throttled INFO
   void publishDesign();
   void restartViews();
+  // A repeated log line at its level, summarised (log_summary.h); flushLogs() from the
+  // diagnostics timer tells the repeats of a flood that stopped.
+  struct SummarisedLog {
+    ros::console::levels::Level level;
+    LogSummary summary;
+  };
+  void logSummarised(SummarisedLog& log, const std::string& text);
+  void flushLogs();
 
   ros::NodeHandle nh_, pnh_;
   NodeConfig config_;
@@ -116,6 +125,16 @@ class ResetUioNode {
   ros::Time last_now_;
   int resets_since_summary_ = 0;     // resets since the last INFO summary
   ros::WallTime last_reset_summary_;  // zero: none yet
+  // The lines a hostile input can repeat at its own rate: two /clock sources (time jumps and
+  // restarts), an alarm toggling at the sample rate, ~reinitialize and reconfigure floods.
+  SummarisedLog time_jump_log_{ros::console::levels::Warn, LogSummary()};
+  SummarisedLog restart_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog restart_note_log_{ros::console::levels::Warn, LogSummary()};
+  SummarisedLog alarm_log_{ros::console::levels::Warn, LogSummary()};
+  SummarisedLog alarm_clear_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog reinit_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog reconfigure_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog reconfigure_refusal_log_{ros::console::levels::Warn, LogSummary()};
   EstimatorDiagnostics diagnostics_;
   StateTransformPublisher tf_;
   VertexMarkers markers_;
