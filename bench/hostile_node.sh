@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The reliability attacks of issue 14, items 1-4, against a live reset_uio_node (paper example
+# The reliability attacks (stamps, restarts, huge values; the derived reset floor, log floods)
+# against a live reset_uio_node (paper example
 # configs), each on a fresh master and node; writes the "Reliability" section of bench/RESULTS.md.
 #   bench/hostile_node.sh [OUT_DIR=/tmp/ruio_hostile] [--no-write]
 # RUIO_NODE_LIB=DIR runs the node with DIR first on LD_LIBRARY_PATH (e.g. an older build's
@@ -47,6 +48,9 @@ run_attack stamp_1e9 true       # item 2
 run_attack restart_1e308 false  # item 3
 run_attack reinit_1e160 false   # item 4
 run_attack y_1e300 false        # item 4
+run_attack reconfigure_floor_inf false  # the derived floor overflowing: refused, reconfigure still works
+run_attack reinit_flood false           # ~reinitialize flood: log lines summarised
+run_attack clock_two_sources true       # two interleaved /clock sources: time jumps back, summarised
 
 {
   echo "Written by \`bench/hostile_node.sh\` (measured; issue 14 items 1-4)."

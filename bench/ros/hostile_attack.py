@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """One reliability attack of bench/hostile_node.sh against a running reset_uio_node.
    hostile_attack.py stamp_max | stamp_1e9 | restart_1e308 | reinit_1e160 | y_1e300
+                     | reconfigure_floor_inf | reinit_flood | clock_two_sources (sim time)
 Prints one line: attack= inputs= checked= non_finite= estimates= max_abs= counted=reason:n,...
+(counted also has log_lines_per_s: the node's /rosout lines over the attack, per second)
 (max_abs: the largest finite |x_hat| entry on ~estimate, ~baseline_estimate)"""
 import math
 import struct
@@ -92,6 +94,16 @@ rospy.Subscriber("/reset_uio/baseline_estimate", StateEstimate, on_estimate, que
 rospy.Subscriber("/reset_uio/lyapunov", LyapunovValues, on_lyapunov, queue_size=10000)
 rospy.Subscriber("/reset_uio/markers", rospy.AnyMsg, on_markers, queue_size=100)
 rospy.Subscriber("/diagnostics", rospy.AnyMsg, on_diag, queue_size=100)
+from rosgraph_msgs.msg import Log  # noqa: E402
+log_lines = []  # wall times of the node's /rosout lines
+
+
+def on_log(m):
+    if m.name == "/reset_uio":
+        log_lines.append(time.time())
+
+
+rospy.Subscriber("/rosout", Log, on_log, queue_size=10000)
 u_pub = rospy.Publisher("/u", Signal, queue_size=10000, tcp_nodelay=True)
 y_pub = rospy.Publisher("/y", Signal, queue_size=10000, tcp_nodelay=True)
 clock_pub = None
@@ -158,8 +170,46 @@ else:
             send(u_pub, rospy.Time.from_sec(t0 + (k - 1) * H), U)
             send(y_pub, rospy.Time.from_sec(t0 + k * H), [1e300, 1e300])
         t_end = valid(t0 + 4 * H)
+    elif attack == "reconfigure_floor_inf":  # both in range, kappa trace(P Sigma) overflows
+        from dynamic_reconfigure.client import Client
+        client = Client("/reset_uio", timeout=10)
+        t_end = valid(t0, 100)
+        for change in ({"noise_sigma": 0.0, "reset_floor_kappa": 1e300}, {"noise_sigma": 1e5},
+                       {"noise_sigma": 0.0}, {"reset_floor_kappa": 1.0, "noise_sigma": 1.0},
+                       {"reset_floor_kappa": 1e308}, {"reset_floor_kappa": 1.0, "noise_sigma": 0.05}):
+            stats["inputs"] += 1
+            got = client.update_configuration(change)
+            print("reconfigure %s -> noise_sigma %s, reset_floor_kappa %s" % (change, got["noise_sigma"],
+                                                                             got["reset_floor_kappa"]))
+        res = rospy.ServiceProxy("/reset_uio/reinitialize", Reinitialize)()
+        stats["inputs"] += 1
+        print("reinitialize after: success %s, %s" % (res.success, res.message))
+        t_end = valid(t_end)
+    elif attack == "reinit_flood":  # ~reinitialize as fast as the service answers, for 3 s
+        reinit = rospy.ServiceProxy("/reset_uio/reinitialize", Reinitialize)
+        flood_start = time.time()
+        log_lines[:] = []
+        while time.time() < flood_start + 3.0:
+            reinit()
+            stats["inputs"] += 1
+        t_end = valid(t0)
+    elif attack == "clock_two_sources":  # sim time: two /clock publishers, one 10 s behind, interleaved
+        if not clock_pub:
+            sys.exit("clock_two_sources needs /use_sim_time true")
+        log_lines[:] = []
+        t = 100.0
+        for k in range(300):
+            t = 100.0 + k * H
+            clock(t)
+            send(u_pub, rospy.Time.from_sec(t), U)
+            send(y_pub, rospy.Time.from_sec(t), Y)
+            clock(t - 10.0)  # the second source
+            time.sleep(0.01)
+        clock(t)
+        t_end = valid(t + H)
     else:
         sys.exit("unknown attack " + attack)
+attack_seconds = max(time.time() - (log_lines[0] if log_lines else time.time()), 1.0)
 refused = counts.get("rejected reinitialize_refused")
 for k in range(300):  # drain; under sim time the clock runs on (diagnostics are on ROS time)
     clock(t_end + k * H)
@@ -168,6 +218,7 @@ if refused:  # the diagnostics callback replaces counts: keep the service's own 
     counts["rejected reinitialize_refused"] = refused
 counted = ",".join("%s:%s" % (key[len("rejected "):], v) for key, v in sorted(counts.items())
                    if key.startswith("rejected ") and v not in ("0", ""))
+counted += ("," if counted else "") + "log_lines_per_s:%.2f" % (len(log_lines) / attack_seconds)
 print("attack=%s inputs=%d checked=%d non_finite=%d estimates=%d max_abs=%.3g counted=%s"
       % (attack, stats["inputs"], stats["checked"], stats["non_finite"], stats["estimates"], stats["max_abs"],
          counted or "-"))
