@@ -7,7 +7,9 @@
 // path, issue 14 items 1-2) each sample also carries a ROS time that only moves forward
 // (0 until the first step, as before /clock) and goes through checkStamp first: an accepted
 // stamp fits ros::Time, and the estimator is never ahead of that clock by more than
-// max_future (one far-future stamp would wedge it). Seeds: test/fuzz/seeds/fuzz_sample_input/issue14_*.
+// max_future (one far-future stamp would wedge it). Shape 0x?e changes noise_sigma,
+// reset_floor, κ with fuzzed numbers: a refusal must change nothing, the floor stays finite.
+// Seeds: test/fuzz/seeds/fuzz_sample_input/issue14_*, options_floor_inf, burst_auto.
 // At exit it prints "[fuzz_sample_input] messages M (accepted A, rejected R)": the count of
 // samples (one u, y message pair each) that went through process() in the whole run.
 #include <cmath>
@@ -15,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <optional>
 
 #include "reset_uio/core/config_io.h"
 #include "reset_uio/core/errors.h"
@@ -130,6 +133,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (int k = 0; !in.empty() && k < kMaxSamples; ++k) {
     const uint8_t shape = in.byte();
     reset_uio::Sample s;
+    if ((shape & 0x0f) == 0x0e) {
+      // An options change with fuzzed numbers (noise_sigma, reset_floor, κ: 1e300 and friends,
+      // so κ trace(P Σ) overflows): refused whole (Error) or taken; a refusal changes nothing.
+      const double floor_before = est.resetFloor(), sigma_before = est.options().noise_sigma;
+      const double sigma = in.number(), kappa = in.number();
+      const std::optional<double> floor = (shape & 0x10) ? std::optional<double>(in.number()) : std::nullopt;
+      try {
+        est.setNoiseOptions(sigma, floor, kappa);
+      } catch (const reset_uio::Error&) {
+        if (!(est.resetFloor() == floor_before && est.options().noise_sigma == sigma_before))
+          fail("a refused options change changed the estimator", k);
+      }
+      if (!(std::isfinite(est.resetFloor()) && est.resetFloor() >= 0.0)) fail("non-finite reset floor after setNoiseOptions", k);
+      continue;
+    }
     if ((shape & 0x0f) == 0x0f) {
       // Occasionally reinitialise with fuzzed values: Error(kConfig...) is its documented failure.
       try {
