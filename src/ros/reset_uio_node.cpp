@@ -175,9 +175,10 @@ void ResetUioNode::checkTimeJump() {
 
 void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
   diagnostics_.countRejected(step.reason);
-  ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: rejected a " << topic << " sample ("
-                           << toString(step.reason) << "): " << step.detail
-                           << " [counts in /diagnostics]");
+  // Summarised on the wall clock: ROS_*_THROTTLE runs on ROS time, and two /clock sources
+  // sending it back and forth let every line through.
+  logSummarised(reject_log_, std::string("reset_uio_node: rejected a ") + topic + " sample (" +
+                                 toString(step.reason) + "): " + step.detail + " [counts in /diagnostics]");
 }
 
 void ResetUioNode::onU(const Signal::ConstPtr& msg) {
@@ -374,7 +375,7 @@ void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::H
            << alarm.residual_norm << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")";
     else
       text << "reset_uio_node: fault alarm cleared at t = " << estimator_.lastTime() << " s";
-    logSummarised(alarm.active ? alarm_log_ : alarm_clear_log_, text.str());
+    logSummarised(alarm_log_, text.str(), alarm.active ? ros::console::levels::Warn : ros::console::levels::Info);
   }
   // The detector runs on every sample; its messages are built only for a subscriber (three
   // more publishes per sample would be the node's largest new cost), but every change of the
@@ -415,14 +416,15 @@ void ResetUioNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
   });
 }
 
-void ResetUioNode::logSummarised(SummarisedLog& log, const std::string& text) {
+void ResetUioNode::logSummarised(SummarisedLog& log, const std::string& text,
+                                 std::optional<ros::console::levels::Level> level) {
   if (const std::optional<std::string> line = log.summary.add(ros::WallTime::now().toSec(), text))
-    ROS_LOG_STREAM(log.level, ROSCONSOLE_DEFAULT_NAME, *line);
+    ROS_LOG_STREAM(level.value_or(log.level), ROSCONSOLE_DEFAULT_NAME, *line);
 }
 
 void ResetUioNode::flushLogs() {
   const double now = ros::WallTime::now().toSec();
-  for (SummarisedLog* log : {&time_jump_log_, &restart_log_, &restart_note_log_, &alarm_log_, &alarm_clear_log_,
+  for (SummarisedLog* log : {&time_jump_log_, &restart_log_, &restart_note_log_, &alarm_log_, &reject_log_,
                              &reinit_log_, &reconfigure_log_, &reconfigure_refusal_log_})
     if (const std::optional<std::string> line = log->summary.flush(now))
       ROS_LOG_STREAM(log->level, ROSCONSOLE_DEFAULT_NAME, *line);

@@ -34,18 +34,18 @@ std::vector<std::pair<double, std::string>> flood(LogSummary& summary, double ra
 TEST(LogSummary, FloodsComeOutAtMostOneLineAPeriod) {
   for (double rate : {50.0, 250.0, 900.0}) {
     SCOPED_TRACE("rate " + std::to_string(rate));
-    LogSummary summary;  // kLogSummaryPeriod = 2 s
+    LogSummary summary;  // kLogSummaryPeriod = 5 s
     const auto lines = flood(summary, rate, 10.0);
     ASSERT_FALSE(lines.empty());
     EXPECT_EQ(lines.front().second, "event 0");  // the first at once, as it was
     EXPECT_EQ(lines.front().first, 0.0);
-    // ≤ 2 lines a second in every 1 s window (the bound), ≤ 1 per 2 s in fact
+    // ≤ 2 lines a second in every 1 s window (the bound asked for), ≤ 1 per 5 s in fact
     for (double from = 0.0; from < 13.0; from += 0.5) {
       int in_window = 0;
       for (const auto& line : lines) in_window += line.first >= from && line.first < from + 1.0;
       EXPECT_LE(in_window, 1) << "from " << from;
     }
-    EXPECT_LE(lines.size(), 7u);  // 10 s of flood + the last flush: 0, 2, 4, 6, 8, 10 s
+    EXPECT_LE(lines.size(), 4u);  // 10 s of flood + the last flush: 0, 5, 10 s (+ one flush)
     // nothing silently lost: the counts in the summaries add up to every event
     long told = 1;
     for (size_t i = 1; i < lines.size(); ++i) {

@@ -1,7 +1,7 @@
 #pragma once
 // One repeated log line of reset_uio_node, summarised: the first occurrence is logged at once,
 // the repeats within `period` seconds are only counted, and at most one line per period says
-// how many there were and gives the last one's text ("... [and 41 more in the last 2.0 s]").
+// how many there were and gives the last one's text ("... [the last of 41 like it in the last 5.0 s]").
 // A flood of any rate then costs at most 1 / period lines per second per kind (time jumps back
 // from two interleaved /clock sources, an alarm toggling at the sample rate, a ~reinitialize
 // flood), and nothing is silently lost: the count says how many. ROS-free (wall seconds in,
@@ -11,7 +11,7 @@
 
 namespace reset_uio::ros_io {
 
-constexpr double kLogSummaryPeriod = 2.0;  // s between two lines of one kind
+constexpr double kLogSummaryPeriod = 5.0;  // s between two lines of one kind
 
 class LogSummary {
  public:

@@ -105,7 +105,9 @@ class ResetUioNode {
     ros::console::levels::Level level;
     LogSummary summary;
   };
-  void logSummarised(SummarisedLog& log, const std::string& text);
+  // (a line of another level than the log's: `level`, e.g. the alarm's rise WARN, clear INFO)
+  void logSummarised(SummarisedLog& log, const std::string& text,
+                     std::optional<ros::console::levels::Level> level = std::nullopt);
   void flushLogs();
 
   ros::NodeHandle nh_, pnh_;
@@ -130,8 +132,8 @@ class ResetUioNode {
   SummarisedLog time_jump_log_{ros::console::levels::Warn, LogSummary()};
   SummarisedLog restart_log_{ros::console::levels::Info, LogSummary()};
   SummarisedLog restart_note_log_{ros::console::levels::Warn, LogSummary()};
-  SummarisedLog alarm_log_{ros::console::levels::Warn, LogSummary()};
-  SummarisedLog alarm_clear_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog alarm_log_{ros::console::levels::Warn, LogSummary()};  // raised and cleared
+  SummarisedLog reject_log_{ros::console::levels::Warn, LogSummary()};  // rejected samples
   SummarisedLog reinit_log_{ros::console::levels::Info, LogSummary()};
   SummarisedLog reconfigure_log_{ros::console::levels::Info, LogSummary()};
   SummarisedLog reconfigure_refusal_log_{ros::console::levels::Warn, LogSummary()};
