@@ -23,6 +23,7 @@ constexpr double kLogPeriod = 2.0;           // s between throttled warnings
 // Resets are DEBUG (law 3 resets hundreds of times a second: one INFO line each flooded
 // /rosout); an INFO summary at most every kResetSummaryPeriod wall seconds, the first at once.
 constexpr double kResetSummaryPeriod = 10.0;
+constexpr size_t kMaxRefusalKinds = 32;     // distinct reconfigure refusals summarised apart
 constexpr double kMinSyncTimerWait = 1e-4;  // s: a timer that fired early re-arms, never spins
 
 double steadyNow() { return ros::SteadyTime::now().toSec(); }  // sync_timeout's clock
@@ -425,17 +426,25 @@ void ResetUioNode::logSummarised(SummarisedLog& log, const std::string& text,
 void ResetUioNode::flushLogs() {
   const double now = ros::WallTime::now().toSec();
   for (SummarisedLog* log : {&time_jump_log_, &restart_log_, &restart_note_log_, &alarm_log_, &reject_log_,
-                             &reinit_log_, &reconfigure_log_, &reconfigure_refusal_log_})
+                             &reinit_log_, &reconfigure_log_})
     if (const std::optional<std::string> line = log->summary.flush(now))
       ROS_LOG_STREAM(log->level, ROSCONSOLE_DEFAULT_NAME, *line);
+  for (auto& [kind, log] : refusal_logs_)
+    if (const std::optional<std::string> line = log.summary.flush(now)) ROS_LOG_STREAM(log.level, ROSCONSOLE_DEFAULT_NAME, *line);
 }
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
   // (also called from the constructor, in setCallback: the timer thread has not started)
   const std::lock_guard<std::mutex> lock(state_mutex_);
   // A refused field keeps its effective value in c, which the server then publishes back.
-  for (const std::string& refusal : applyReconfigure(c, estimator_))
-    logSummarised(reconfigure_refusal_log_, "reset_uio_node: reconfigure: " + refusal);
+  // Each distinct refusal ("reset_law = 5 refused") is told at once, a repeat of it summarised
+  // (a flood of the same bad request); past kMaxRefusalKinds kinds they share one summary.
+  for (const std::string& refusal : applyReconfigure(c, estimator_)) {
+    std::string kind = refusal.substr(0, refusal.find(':'));
+    if (refusal_logs_.size() >= kMaxRefusalKinds && !refusal_logs_.count(kind)) kind.clear();
+    SummarisedLog& log = refusal_logs_.try_emplace(kind, SummarisedLog{ros::console::levels::Warn, LogSummary()}).first->second;
+    logSummarised(log, "reset_uio_node: reconfigure: " + refusal);
+  }
   const SupervisorOptions& options = estimator_.options().supervisor;
   publish_baseline_ = c.publish_baseline;
   std::ostringstream text;

@@ -34,6 +34,7 @@
 // sit in front of a y callback; state_mutex_ serialises them with the callbacks that change
 // the estimator (u, y, ~reinitialize, dynamic_reconfigure), and ~markers is serialised and
 // sent outside it.
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -136,7 +137,7 @@ class ResetUioNode {
   SummarisedLog reject_log_{ros::console::levels::Warn, LogSummary()};  // rejected samples
   SummarisedLog reinit_log_{ros::console::levels::Info, LogSummary()};
   SummarisedLog reconfigure_log_{ros::console::levels::Info, LogSummary()};
-  SummarisedLog reconfigure_refusal_log_{ros::console::levels::Warn, LogSummary()};
+  std::map<std::string, SummarisedLog> refusal_logs_;  // per refusal ("epsilon = 2 refused")
   EstimatorDiagnostics diagnostics_;
   StateTransformPublisher tf_;
   VertexMarkers markers_;
