@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The hostile-publisher attacks (stamps, restarts, huge values) against a live reset_uio_node (paper example
+# The reliability attacks (stamps, restarts, huge values; the derived reset floor, log floods)
+# against a live reset_uio_node (paper example
 # configs), each on a fresh master and node; writes the "Reliability" section of bench/RESULTS.md.
 #   bench/hostile_node.sh [OUT_DIR=/tmp/ruio_hostile] [--no-write]
 # RUIO_NODE_LIB=DIR runs the node with DIR first on LD_LIBRARY_PATH (e.g. an older build's
@@ -47,6 +48,9 @@ run_attack stamp_1e9 true       # a far-future stamp at ROS time 0
 run_attack restart_1e308 false  # a restart that overflows
 run_attack reinit_1e160 false   # a huge box through ~reinitialize
 run_attack y_1e300 false        # huge y values
+run_attack reconfigure_floor_inf false  # the derived floor overflowing: refused, reconfigure still works
+run_attack reinit_flood false           # ~reinitialize flood: log lines summarised
+run_attack clock_two_sources true       # two interleaved /clock sources: time jumps back, summarised
 
 {
   echo "Written by \`bench/hostile_node.sh\` (measured; the hardening of stamps, restarts and magnitudes)."

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <sstream>
 
 #include <boost/make_shared.hpp>
 
@@ -22,6 +23,7 @@ constexpr double kLogPeriod = 2.0;           // s between throttled warnings
 // Resets are DEBUG (law 3 resets hundreds of times a second: one INFO line each flooded
 // /rosout); an INFO summary at most every kResetSummaryPeriod wall seconds, the first at once.
 constexpr double kResetSummaryPeriod = 10.0;
+constexpr size_t kMaxRefusalKinds = 32;     // distinct reconfigure refusals summarised apart
 
 Vector toVector(const std::vector<double>& data) {
   return Eigen::Map<const Vector>(data.data(), static_cast<long>(data.size()));
@@ -173,8 +175,10 @@ void ResetUioNode::checkTimeJump() {
   // back: the pipeline flows what it holds on the old time line, then restarts
   const std::optional<double> before = pipeline_.observeClock(now, steadyNow(), kTimeJumpTolerance);
   if (!before) return;
-  ROS_WARN_STREAM("reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
-                  << *before << " to " << now << " s: reinitialising at the next y");
+  std::ostringstream text;
+  text << "reset_uio_node: ROS time jumped back from " << std::fixed << std::setprecision(6)
+       << *before << " to " << now << " s: reinitialising at the next y [time_jump_back in /diagnostics]";
+  logSummarised(time_jump_log_, text.str());
   diagnostics_.countTimeJumpBack();
   restartViews();
   afterRelease();
@@ -182,9 +186,10 @@ void ResetUioNode::checkTimeJump() {
 
 void ResetUioNode::reject(const EstimatorStep& step, const char* topic) {
   diagnostics_.countRejected(step.reason);
-  ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: rejected a " << topic << " sample ("
-                           << toString(step.reason) << "): " << step.detail
-                           << " [counts in /diagnostics]");
+  // Summarised on the wall clock: ROS_*_THROTTLE runs on ROS time, and two /clock sources
+  // sending it back and forth let every line through.
+  logSummarised(reject_log_, std::string("reset_uio_node: rejected a ") + topic + " sample (" +
+                                 toString(step.reason) + "): " + step.detail + " [counts in /diagnostics]");
 }
 
 void ResetUioNode::onU(const Signal::ConstPtr& msg) {
@@ -305,11 +310,12 @@ void ResetUioNode::onFollowed(const ProcessedSample& s) {
   if (step.status == SampleStatus::kInitialized) {
     restartViews();
     const InitialVertexSet& start = estimator_.initialSet();
-    ROS_INFO_STREAM("reset_uio_node: observer (re)started at t = " << std::fixed << std::setprecision(6)
-                    << stamp.toSec() << std::defaultfloat << " s, x_hat(0) = "
-                    << start.x_hat0.transpose() << " (" << toString(estimator_.options().x_hat0_mode) << "), "
-                    << start.vertices.cols() << " vertices");
-    if (!start.note.empty()) ROS_WARN_STREAM("reset_uio_node: " << start.note);
+    std::ostringstream text;
+    text << "reset_uio_node: observer (re)started at t = " << std::fixed << std::setprecision(6)
+         << stamp.toSec() << std::defaultfloat << " s, x_hat(0) = " << start.x_hat0.transpose() << " ("
+         << toString(estimator_.options().x_hat0_mode) << "), " << start.vertices.cols() << " vertices";
+    logSummarised(restart_log_, text.str());
+    if (!start.note.empty()) logSummarised(restart_note_log_, "reset_uio_node: " + start.note);
   }
   publishResets(step, header);
   // Not latched: a message nobody subscribes is dropped by publish(), so it is not built
@@ -341,13 +347,16 @@ void ResetUioNode::publishResets(const EstimatorStep& step, const std_msgs::Head
 void ResetUioNode::publishDiagnosis(const EstimatorStep& step, const std_msgs::Header& header) {
   const ResidualStatus& alarm = diagnosis_.detector().status();
   const bool changed = alarm.active != fault_published_active_ || !fault_published_;
-  if (alarm.active && changed)
-    ROS_WARN_STREAM("reset_uio_node: fault alarm at t = " << std::fixed << std::setprecision(6)
-                    << alarm.since << std::defaultfloat << " s: ||r|| = " << alarm.residual_norm
-                    << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")");
-  else if (changed && fault_published_)
-    ROS_INFO_STREAM("reset_uio_node: fault alarm cleared at t = " << std::fixed << std::setprecision(6)
-                    << estimator_.lastTime() << " s");
+  if (changed && (alarm.active || fault_published_)) {  // an alarm toggling at the sample rate: summarised
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(6);
+    if (alarm.active)
+      text << "reset_uio_node: fault alarm at t = " << alarm.since << std::defaultfloat << " s: ||r|| = "
+           << alarm.residual_norm << " > threshold " << alarm.threshold << " (bound " << diagnosis_.residualBound() << ")";
+    else
+      text << "reset_uio_node: fault alarm cleared at t = " << estimator_.lastTime() << " s";
+    logSummarised(alarm_log_, text.str(), alarm.active ? ros::console::levels::Warn : ros::console::levels::Info);
+  }
   // The detector runs on every sample; its messages are built only for a subscriber (three
   // more publishes per sample would be the node's largest new cost), but every change of the
   // alarm goes out on the latched ~fault, so a late subscriber still gets the current state.
@@ -381,23 +390,49 @@ void ResetUioNode::onMarkerTimer(const ros::TimerEvent&) {
 
 void ResetUioNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
   const std::lock_guard<std::mutex> lock(state_mutex_);
-  guarded("diagnostics", [&] { diagnostics_.update(); });
+  guarded("diagnostics", [&] {
+    diagnostics_.update();
+    flushLogs();
+  });
+}
+
+void ResetUioNode::logSummarised(SummarisedLog& log, const std::string& text,
+                                 std::optional<ros::console::levels::Level> level) {
+  if (const std::optional<std::string> line = log.summary.add(ros::WallTime::now().toSec(), text))
+    ROS_LOG_STREAM(level.value_or(log.level), ROSCONSOLE_DEFAULT_NAME, *line);
+}
+
+void ResetUioNode::flushLogs() {
+  const double now = ros::WallTime::now().toSec();
+  for (SummarisedLog* log : {&time_jump_log_, &restart_log_, &restart_note_log_, &alarm_log_, &reject_log_,
+                             &reinit_log_, &reconfigure_log_})
+    if (const std::optional<std::string> line = log->summary.flush(now))
+      ROS_LOG_STREAM(log->level, ROSCONSOLE_DEFAULT_NAME, *line);
+  for (auto& [kind, log] : refusal_logs_)
+    if (const std::optional<std::string> line = log.summary.flush(now)) ROS_LOG_STREAM(log.level, ROSCONSOLE_DEFAULT_NAME, *line);
 }
 
 void ResetUioNode::onReconfigure(ResetUIOConfig& c, uint32_t) {
   // (also called from the constructor, in setCallback: the timer thread has not started)
   const std::lock_guard<std::mutex> lock(state_mutex_);
   // A refused field keeps its effective value in c, which the server then publishes back.
-  for (const std::string& refusal : applyReconfigure(c, estimator_))
-    ROS_WARN_STREAM("reset_uio_node: reconfigure: " << refusal);
+  // Each distinct refusal ("reset_law = 5 refused") is told at once, a repeat of it summarised
+  // (a flood of the same bad request); past kMaxRefusalKinds kinds they share one summary.
+  for (const std::string& refusal : applyReconfigure(c, estimator_)) {
+    std::string kind = refusal.substr(0, refusal.find(':'));
+    if (refusal_logs_.size() >= kMaxRefusalKinds && !refusal_logs_.count(kind)) kind.clear();
+    SummarisedLog& log = refusal_logs_.try_emplace(kind, SummarisedLog{ros::console::levels::Warn, LogSummary()}).first->second;
+    logSummarised(log, "reset_uio_node: reconfigure: " + refusal);
+  }
   const SupervisorOptions& options = estimator_.options().supervisor;
   publish_baseline_ = c.publish_baseline;
-  ROS_INFO_STREAM("reset_uio_node: from the next sample: law " << describe(options.law)
-                  << ", epsilon " << options.epsilon << ", enable_reset " << options.enable_reset
-                  << ", rearm_on_fresh_entry " << c.rearm_on_fresh_entry << ", publish_baseline "
-                  << publish_baseline_ << ", reset floor " << estimator_.resetFloor()
-                  << (c.noise_sigma_auto ? " (noise sigma auto)" : "")
-                  << ", min_reset_interval " << options.min_reset_interval);
+  std::ostringstream text;
+  text << "reset_uio_node: from the next sample: law " << describe(options.law) << ", epsilon "
+       << options.epsilon << ", enable_reset " << options.enable_reset << ", rearm_on_fresh_entry "
+       << c.rearm_on_fresh_entry << ", publish_baseline " << publish_baseline_ << ", reset floor "
+       << estimator_.resetFloor() << (c.noise_sigma_auto ? " (noise sigma auto)" : "")
+       << ", min_reset_interval " << options.min_reset_interval;
+  logSummarised(reconfigure_log_, text.str());
   if (design_pub_) publishDesign();  // not yet advertised during the start-up call
 }
 
@@ -413,7 +448,7 @@ bool ResetUioNode::onReinitialize(Reinitialize::Request& req, Reinitialize::Resp
   publishDesign();
   res.success = true;
   res.message = "the observer restarts at the next y sample";
-  ROS_INFO("reset_uio_node: ~reinitialize: %s", res.message.c_str());
+  logSummarised(reinit_log_, "reset_uio_node: ~reinitialize: " + res.message);
   return true;
 }
 

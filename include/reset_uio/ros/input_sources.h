@@ -61,7 +61,8 @@ InputSourcesConfig parseInputSources(const YAML::Node& root, const std::string& 
 // What the sources feed: the node's handleU/handleY, its reject path, its diagnostics.
 struct SourceSinks {
   std::function<void(double t, const Vector& value)> sample;
-  std::function<void(const EstimatorStep& step)> reject;  // kSourceMissing, with a detail
+  // kSourceMissing, kOrientationInvalid or kJointStateMalformed, with a detail
+  std::function<void(const EstimatorStep& step)> reject;
   std::function<double()> arrival_stamp;  // the stamp of a sample without one (counted)
   std::function<void(const std::string& detail)> ahead;  // a held sample beyond max_ahead
   std::function<void()> wait_timed_out;
@@ -87,7 +88,9 @@ class InputSources {
   void deliver(int index, double t, const Vector& values);
   void flush();
   bool heldAhead(int index, double t);  // counted through sinks_.ahead
-  void sourceMissing(const SourceSpec& spec, const std::string& detail);
+  // The sample of `spec` is none: `reason` (source_missing, orientation_invalid,
+  // joint_state_malformed) counted through sinks_.reject with the source named in the detail.
+  void rejectSample(const SourceSpec& spec, RejectReason reason, const std::string& detail);
 
   InputSourcesConfig config_;
   SourceSinks sinks_;

@@ -36,6 +36,7 @@
 // sit in front of a y callback; state_mutex_ serialises them with the callbacks that change
 // the estimator (u, y, ~reinitialize, dynamic_reconfigure), and ~markers is serialised and
 // sent outside it.
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -53,6 +54,7 @@
 #include "reset_uio/ros/deadline_timer.h"
 #include "reset_uio/ros/estimator_diagnostics.h"
 #include "reset_uio/ros/input_sources.h"
+#include "reset_uio/ros/log_summary.h"
 #include "reset_uio/ros/node_config.h"
 #include "reset_uio/ros/state_transform.h"
 #include "reset_uio/ros/vertex_markers.h"
@@ -104,6 +106,16 @@ class ResetUioNode {
   void logResetSummary(const ResetRecord& last, int new_resets);  // throttled INFO
   void publishDesign();
   void restartViews();
+  // A repeated log line at its level, summarised (log_summary.h); flushLogs() from the
+  // diagnostics timer tells the repeats of a flood that stopped.
+  struct SummarisedLog {
+    ros::console::levels::Level level;
+    LogSummary summary;
+  };
+  // (a line of another level than the log's: `level`, e.g. the alarm's rise WARN, clear INFO)
+  void logSummarised(SummarisedLog& log, const std::string& text,
+                     std::optional<ros::console::levels::Level> level = std::nullopt);
+  void flushLogs();
 
   ros::NodeHandle nh_, pnh_;
   NodeConfig config_;
@@ -118,6 +130,16 @@ class ResetUioNode {
   bool publish_baseline_;
   int resets_since_summary_ = 0;     // resets since the last INFO summary
   ros::WallTime last_reset_summary_;  // zero: none yet
+  // The lines a hostile input can repeat at its own rate: two /clock sources (time jumps and
+  // restarts), an alarm toggling at the sample rate, ~reinitialize and reconfigure floods.
+  SummarisedLog time_jump_log_{ros::console::levels::Warn, LogSummary()};
+  SummarisedLog restart_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog restart_note_log_{ros::console::levels::Warn, LogSummary()};
+  SummarisedLog alarm_log_{ros::console::levels::Warn, LogSummary()};  // raised and cleared
+  SummarisedLog reject_log_{ros::console::levels::Warn, LogSummary()};  // rejected samples
+  SummarisedLog reinit_log_{ros::console::levels::Info, LogSummary()};
+  SummarisedLog reconfigure_log_{ros::console::levels::Info, LogSummary()};
+  std::map<std::string, SummarisedLog> refusal_logs_;  // per refusal ("epsilon = 2 refused")
   EstimatorDiagnostics diagnostics_;
   StateTransformPublisher tf_;
   VertexMarkers markers_;

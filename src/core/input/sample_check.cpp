@@ -49,6 +49,8 @@ const char* toString(RejectReason reason) {
     case RejectReason::kInputMissing: return "input_missing";
     case RejectReason::kInputStampNotIncreasing: return "input_stamp_not_increasing";
     case RejectReason::kSourceMissing: return "source_missing";
+    case RejectReason::kOrientationInvalid: return "orientation_invalid";
+    case RejectReason::kJointStateMalformed: return "joint_state_malformed";
     case RejectReason::kStampNonFinite: return "stamp_non_finite";
     case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
     case RejectReason::kStampInFuture: return "stamp_in_future";

@@ -34,6 +34,10 @@ enum class RejectReason {
                              // HeldInput::push refused it)
   kSourceMissing,     // a standard-message source gave no value: a field absent from its
                       // message, or no sample at the y stamp (set by the caller: input_sources.h)
+  kOrientationInvalid,  // a source's orientation is none: a zero/near-zero quaternion, or an Imu
+                        // without one (REP 145) (set by the caller: message_fields.h)
+  kJointStateMalformed, // a JointState naming a joint twice, or an array neither empty nor one
+                        // entry per name (set by the caller: message_fields.h)
   kStampNonFinite,    // t is NaN/Inf
   kStampNotIncreasing,// t ≤ the last accepted t
   kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)
