@@ -40,6 +40,8 @@ sensor_msgs:
   debian: [libsensor-msgs-dev, python3-sensor-msgs, ros-sensor-msgs]
 std_msgs:
   debian: [libstd-msgs-dev, python3-std-msgs, ros-std-msgs]
+tf2:
+  debian: [libtf2-dev, python3-tf2]
 tf2_ros:
   debian: [libtf2-ros-dev, python3-tf2-ros]
 visualization_msgs:
