@@ -45,7 +45,6 @@ TEST_ONLY_ROOMS = ("paper", "tools")  # test/unit/paper: the paper's results; to
 
 # Includes against the order that are still in the code, each with what would remove it.
 KNOWN = {
-    ("input/stamp_check.h", "runtime/sampled_estimator.h"): "only for RejectReason: the sample check's own header",
     ("evaluation/estimator_benchmark.cpp", "io/design_options_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("evaluation/estimator_benchmark.cpp", "io/config_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("evaluation/estimator_benchmark.cpp", "io/yaml_fields.h"): "loadBenchmarkSuite: a parser, move it to io/",

@@ -165,8 +165,8 @@ double ResetUioNode::arrivalStamp() {
 
 bool ResetUioNode::stampInFuture(double t, const char* topic) {
   // ROS time 0 (no /clock yet) is checked too: a stamp no clock has reached is not trusted
-  const std::optional<EstimatorStep> bad = checkStamp(t, ros::Time::now().toSec(), config_.max_future);
-  if (bad) reject(*bad, topic);
+  const std::optional<SampleRejection> bad = checkStamp(t, ros::Time::now().toSec(), config_.max_future);
+  if (bad) reject(rejectedStep<EstimatorStep>(*bad), topic);
   return bad.has_value();
 }
 

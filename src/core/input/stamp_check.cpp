@@ -4,7 +4,7 @@
 
 namespace reset_uio {
 
-std::optional<EstimatorStep> checkStamp(double t, double now, double max_future) {
+std::optional<SampleRejection> checkStamp(double t, double now, double max_future) {
   // !(a <= b) so that NaN is refused too (process() would name it, but nothing may pass here).
   const bool beyond_range = !(t <= kMaxStampSeconds), ahead = !(t <= now + max_future);
   if (!beyond_range && !ahead) return std::nullopt;
@@ -16,10 +16,7 @@ std::optional<EstimatorStep> checkStamp(double t, double now, double max_future)
   else
     out << "is more than max_future = " << max_future << " s ahead of ROS time " << now << " s"
         << (now == 0.0 ? " (ROS time 0: no /clock yet under /use_sim_time)" : "");
-  EstimatorStep step;
-  step.reason = RejectReason::kStampInFuture;
-  step.detail = out.str();
-  return step;
+  return SampleRejection{RejectReason::kStampInFuture, out.str()};
 }
 
 }  // namespace reset_uio

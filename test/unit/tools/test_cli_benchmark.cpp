@@ -87,12 +87,12 @@ TEST(CliBenchmark, ReportWithDataAndPictures) {
   EXPECT_NE(md.find("## paper"), std::string::npos);
   EXPECT_NE(md.find("## vehicle_lateral"), std::string::npos);
   EXPECT_EQ(md.find("## dc_motor"), std::string::npos);
-  EXPECT_NE(md.find("(bench_paper.png)"), std::string::npos);  // relative to the Markdown
+  EXPECT_NE(md.find("(img/bench_paper.png)"), std::string::npos);  // relative to the Markdown
   EXPECT_NE(md.find("| slow_sine | 0.2 | R-UIO | "), std::string::npos);
   EXPECT_NE(md.find("| slow_sine | 0.2 | GDM | "), std::string::npos);
   EXPECT_NE(md.find("transient ‖e‖₂: C-UIO / R-UIO / augmented KF / GDM"), std::string::npos);
-  expectPng(dir.file("bench_paper.png"), 10000);
-  expectPng(dir.file("bench_vehicle_lateral.png"), 10000);
+  expectPng(dir.file("img/bench_paper.png"), 10000);
+  expectPng(dir.file("img/bench_vehicle_lateral.png"), 10000);
   const std::string csv = slurp(dir.file("bench_data/cells.csv"));
   EXPECT_EQ(csv.rfind("plant,signal,noise_sigma,estimator,transient_l2,", 0), 0u) << csv.substr(0, 80);
   EXPECT_NE(csv.find("vehicle_lateral,fast_sine,0.2,R-UIO,"), std::string::npos);

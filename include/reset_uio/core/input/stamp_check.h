@@ -1,6 +1,7 @@
 #pragma once
 // A receiver's check of a sample stamp t (seconds) against its own clock `now` (the node's
-// ROS time), before SampledEstimator::process (the hardening of stamps):
+// ROS time), before SampledEstimator::process (the hardening of stamps; the node makes a
+// rejection its step with rejectedStep<EstimatorStep>):
 //   t is rejected (kStampInFuture) when t > now + max_future, also while now = 0 (ROS time
 //   under /use_sim_time before the first /clock): a stamp no clock has reached is not
 //   trusted, or one y stamped 1e9 s would be accepted and every later y refused as
@@ -9,7 +10,7 @@
 // Never throws.
 #include <optional>
 
-#include "reset_uio/core/runtime/sampled_estimator.h"
+#include "reset_uio/core/input/sample_check.h"
 
 namespace reset_uio {
 
@@ -18,6 +19,6 @@ namespace reset_uio {
 constexpr double kMaxStampSeconds = 4294967295.0;
 
 // The rejection (reason kStampInFuture, detail with t, now and max_future), or nothing.
-std::optional<EstimatorStep> checkStamp(double t, double now, double max_future);
+std::optional<SampleRejection> checkStamp(double t, double now, double max_future);
 
 }  // namespace reset_uio
