@@ -27,6 +27,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/io/diagnosis_options_io.h"
 #include "reset_uio/core/io/estimator_options_io.h"
 #include "reset_uio/core/diagnosis/diagnosis_outputs.h"
 #include "reset_uio/core/observer/reset_observer.h"

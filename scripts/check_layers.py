@@ -48,10 +48,7 @@ KNOWN = {
     ("evaluation/estimator_benchmark.cpp", "io/design_options_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("evaluation/estimator_benchmark.cpp", "io/config_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
     ("evaluation/estimator_benchmark.cpp", "io/yaml_fields.h"): "loadBenchmarkSuite: a parser, move it to io/",
-    ("diagnosis/residual_detector.cpp", "io/yaml_fields.h"): "parseResidualDetectorOptions: a parser, move it to io/",
-    ("diagnosis/diagnosis_outputs.cpp", "io/yaml_fields.h"): "parseDiagnosisOptions: a parser, move it to io/",
     ("simulation/signal_generator.cpp", "io/yaml_fields.h"): "SignalGenerator::fromYaml: a parser, move it to io/",
-    ("simulation/fault_injection.cpp", "io/yaml_fields.h"): "parseActuatorFault/parseSensorFault: parsers, move them to io/",
 }
 
 RANK = {room: i for i, group in enumerate(RANKS) for room in group}

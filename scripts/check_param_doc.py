@@ -38,7 +38,7 @@ READERS = {
     "plant_sim_node": {
         "top": "PlantSimNode::PlantSimNode",
         "scan": ["PlantSimNode::PlantSimNode", "plantFrom", "parseLinearSystem",
-                 "FaultInjector::fromYaml", "parseFault"],
+                 "parseFaultInjector", "parseFault"],
         "leaf": ["withParamFiles", "paramTree", "loadPlantConfig", "SignalGenerator::fromYaml"],
     },
 }

@@ -5,6 +5,7 @@
 #include "reset_uio/core/io/config_io.h"
 #include "reset_uio/core/design/design_check.h"
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/diagnosis_options_io.h"
 #include "reset_uio/core/io/estimator_options_io.h"
 #include "reset_uio/core/io/yaml_fields.h"
 #include "reset_uio/ros/param_tree.h"

@@ -4,6 +4,7 @@
 
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/io/config_io.h"
+#include "reset_uio/core/io/fault_io.h"
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/input/stamp_check.h"
 #include "reset_uio/core/io/yaml_fields.h"
@@ -34,7 +35,7 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   plant_.emplace(sys, 1.0 / rate_, x0, sigma, static_cast<unsigned long>(seed));
   u_ = SignalGenerator::fromYaml(params["u"], "~u", sys.q());
   v_ = SignalGenerator::fromYaml(params["v"], "~v", sys.m());
-  faults_ = FaultInjector::fromYaml(params, kRoot, sys.q(), sys.p());
+  faults_ = parseFaultInjector(params, kRoot, sys.q(), sys.p());
   duration_ = readDouble(params, "duration", kRoot, 0.0);
   start_time_ = readPositive(params, "start_time", kRoot, start_time_);
   if (!(start_time_ + std::max(0.0, duration_) <= kMaxStampSeconds))  // every stamp fits ros::Time

@@ -13,6 +13,7 @@
 #include "start_flags.h"
 #include "reset_uio/core/io/config_io.h"
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/diagnosis_options_io.h"
 #include "reset_uio/core/io/estimator_options_io.h"
 #include "reset_uio/core/pipeline/sample_pipeline.h"
 #include "reset_uio/core/io/yaml_fields.h"

@@ -3,24 +3,12 @@
 #include <cmath>
 
 #include "reset_uio/core/common/errors.h"
-#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio {
 
 namespace {
 constexpr double kBoundRoundoff = 1e-9;  // relative: far above double rounding, far below any fault
 }  // namespace
-
-DiagnosisOptions parseDiagnosisOptions(const YAML::Node& root, const std::string& path) {
-  DiagnosisOptions options;
-  options.detector = parseResidualDetectorOptions(root, path);
-  if (!root) return options;
-  options.unknown_input_filter = readDouble(root, "unknown_input_filter", path, options.unknown_input_filter);
-  if (!std::isfinite(options.unknown_input_filter) || options.unknown_input_filter < 0.0)
-    throw Error(ErrorKind::kConfig, joinPath(path, "unknown_input_filter"),
-                "must be a finite number of seconds >= 0 (0 = no filter)");
-  return options;
-}
 
 DiagnosisOutputs::DiagnosisOutputs(const ObserverConfig& config, const DiagnosisOptions& options)
     : C_(config.plant.C),

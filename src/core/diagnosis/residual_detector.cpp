@@ -9,7 +9,6 @@
 
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/runtime/noise_estimate.h"
-#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio {
 
@@ -33,28 +32,6 @@ void ResidualDetectorOptions::validate() const {
     throw Error(ErrorKind::kConfig, "residual_hold_time", "must be a finite number of seconds ≥ 0");
   if (!(false_alarm_rate > 0.0 && false_alarm_rate <= 0.5))
     throw Error(ErrorKind::kConfig, "residual_false_alarm_rate", "must be in (0, 0.5] (per sample)");
-}
-
-ResidualDetectorOptions parseResidualDetectorOptions(const YAML::Node& root, const std::string& path) {
-  ResidualDetectorOptions o;
-  const YAML::Node field = root.IsMap() ? root["residual_threshold"] : YAML::Node();
-  if (field && !field.IsNull() && !(field.IsScalar() && field.Scalar() == "auto"))
-    o.threshold = readDouble(root, "residual_threshold", path);
-  o.hold_time = readDouble(root, "residual_hold_time", path, o.hold_time);
-  // 0 from the params is refused: the alarm would follow every sample, and with noise near the
-  // threshold it toggles at the sample rate (250 times/s measured at 250 Hz); the class itself
-  // keeps 0 (the unit tests' per-sample decisions).
-  if (!(o.hold_time > 0.0) && std::isfinite(o.hold_time) && o.hold_time >= 0.0)
-    throw Error(ErrorKind::kConfig, joinPath(path, "residual_hold_time"),
-                "must be > 0 s: 0 lets the alarm rise and fall at every sample (with noise near the "
-                "threshold, at the sample rate); give at least one sample period (default 0.1)");
-  o.false_alarm_rate = readDouble(root, "residual_false_alarm_rate", path, o.false_alarm_rate);
-  try {
-    o.validate();
-  } catch (const Error& err) {  // named as the caller's params are
-    throw Error(err.kind(), joinPath(path, err.field()), err.reason());
-  }
-  return o;
 }
 
 double hullResidualBound(const Matrix& C, const Matrix& vertex_errors) {

@@ -19,6 +19,8 @@
 #include "reset_uio/core/simulation/fault_injection.h"
 #include "reset_uio/core/runtime/noise_estimate.h"
 #include "reset_uio/core/diagnosis/residual_detector.h"
+#include "reset_uio/core/io/diagnosis_options_io.h"
+#include "reset_uio/core/io/fault_io.h"
 #include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/core/simulation/sampled_plant.h"
 
@@ -407,7 +409,7 @@ TEST(FaultInjection, OffsetsFollowTheSpec) {
   const YAML::Node params = YAML::Load(
       "{actuator_fault: {entry: 0, type: ramp, value: 2.0, start: 1.0, end: 3.0},"
       " sensor_fault: {entry: 1, type: drift, value: -0.5, start: 2.0}}");
-  FaultInjector f = FaultInjector::fromYaml(params, "~", 1, 2);
+  FaultInjector f = parseFaultInjector(params, "~", 1, 2);
   const Vector u = Vector::Constant(1, 1.0), y = (Vector(2) << 1.0, 2.0).finished();
   EXPECT_DOUBLE_EQ(f.actuatorInput(0.5, u)(0), 1.0);
   EXPECT_DOUBLE_EQ(f.actuatorInput(2.5, u)(0), 1.0 + 2.0 * 1.5);
@@ -418,7 +420,7 @@ TEST(FaultInjection, OffsetsFollowTheSpec) {
   EXPECT_TRUE(f.activeAt(1.0));
   EXPECT_TRUE(f.activeAt(100.0));  // the sensor's lasts
 
-  FaultInjector stuck = FaultInjector::fromYaml(YAML::Load("{sensor_fault: {type: stuck, start: 1, end: 2}}"),
+  FaultInjector stuck = parseFaultInjector(YAML::Load("{sensor_fault: {type: stuck, start: 1, end: 2}}"),
                                                 "~", 1, 2);
   EXPECT_DOUBLE_EQ(stuck.sensorOutput(0.5, y)(0), 1.0);
   EXPECT_DOUBLE_EQ(stuck.sensorOutput(1.0, (Vector(2) << 7.0, 0.0).finished())(0), 7.0);
@@ -426,14 +428,14 @@ TEST(FaultInjection, OffsetsFollowTheSpec) {
   EXPECT_DOUBLE_EQ(stuck.sensorOutput(1.5, y)(1), 2.0);  // the other entry untouched
   EXPECT_DOUBLE_EQ(stuck.sensorOutput(2.0, y)(0), 1.0);  // released at t_end
 
-  FaultInjector none = FaultInjector::fromYaml(YAML::Load("{rate: 100}"), "~", 1, 2);
+  FaultInjector none = parseFaultInjector(YAML::Load("{rate: 100}"), "~", 1, 2);
   EXPECT_FALSE(none.actuator() || none.sensor());
   EXPECT_DOUBLE_EQ(none.sensorOutput(1.0, y)(0), 1.0);
 }
 
 TEST(FaultInjection, BadSpecsNameTheField) {
   const auto parse = [](const std::string& text) {
-    return FaultInjector::fromYaml(YAML::Load(text), "~", 1, 2);
+    return parseFaultInjector(YAML::Load(text), "~", 1, 2);
   };
   expectErrorNaming("~sensor_fault/type", [&] { parse("{sensor_fault: {type: ramp, value: 1}}"); });
   expectErrorNaming("~actuator_fault/type", [&] { parse("{actuator_fault: {type: stuck}}"); });
@@ -452,7 +454,7 @@ TEST(FaultInjection, BadSpecsNameTheField) {
   EXPECT_EQ(kindOf([&] { parse("{sensor_fault: {type: bias, value: .nan}}"); }), ErrorKind::kNonFinite);
   // q = 0: no entry of u can carry a fault
   expectErrorNaming("~actuator_fault/entry", [] {
-    FaultInjector::fromYaml(YAML::Load("{actuator_fault: {type: bias, value: 1}}"), "~", 0, 2);
+    parseFaultInjector(YAML::Load("{actuator_fault: {type: bias, value: 1}}"), "~", 0, 2);
   });
 }
 

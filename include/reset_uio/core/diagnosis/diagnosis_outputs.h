@@ -29,9 +29,7 @@ struct DiagnosisOptions {
   ResidualDetectorOptions detector;    // residual_threshold, residual_hold_time, ...
 };
 
-// The keys unknown_input_filter, residual_threshold, residual_hold_time and
-// residual_false_alarm_rate of `root` (path "~" for private params); Error naming the key.
-DiagnosisOptions parseDiagnosisOptions(const YAML::Node& root, const std::string& path);
+// From YAML: parseDiagnosisOptions (io/diagnosis_options_io.h).
 
 class DiagnosisOutputs {
  public:

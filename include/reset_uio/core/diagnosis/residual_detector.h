@@ -65,9 +65,7 @@ struct ResidualDetectorOptions {
   void validate() const;
 };
 
-// The keys residual_threshold (auto | τ ≥ 0; default auto), residual_hold_time and
-// residual_false_alarm_rate of `root` (path "~" for private params); validated.
-ResidualDetectorOptions parseResidualDetectorOptions(const YAML::Node& root, const std::string& path);
+// From YAML: parseResidualDetectorOptions (io/diagnosis_options_io.h).
 
 // max_i ‖C e_vi‖ over the vertex errors (columns, e.g. VertexSupervisor::vertices()): the
 // bound on ‖C e‖ the hull gives (Theorem 3; ‖C e‖ is convex); 0 without vertices. b is this

@@ -37,21 +37,13 @@ struct FaultSpec {
   double offsetAt(double t) const;  // f(t) of bias/ramp while active, else 0 (stuck: 0)
 };
 
-// One file's key table for both: entry, type, value, start, end.
-// Error(kConfig/kNonFinite) naming path/key: not a map, unknown key, unknown type (ramp is
-// the actuator's word, drift the sensor's), entry not an integer in [0, size), value missing
-// (or given for stuck), start not finite ≥ 0, end not > start. A null or absent node: none.
-std::optional<FaultSpec> parseActuatorFault(const YAML::Node& node, const std::string& path, int q);
-std::optional<FaultSpec> parseSensorFault(const YAML::Node& node, const std::string& path, int p);
+// From YAML: parseActuatorFault, parseSensorFault, parseFaultInjector (io/fault_io.h).
 
 // Both faults of a simulation; stateful (stuck remembers its value), so one per run.
 class FaultInjector {
  public:
   FaultInjector() = default;
   FaultInjector(std::optional<FaultSpec> actuator, std::optional<FaultSpec> sensor);
-  // The keys actuator_fault and sensor_fault of `params` (at `path`, "~" for a node's
-  // private params): errors name e.g. "~sensor_fault/type".
-  static FaultInjector fromYaml(const YAML::Node& params, const std::string& path, int q, int p);
 
   // u + f(t) e_j: what the plant receives (u unchanged without an actuator fault).
   Vector actuatorInput(double t, const Vector& u) const;
