@@ -43,13 +43,9 @@ RANKS = [
 ]
 TEST_ONLY_ROOMS = ("paper", "tools")  # test/unit/paper: the paper's results; tools: ruio_design
 
-# Includes against the order that are still in the code, each with what would remove it.
-KNOWN = {
-    ("evaluation/estimator_benchmark.cpp", "io/design_options_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
-    ("evaluation/estimator_benchmark.cpp", "io/config_io.h"): "loadBenchmarkSuite: a parser, move it to io/",
-    ("evaluation/estimator_benchmark.cpp", "io/yaml_fields.h"): "loadBenchmarkSuite: a parser, move it to io/",
-    ("simulation/signal_generator.cpp", "io/yaml_fields.h"): "SignalGenerator::fromYaml: a parser, move it to io/",
-}
+# Includes against the order that are still in the code, each with what would remove it
+# ({(from, to): reason}); none is left: a new one needs its reason here, or the check fails.
+KNOWN = {}
 
 RANK = {room: i for i, group in enumerate(RANKS) for room in group}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]((?:reset_uio/)?core/[^">]+)[">]', re.M)

@@ -39,7 +39,7 @@ READERS = {
         "top": "PlantSimNode::PlantSimNode",
         "scan": ["PlantSimNode::PlantSimNode", "plantFrom", "parseLinearSystem",
                  "parseFaultInjector", "parseFault"],
-        "leaf": ["withParamFiles", "paramTree", "loadPlantConfig", "SignalGenerator::fromYaml"],
+        "leaf": ["withParamFiles", "paramTree", "loadPlantConfig", "parseSignalGenerator"],
     },
 }
 # Functions that read one entry of a list or a map given by their caller.

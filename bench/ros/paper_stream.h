@@ -10,6 +10,7 @@
 
 #include "reset_uio/core/io/config_io.h"
 #include "reset_uio/core/simulation/sampled_plant.h"
+#include "reset_uio/core/io/signal_io.h"
 #include "reset_uio/core/simulation/signal_generator.h"
 
 namespace reset_uio::bench {
@@ -19,8 +20,8 @@ class PaperStream {
   PaperStream(const std::string& plant_file, double h)
       : sys_(loadPlantConfig(plant_file).sys),
         h_(h),
-        u_gen_(SignalGenerator::fromYaml(YAML::Load("{type: sine, amplitude: 1.0, frequency: 0.2, phase: 0.0}"), "u", sys_.q())),
-        v_gen_(SignalGenerator::fromYaml(YAML::Load("{type: sine, amplitude: 2.0, frequency: 0.5, phase: 0.0}"), "v", sys_.m())) {
+        u_gen_(parseSignalGenerator(YAML::Load("{type: sine, amplitude: 1.0, frequency: 0.2, phase: 0.0}"), "u", sys_.q())),
+        v_gen_(parseSignalGenerator(YAML::Load("{type: sine, amplitude: 2.0, frequency: 0.5, phase: 0.0}"), "v", sys_.m())) {
     restart();
   }
   // Back to x(0) and t = 0 (a new episode).

@@ -5,6 +5,7 @@
 #include "reset_uio/Signal.h"
 #include "reset_uio/core/io/config_io.h"
 #include "reset_uio/core/io/fault_io.h"
+#include "reset_uio/core/io/signal_io.h"
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/input/stamp_check.h"
 #include "reset_uio/core/io/yaml_fields.h"
@@ -33,8 +34,8 @@ PlantSimNode::PlantSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   const double sigma = readDouble(params, "noise_sigma", kRoot, 0.0);
   const int seed = readInt(params, "seed", kRoot, 1);
   plant_.emplace(sys, 1.0 / rate_, x0, sigma, static_cast<unsigned long>(seed));
-  u_ = SignalGenerator::fromYaml(params["u"], "~u", sys.q());
-  v_ = SignalGenerator::fromYaml(params["v"], "~v", sys.m());
+  u_ = parseSignalGenerator(params["u"], "~u", sys.q());
+  v_ = parseSignalGenerator(params["v"], "~v", sys.m());
   faults_ = parseFaultInjector(params, kRoot, sys.q(), sys.p());
   duration_ = readDouble(params, "duration", kRoot, 0.0);
   start_time_ = readPositive(params, "start_time", kRoot, start_time_);

@@ -10,6 +10,7 @@
 #include "command.h"
 #include "progress_bar.h"
 #include "reset_uio/core/evaluation/estimator_benchmark.h"
+#include "reset_uio/core/io/benchmark_suite_io.h"
 
 namespace reset_uio::tools {
 namespace {

@@ -6,6 +6,7 @@
 
 #include "cli_args.h"
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/io/signal_io.h"
 #include "reset_uio/core/simulation/signal_generator.h"
 
 namespace reset_uio::tools {
@@ -74,12 +75,12 @@ std::function<SignalFn()> signalFromFlag(const std::string& text, const std::str
       throw bad("SEED must be an integer >= 0");
     if (type == "random_walk" && count == 2) node["seed"] = static_cast<long>(a(1));
     try {
-      SignalGenerator::fromYaml(node, flag, size);  // checked once, here
+      parseSignalGenerator(node, flag, size);  // checked once, here
     } catch (const Error& e) {
       throw bad(e.what());
     }
     return [node, flag, size]() -> SignalFn {
-      auto g = std::make_shared<SignalGenerator>(SignalGenerator::fromYaml(node, flag, size));
+      auto g = std::make_shared<SignalGenerator>(parseSignalGenerator(node, flag, size));
       return [g](double t) { return g->at(t); };
     };
   }

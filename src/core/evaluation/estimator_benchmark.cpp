@@ -2,12 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <memory>
 
-#include "reset_uio/core/io/config_io.h"
-#include "reset_uio/core/io/design_options_io.h"
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/baselines/kalman_baselines.h"
 #include "reset_uio/core/observer/output_initialization.h"
@@ -15,7 +12,6 @@
 #include "core/simulation/sampled_metrics.h"
 #include "reset_uio/core/simulation/sampled_plant.h"
 #include "reset_uio/core/simulation/signal_generator.h"
-#include "reset_uio/core/io/yaml_fields.h"
 
 namespace reset_uio {
 
@@ -107,23 +103,11 @@ class FilterColumn : public BenchmarkEstimator {
   TrialInputs in_;
 };
 
-// The v of one trial: a SignalGenerator, or the sum of a list of them; a random walk's
-// seed (default 1) is advanced by the trial number.
-SignalFn trialSignal(const YAML::Node& spec, long m, int trial, const std::string& path) {
+// The v of one trial: the sum of the signal's parts, each a fresh copy (a random walk's
+// seed advanced by the trial number).
+SignalFn trialSignal(const BenchmarkSignal& signal, long m, int trial) {
   std::vector<std::shared_ptr<SignalGenerator>> parts;
-  const auto add = [&](const YAML::Node& node, const std::string& where) {
-    YAML::Node copy = YAML::Clone(node);
-    if (copy.IsMap() && copy["type"] && copy["type"].as<std::string>("") == "random_walk")
-      copy["seed"] = readInt(node, "seed", where, 1) + trial;
-    parts.push_back(std::make_shared<SignalGenerator>(SignalGenerator::fromYaml(copy, where, static_cast<int>(m))));
-  };
-  if (spec.IsSequence()) {
-    if (spec.size() == 0) throw Error(ErrorKind::kConfig, path, "an empty list (a list is the sum of its signals)");
-    for (size_t i = 0; i < spec.size(); ++i) add(spec[i], path + "/" + std::to_string(i + 1));
-  } else {
-    if (!spec.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a signal {type: ...} or a list of them");
-    add(spec, path);
-  }
+  for (const SignalGenerator& g : signal.parts) parts.push_back(std::make_shared<SignalGenerator>(g.withSeed(g.seed() + trial)));
   return [parts, m](double t) {
     Vector w = Vector::Zero(m);
     for (const auto& p : parts) w += p->at(t);
@@ -161,7 +145,14 @@ void BenchmarkPlant::validate() const {
   monte_carlo.validate(observer.plant.n());
   for (const BenchmarkSignal& s : signals) {
     if (s.name.empty()) throw Error(ErrorKind::kConfig, plantPath(*this, "signals"), "a signal without a name");
-    trialSignal(s.spec, observer.plant.m(), 0, plantPath(*this, "signals/" + s.name));
+    if (s.parts.empty())
+      throw Error(ErrorKind::kConfig, plantPath(*this, "signals/" + s.name),
+                  "no signal (parseBenchmarkSignal reads them from the spec)");
+    for (size_t i = 0; i < s.parts.size(); ++i)
+      if (s.parts[i].size() != observer.plant.m())
+        throw Error(ErrorKind::kConfig, plantPath(*this, "signals/" + s.name),
+                    "part " + std::to_string(i + 1) + " has " + std::to_string(s.parts[i].size()) +
+                        " entries, expected " + std::to_string(observer.plant.m()) + " (m)");
   }
 }
 
@@ -209,8 +200,7 @@ TrialInputs benchmarkTrialInputs(const BenchmarkPlant& plant, const BenchmarkSig
   const Matrix X0 = monteCarloInitialStates(n, mc);
   TrialInputs in;
   in.simulation = monteCarloTrialOptions(plant.observer, mc, X0.col(trial));
-  in.simulation.v = trialSignal(signal.spec, plant.observer.plant.m(), trial,
-                                plantPath(plant, "signals/" + signal.name));
+  in.simulation.v = trialSignal(signal, plant.observer.plant.m(), trial);
   in.sampling.sample_rate = plant.sample_rate;
   in.sampling.noise_sigma = noise_sigma;
   in.sampling.noise_seed = options.seed + static_cast<std::uint64_t>(trial);
@@ -329,78 +319,6 @@ std::vector<BenchmarkCell> runBenchmark(const std::vector<BenchmarkPlant>& plant
     }
   }
   return cells;
-}
-
-// The suite file's keys (a typo must not silently fall back to a default).
-const KnownKeys kSuiteKeys = {"trials", "seed", "noise_sigmas", "x_hat0", "plants"};
-const KnownKeys kSuitePlantKeys = {"name",   "plant",     "observer", "sample_rate",
-                                   "t_end",  "transient", "x_hat0",   "signals"};
-
-BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
-  namespace fs = std::filesystem;
-  const YAML::Node root = loadYamlFile(path);
-  if (!root.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a mapping with a plants: list");
-  rejectUnknownKeys(root, "", kSuiteKeys);
-  BenchmarkSuite suite;
-  BenchmarkOptions& o = suite.options;
-  o.trials = readInt(root, "trials", "", o.trials);
-  const double seed = readDouble(root, "seed", "", 1.0);
-  if (!(seed >= 0.0 && seed == std::floor(seed) && seed < 9.0e15))
-    throw Error(ErrorKind::kConfig, "seed", "expected an integer >= 0");
-  o.seed = static_cast<std::uint64_t>(seed);
-  if (root["noise_sigmas"].IsDefined()) o.noise_sigmas = readDoubleList(root, "noise_sigmas", "");
-  o.validate();
-  const InitialEstimate suite_start =
-      benchmarkStartFromString(readString(root, "x_hat0", "", "from_output"), "x_hat0");
-  const YAML::Node plants = requireKey(root, "plants", "");
-  if (!plants.IsSequence() || plants.size() == 0)
-    throw Error(ErrorKind::kConfig, "plants", "expected a non-empty list of plants");
-  const fs::path dir = fs::path(path).parent_path();
-  const auto resolve = [&](const std::string& file) { return (dir / file).lexically_normal().string(); };
-  for (size_t i = 0; i < plants.size(); ++i) {
-    const YAML::Node node = plants[i];
-    const std::string where = "plants/" + std::to_string(i + 1);
-    if (!node.IsMap()) throw Error(ErrorKind::kConfig, where, "expected a mapping");
-    rejectUnknownKeys(node, where, kSuitePlantKeys);
-    BenchmarkPlant p;
-    p.name = readString(node, "name", where, "");
-    if (p.name.empty()) throw Error(ErrorKind::kConfig, where + "/name", "missing");
-    for (const BenchmarkPlant& other : suite.plants)
-      if (other.name == p.name) throw Error(ErrorKind::kConfig, where + "/name", "'" + p.name + "' twice");
-    if (!node["plant"]) throw Error(ErrorKind::kConfig, where + "/plant", "missing (the plant YAML)");
-    if (!node["observer"]) throw Error(ErrorKind::kConfig, where + "/observer", "missing (design's observer YAML)");
-    const std::string plant_file = resolve(readString(node, "plant", where, ""));
-    const std::string observer_file = resolve(readString(node, "observer", where, ""));
-    p.plant_file = plant_file;
-    p.observer_file = observer_file;
-    p.observer = loadObserverConfig(observer_file);
-    const YAML::Node plant_root = loadYamlFile(plant_file);
-    const PlantConfig plant = parsePlantConfig(plant_root, UnknownKeys::kReject);  // as loadPlantConfig
-    // Sizes first: Eigen's == on matrices of different sizes is an assertion (and reads past
-    // the smaller one without NDEBUG's check).
-    const auto same = [](const Matrix& a, const Matrix& b) {
-      return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
-    };
-    if (!same(plant.sys.A, p.observer.plant.A) || !same(plant.sys.C, p.observer.plant.C) ||
-        !same(plant.sys.D, p.observer.plant.D))
-      throw Error(ErrorKind::kConfig, where + "/observer",
-                  observer_file + " was not designed for " + plant_file + " (A, C or D differ)");
-    p.monte_carlo = parseMonteCarloSection(plant_root, plant.sys.C);
-    const SamplingOptions declared = parseSamplingKeys(plant_root);
-    p.sample_rate = readPositive(node, "sample_rate", where, declared.sampled() ? declared.sample_rate : 100.0);
-    p.t_end = readPositive(node, "t_end", where, p.t_end);
-    p.transient = readPositive(node, "transient", where, p.transient);
-    p.x_hat0_mode = node["x_hat0"].IsDefined()
-                        ? benchmarkStartFromString(readString(node, "x_hat0", where, ""), where + "/x_hat0")
-                        : suite_start;
-    const YAML::Node signals = requireKey(node, "signals", where);
-    if (!signals.IsMap() || signals.size() == 0)
-      throw Error(ErrorKind::kConfig, where + "/signals", "expected a mapping NAME: SIGNAL (at least one)");
-    for (const auto& entry : signals) p.signals.push_back({entry.first.as<std::string>(), entry.second});
-    p.validate();
-    suite.plants.push_back(std::move(p));
-  }
-  return suite;
 }
 
 }  // namespace reset_uio

@@ -2,33 +2,7 @@
 
 #include <cmath>
 
-#include "reset_uio/core/common/errors.h"
-#include "reset_uio/core/io/yaml_fields.h"
-
 namespace reset_uio {
-
-namespace {
-
-// A vector of `size` entries, or one scalar used for every entry; fallback when absent.
-Vector readEntries(const YAML::Node& node, const std::string& key, const std::string& path,
-                   int size, double fallback) {
-  const YAML::Node field = node[key];
-  if (!field) return Vector::Constant(size, fallback);
-  if (field.IsScalar()) return Vector::Constant(size, readDouble(node, key, path));
-  return readVector(node, key, path, size);
-}
-
-SignalGenerator::Type parseType(const std::string& name, const std::string& path) {
-  if (name == "constant") return SignalGenerator::Type::kConstant;
-  if (name == "step") return SignalGenerator::Type::kStep;
-  if (name == "sine") return SignalGenerator::Type::kSine;
-  if (name == "square") return SignalGenerator::Type::kSquare;
-  if (name == "random_walk") return SignalGenerator::Type::kRandomWalk;
-  throw Error(ErrorKind::kConfig, path + "/type",
-              "'" + name + "' is not one of constant, step, sine, square, random_walk");
-}
-
-}  // namespace
 
 SignalGenerator SignalGenerator::zero(int size) {
   SignalGenerator signal;
@@ -36,33 +10,54 @@ SignalGenerator SignalGenerator::zero(int size) {
   return signal;
 }
 
-SignalGenerator SignalGenerator::fromYaml(const YAML::Node& node, const std::string& path,
-                                          int size) {
-  if (!node || node.IsNull()) return zero(size);
-  if (!node.IsMap()) throw Error(ErrorKind::kConfig, path, "expected a map with a 'type' key");
+SignalGenerator SignalGenerator::constant(const Vector& value) {
   SignalGenerator s;
-  s.type_ = parseType(readString(node, "type", path, "constant"), path);
-  switch (s.type_) {
-    case Type::kConstant:
-      s.a_ = readEntries(node, "value", path, size, 0.0);
-      break;
-    case Type::kStep:
-      s.a_ = readEntries(node, "initial", path, size, 0.0);
-      s.b_ = readEntries(node, "final", path, size, 1.0);
-      s.time_ = readDouble(node, "time", path, 1.0);
-      break;
-    case Type::kSine:
-    case Type::kSquare:
-      s.a_ = readEntries(node, "amplitude", path, size, 1.0);
-      s.b_ = readEntries(node, "frequency", path, size, 1.0);
-      s.c_ = readEntries(node, "phase", path, size, 0.0);
-      s.d_ = readEntries(node, "offset", path, size, 0.0);
-      break;
-    case Type::kRandomWalk:
-      s.a_ = readEntries(node, "sigma", path, size, 1.0);
-      s.walk_ = readEntries(node, "initial", path, size, 0.0);
-      s.rng_.seed(static_cast<unsigned long>(readInt(node, "seed", path, 1)));
-      break;
+  s.a_ = value;
+  return s;
+}
+
+SignalGenerator SignalGenerator::step(const Vector& initial, const Vector& final_value, double time) {
+  SignalGenerator s;
+  s.type_ = Type::kStep;
+  s.a_ = initial;
+  s.b_ = final_value;
+  s.time_ = time;
+  return s;
+}
+
+SignalGenerator SignalGenerator::sine(const Vector& amplitude, const Vector& frequency, const Vector& phase,
+                                      const Vector& offset) {
+  SignalGenerator s;
+  s.type_ = Type::kSine;
+  s.a_ = amplitude;
+  s.b_ = frequency;
+  s.c_ = phase;
+  s.d_ = offset;
+  return s;
+}
+
+SignalGenerator SignalGenerator::square(const Vector& amplitude, const Vector& frequency, const Vector& phase,
+                                        const Vector& offset) {
+  SignalGenerator s = sine(amplitude, frequency, phase, offset);
+  s.type_ = Type::kSquare;
+  return s;
+}
+
+SignalGenerator SignalGenerator::randomWalk(const Vector& sigma, const Vector& initial, long seed) {
+  SignalGenerator s;
+  s.type_ = Type::kRandomWalk;
+  s.a_ = sigma;
+  s.walk0_ = initial;
+  return s.withSeed(seed);
+}
+
+SignalGenerator SignalGenerator::withSeed(long seed) const {
+  SignalGenerator s = *this;
+  s.t_last_ = 0.0;
+  s.walk_ = s.walk0_;
+  if (type_ == Type::kRandomWalk) {
+    s.seed_ = seed;
+    s.rng_.seed(static_cast<unsigned long>(seed));
   }
   return s;
 }

@@ -11,6 +11,8 @@
 #include "reset_uio/core/evaluation/estimator_benchmark.h"
 #include "reset_uio/core/baselines/kalman_baselines.h"
 #include "reset_uio/core/simulation/signal_generator.h"
+#include "reset_uio/core/io/benchmark_suite_io.h"
+#include "reset_uio/core/io/signal_io.h"
 
 namespace reset_uio {
 namespace {
@@ -29,8 +31,10 @@ BenchmarkPlant tinyPaperPlant(InitialEstimate start = InitialEstimate::kGiven) {
   p.sample_rate = 100.0;
   p.t_end = 3.0;
   p.transient = 1.0;
-  p.signals = {{"slow_sine", YAML::Load("{type: sine, amplitude: 0.5, frequency: 0.3, offset: 0.2}")},
-               {"walk", YAML::Load("{type: random_walk, sigma: 1, seed: 4}")}};
+  p.signals = {parseBenchmarkSignal("slow_sine", YAML::Load("{type: sine, amplitude: 0.5, frequency: 0.3, offset: 0.2}"),
+                                    1, "plants/paper/signals/slow_sine"),
+               parseBenchmarkSignal("walk", YAML::Load("{type: random_walk, sigma: 1, seed: 4}"), 1,
+                                    "plants/paper/signals/walk")};
   return p;
 }
 
@@ -166,7 +170,7 @@ TEST(EstimatorBenchmark, TrialInputsAreTheMonteCarloTrialsWithSeededNoiseAndWalk
     EXPECT_FALSE(in.sampling.reset_floor.has_value());  // the auto floor
     EXPECT_EQ(in.simulation.t_end, 3.0);
     // The walk of trial k is the generator seeded 4 + k.
-    SignalGenerator walk = SignalGenerator::fromYaml(
+    SignalGenerator walk = parseSignalGenerator(
         YAML::Load("{type: random_walk, sigma: 1, seed: " + std::to_string(4 + k) + "}"), "v", 1);
     for (int i = 0; i < 50; ++i) EXPECT_EQ(in.simulation.v(0.01 * i)(0), walk.at(0.01 * i)(0));
   }
@@ -175,8 +179,9 @@ TEST(EstimatorBenchmark, TrialInputsAreTheMonteCarloTrialsWithSeededNoiseAndWalk
 
 TEST(EstimatorBenchmark, AListSignalIsTheSumOfItsParts) {
   BenchmarkPlant plant = tinyPaperPlant();
-  const BenchmarkSignal steps{"steps", YAML::Load("[{type: step, initial: 0, final: 5, time: 3},"
-                                                  " {type: step, initial: 0, final: -5, time: 20}]")};
+  const BenchmarkSignal steps = parseBenchmarkSignal(
+      "steps", YAML::Load("[{type: step, initial: 0, final: 5, time: 3}, {type: step, initial: 0, final: -5, time: 20}]"),
+      1, "plants/paper/signals/steps");
   const TrialInputs in = benchmarkTrialInputs(plant, steps, 0.0, 0, tinyOptions());
   EXPECT_EQ(in.simulation.v(1.0)(0), 0.0);
   EXPECT_EQ(in.simulation.v(10.0)(0), 5.0);
@@ -285,12 +290,17 @@ TEST(EstimatorBenchmark, BadOptionsAreNamed) {
   p = tinyPaperPlant();
   p.signals = {};
   expectErrorNaming("plants/paper/signals", [&] { p.validate(); });
-  p.signals = {{"bad", YAML::Load("{type: triangle}")}};
+  const auto parse = [](const char* spec, long m) {
+    return parseBenchmarkSignal("bad", YAML::Load(spec), m, "plants/paper/signals/bad");
+  };
+  expectErrorNaming("plants/paper/signals/bad/type", [&] { parse("{type: triangle}", 1); });
+  expectErrorNaming("plants/paper/signals/bad: an empty list", [&] { parse("[]", 1); });
+  expectErrorNaming("plants/paper/signals/bad: expected a signal", [&] { parse("7", 1); });
+  expectErrorNaming("plants/paper/signals/bad/2", [&] { parse("[{type: sine}, {type: sine, amplitude: [1, 2]}]", 1); });
+  p.signals = {BenchmarkSignal{"bad", YAML::Load("{type: sine}"), {}}};  // no parts: not parsed
   expectErrorNaming("plants/paper/signals/bad", [&] { p.validate(); });
-  p.signals = {{"bad", YAML::Load("[]")}};
-  expectErrorNaming("plants/paper/signals/bad", [&] { p.validate(); });
-  p.signals = {{"bad", YAML::Load("[{type: sine}, {type: sine, amplitude: [1, 2]}]")}};
-  expectErrorNaming("plants/paper/signals/bad/2", [&] { p.validate(); });
+  p.signals = {parse("[{type: sine}, {type: sine, amplitude: [1, 2]}]", 2)};  // two entries, the paper's m = 1
+  expectErrorNaming("plants/paper/signals/bad: part 1 has 2 entries, expected 1", [&] { p.validate(); });
   p = tinyPaperPlant();
   p.monte_carlo.half_width = -1.0;
   expectErrorNaming("half_width", [&] { p.validate(); });

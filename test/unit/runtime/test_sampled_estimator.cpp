@@ -11,6 +11,7 @@
 #include "reset_uio/core/input/held_input.h"
 #include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/core/simulation/sampled_plant.h"
+#include "reset_uio/core/io/signal_io.h"
 #include "reset_uio/core/simulation/signal_generator.h"
 #include "reset_uio/core/simulation/simulator.h"
 #include "reset_uio/core/design/uio_design.h"
@@ -274,27 +275,27 @@ TEST(HeldInput, RefusesStampsThatDoNotAdvanceAndBoundsTheCount) {
 }
 
 TEST(SignalGenerator, SineStepAndSeededRandomWalk) {
-  auto sine = SignalGenerator::fromYaml(YAML::Load("{type: sine, amplitude: 2, frequency: 0.5, phase: 0.1}"), "v", 1);
+  auto sine = parseSignalGenerator(YAML::Load("{type: sine, amplitude: 2, frequency: 0.5, phase: 0.1}"), "v", 1);
   EXPECT_NEAR(sine.at(0.3)(0), 2.0 * std::sin(2 * M_PI * 0.5 * 0.3 + 0.1), 1e-14);
-  auto step = SignalGenerator::fromYaml(YAML::Load("{type: step, initial: [0, 1], final: [2, 3], time: 1.5}"), "u", 2);
+  auto step = parseSignalGenerator(YAML::Load("{type: step, initial: [0, 1], final: [2, 3], time: 1.5}"), "u", 2);
   EXPECT_DOUBLE_EQ(step.at(1.4)(1), 1.0);
   EXPECT_DOUBLE_EQ(step.at(1.5)(0), 2.0);
   const YAML::Node walk = YAML::Load("{type: random_walk, sigma: 0.5, seed: 7}");
-  auto a = SignalGenerator::fromYaml(walk, "u", 1), b = SignalGenerator::fromYaml(walk, "u", 1);
+  auto a = parseSignalGenerator(walk, "u", 1), b = parseSignalGenerator(walk, "u", 1);
   double last = 0.0;
   for (int k = 1; k <= 100; ++k) {
     last = a.at(0.01 * k)(0);
     EXPECT_DOUBLE_EQ(last, b.at(0.01 * k)(0));
   }
   EXPECT_NE(last, 0.0);
-  EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: triangle}"), "u", 1), Error);
-  EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: constant, value: [1, 2]}"), "u", 1), Error);
+  EXPECT_THROW(parseSignalGenerator(YAML::Load("{type: triangle}"), "u", 1), Error);
+  EXPECT_THROW(parseSignalGenerator(YAML::Load("{type: constant, value: [1, 2]}"), "u", 1), Error);
 }
 
 // offset ± amplitude with the sign of the sine of the same keys, + at its upward zeros.
 TEST(SignalGenerator, SquareIsTheSignOfItsSine) {
   const YAML::Node spec = YAML::Load("{type: square, amplitude: [3, 1], frequency: [0.5, 2], phase: [0, 1], offset: [0.2, -1]}");
-  auto square = SignalGenerator::fromYaml(spec, "v", 2);
+  auto square = parseSignalGenerator(spec, "v", 2);
   EXPECT_EQ(square.type(), SignalGenerator::Type::kSquare);
   for (double t = 0.0; t < 4.0; t += 0.0137) {
     const Vector w = square.at(t);
@@ -310,10 +311,10 @@ TEST(SignalGenerator, SquareIsTheSignOfItsSine) {
   EXPECT_DOUBLE_EQ(square.at(1.0)(0), -2.8);  // half a period (1 s at 0.5 Hz): the downward zero
   EXPECT_DOUBLE_EQ(square.at(2.0)(0), 3.2);   // a full period
   // Defaults as the sine's: amplitude 1, frequency 1 Hz, phase 0, offset 0.
-  auto unit = SignalGenerator::fromYaml(YAML::Load("{type: square}"), "v", 1);
+  auto unit = parseSignalGenerator(YAML::Load("{type: square}"), "v", 1);
   EXPECT_DOUBLE_EQ(unit.at(0.25)(0), 1.0);
   EXPECT_DOUBLE_EQ(unit.at(0.75)(0), -1.0);
-  EXPECT_THROW(SignalGenerator::fromYaml(YAML::Load("{type: square, amplitude: [1, 2, 3]}"), "v", 2), Error);
+  EXPECT_THROW(parseSignalGenerator(YAML::Load("{type: square, amplitude: [1, 2, 3]}"), "v", 2), Error);
 }
 
 TEST(SampledPlant, ExactStepMatchesTheMatrixExponential) {

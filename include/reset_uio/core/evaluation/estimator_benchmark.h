@@ -29,14 +29,17 @@
 #include "reset_uio/core/observer/observer_config.h"
 #include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/core/simulation/sampled_simulation.h"
+#include "reset_uio/core/simulation/signal_generator.h"
 
 namespace reset_uio {
 
 // One unknown input of the benchmark: a SignalGenerator map ({type: sine, ...}) or a list
-// of them, which is their sum (steps: a step up and a later step down).
+// of them, which is their sum (steps: a step up and a later step down); parseBenchmarkSignal
+// (io/benchmark_suite_io.h) reads it.
 struct BenchmarkSignal {
   std::string name;  // a column of the table, e.g. "slow_sine"
-  YAML::Node spec;
+  YAML::Node spec;   // as the suite file wrote it (the report shows it)
+  std::vector<SignalGenerator> parts;  // v = their sum; trial k advances a random walk's seed by k
 };
 
 // How every estimator of a plant starts (the suite's key x_hat0: zero | from_output):
@@ -64,7 +67,7 @@ struct BenchmarkPlant {
   double t_end = 60.0;            // seconds per run
   double transient = 10.0;        // seconds: the transient window [0, transient]
   std::vector<BenchmarkSignal> signals;
-  // Error(kConfig) naming "plants/<name>/<field>" (signals checked by SignalGenerator).
+  // Error(kConfig) naming "plants/<name>/<field>" (a signal without parts, or parts not of m entries).
   void validate() const;
 };
 
@@ -138,16 +141,10 @@ std::vector<BenchmarkCell> runBenchmark(const std::vector<BenchmarkPlant>& plant
                                         const std::vector<BenchmarkEstimatorKind>& kinds,
                                         const BenchmarkProgress& progress = {});
 
-// The benchmark file (config/benchmark.yaml): {trials, seed, noise_sigmas, x_hat0, plants:
-// [{name, plant: PLANT.yaml (its monte_carlo: section), observer: OBSERVER.yaml, sample_rate,
-// t_end, transient, x_hat0, signals: {NAME: SPEC, ...}}]}; file paths relative to the
-// benchmark file; a plant's x_hat0 overrides the suite's (default from_output), both override
-// the plant file's monte_carlo: x_hat0.
-// Error(kConfig / kIo) naming the key path ("plants/2/observer") or the file.
+// The suite file (config/benchmark.yaml): loadBenchmarkSuite (io/benchmark_suite_io.h).
 struct BenchmarkSuite {
   BenchmarkOptions options;
   std::vector<BenchmarkPlant> plants;
 };
-BenchmarkSuite loadBenchmarkSuite(const std::string& path);
 
 }  // namespace reset_uio

@@ -9,10 +9,9 @@
 //                 sign of that sine, + at its upward zeros; same keys as sine
 //   random_walk:  w(t_k) = w(t_{k-1}) + sigma ⊙ sqrt(t_k - t_{k-1}) ξ_k,  ξ_k ~ N(0, I),
 //                 seeded (the same seed gives the same signal); starts at `initial`.
-// YAML form: {type: sine, amplitude: [1], frequency: [0.5], phase: [0], offset: [0]};
-// a scalar where a vector is expected is used for every entry.
-#include <yaml-cpp/yaml.h>
-
+// YAML form (parseSignalGenerator, io/signal_io.h): {type: sine, amplitude: [1],
+// frequency: [0.5], phase: [0], offset: [0]}; a scalar where a vector is expected is used
+// for every entry.
 #include <random>
 #include <string>
 
@@ -24,9 +23,19 @@ class SignalGenerator {
  public:
   enum class Type { kConstant, kStep, kSine, kSquare, kRandomWalk };
 
+  // By type, from its parameters (vectors of one size, the signal's).
   static SignalGenerator zero(int size);
-  // Error(kConfig) naming path/key on an unknown type, a missing key or a wrong size.
-  static SignalGenerator fromYaml(const YAML::Node& node, const std::string& path, int size);
+  static SignalGenerator constant(const Vector& value);
+  static SignalGenerator step(const Vector& initial, const Vector& final_value, double time);
+  static SignalGenerator sine(const Vector& amplitude, const Vector& frequency, const Vector& phase,
+                              const Vector& offset);
+  static SignalGenerator square(const Vector& amplitude, const Vector& frequency, const Vector& phase,
+                                const Vector& offset);
+  static SignalGenerator randomWalk(const Vector& sigma, const Vector& initial, long seed);
+
+  // This signal from its start; a random walk seeded `seed` instead (the others unchanged).
+  SignalGenerator withSeed(long seed) const;
+  long seed() const { return seed_; }  // the random walk's (1 for the other types)
 
   // w(t); random_walk is stateful and must be called with non-decreasing t.
   Vector at(double t);
@@ -38,7 +47,8 @@ class SignalGenerator {
   Vector a_, b_, c_, d_;  // per type: value | initial, final | amplitude, frequency, phase, offset
                           // (sine, square) | sigma (random_walk)
   double time_ = 0.0, t_last_ = 0.0;
-  Vector walk_;
+  Vector walk_, walk0_;  // the random walk's value, its initial value
+  long seed_ = 1;
   std::mt19937_64 rng_;
 };
 
