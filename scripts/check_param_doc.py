@@ -38,8 +38,8 @@ READERS = {
     "plant_sim_node": {
         "top": "PlantSimNode::PlantSimNode",
         "scan": ["PlantSimNode::PlantSimNode", "plantFrom", "parseLinearSystem",
-                 "FaultInjector::fromYaml", "parseFault"],
-        "leaf": ["withParamFiles", "paramTree", "loadPlantConfig", "SignalGenerator::fromYaml"],
+                 "parseFaultInjector", "parseFault"],
+        "leaf": ["withParamFiles", "paramTree", "loadPlantConfig", "parseSignalGenerator"],
     },
 }
 # Functions that read one entry of a list or a map given by their caller.
