@@ -33,7 +33,7 @@ LIBS=(-lyaml-cpp -lglog -lpthread -lslicot -llapack -lblas -lgfortran)  # SLICOT
 CONFIG_SRCS=(config_io atomic_file errors yaml_fields linear_system observer_config reset_observer discretization)
 SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator initial_box vertex_supervisor event_location reset_law
              reset_event noise_floor noise_estimate lyapunov simulator metrics output_initialization
-             value_bound stamp_check hull_interval interval_inflation)
+             value_bound stamp_check sample_check sampled_noise hull_interval interval_inflation)
 
 # Objects are stale when older than their source, any header, this script or the ignore list.
 newest_header=$( { find "$REPO/include" "$REPO/src/core" -name '*.h' -printf '%T@\n'
