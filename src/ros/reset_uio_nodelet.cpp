@@ -26,6 +26,19 @@ class ResetUioNodelet : public nodelet::Nodelet {
     }
   }
 
+  // Unload: the held y go out while the publishers still live, and their queues get the
+  // time to drain (as reset_uio_node allows on SIGINT) before the node and its sockets go;
+  // without the wait the flushed estimates were lost now and then.
+  ~ResetUioNodelet() override {
+    if (!node_) return;
+    try {
+      if (node_->flushHeld() > 0) ros::WallDuration(kDrainSeconds).sleep();
+    } catch (const std::exception& err) {  // a destructor never throws into the manager
+      NODELET_ERROR_STREAM("reset_uio nodelet " << getName() << ": shutdown flush failed: " << err.what());
+    }
+  }
+
+  static constexpr double kDrainSeconds = 0.3;  // s for the publishers' queues after the flush
   std::unique_ptr<ros_io::ResetUioNode> node_;
 };
 
