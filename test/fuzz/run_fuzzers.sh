@@ -30,7 +30,8 @@ FLAGS=(-std=c++17 -O1 -fno-omit-frame-pointer -fsanitize=address,undefined
 LIBS=(-lyaml-cpp -lglog -lpthread -lslicot -llapack -lblas -lgfortran)  # SLICOT: the auto reset floor's Lyapunov solve
 
 # The core files each target needs (the YAML parsers need no solver; the estimator no design).
-CONFIG_SRCS=(config_io atomic_file errors yaml_fields linear_system observer_config reset_observer discretization)
+CONFIG_SRCS=(config_io atomic_file errors number_text yaml_fields linear_system observer_config observer_flow reset_observer
+             discretization)
 SAMPLE_SRCS=("${CONFIG_SRCS[@]}" sampled_estimator initial_box vertex_supervisor event_location reset_law
              reset_event noise_floor noise_estimate lyapunov simulator metrics output_initialization
              value_bound stamp_check sample_check sampled_noise hull_interval interval_inflation)

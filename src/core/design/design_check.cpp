@@ -4,23 +4,34 @@
 #include <cmath>
 #include <random>
 
+#include "reset_uio/core/design/discrete_uio_design.h"
 #include "reset_uio/core/design/lmi_design.h"
+#include "reset_uio/core/numerics/discretization.h"
 #include "reset_uio/core/common/number_text.h"
 #include "reset_uio/core/observer/reset_observer.h"
 #include "reset_uio/core/design/uio_design.h"
 
 namespace reset_uio {
 
-std::vector<DesignCheck> checkObserverDesign(const ObserverConfig& c) {
-  std::vector<DesignCheck> checks;
-  const Matrix& N = c.cuio.N;
-  const Matrix& M = c.cuio.M;
-  const LmiGridPoint pt{c.reset.lambda_f, c.reset.lambda_j, c.reset.tau_j};
-  const Matrix H = jumpMatrixH(c.reset.A_R, M);  // (error-dynamic)
+namespace {
 
+// Periods the discrete certificate covers: the end points of ± sample_jitter and two inner ones
+// (as design certifies them).
+constexpr int kCheckInnerPeriods = 2;
+
+Theorem1Data theorem1DataOf(const ObserverConfig& c) {
+  Theorem1Data data{c.cuio.N, c.cuio.M, c.cuio.E, c.plant.C};
+  if (c.domain != DesignDomain::kDiscrete) return data;
+  data.periods = jitterPeriods(c.period(), c.sample_jitter, kCheckInnerPeriods);
+  for (double h : data.periods) data.N_samples.push_back(discreteCuioAt(c.plant, c.cuio, h).N);
+  return data;
+}
+
+void flowChecksContinuous(const ObserverConfig& c, std::vector<DesignCheck>& checks) {
+  const Matrix& N = c.cuio.N;
   const double abscissa = spectralAbscissa(N);
   checks.push_back({"N_hurwitz", abscissa < 0.0, abscissa, "max Re eig(N) must be < 0"});
-  const Matrix N_expected = M * c.plant.A - c.cuio.K * c.plant.C;
+  const Matrix N_expected = c.cuio.M * c.plant.A - c.cuio.K * c.plant.C;
   const double n_err = (N - N_expected).norm() / std::max(1.0, N.norm());
   checks.push_back({"N_equals_MA_minus_KC", n_err < 1e-6, n_err, "relative |N - (MA - KC)|_F"});
   const CuioResiduals res = cuioResiduals(c.plant, c.cuio);
@@ -28,16 +39,57 @@ std::vector<DesignCheck> checkObserverDesign(const ObserverConfig& c) {
                     "relative |MD|/(|M||D|) must be <= 1e-8 (UIO-Cond)"});
   checks.push_back({"error_identity", res.lc <= kCuioIdentityTolerance, res.lc,
                     "relative |LC - MA + NM| must be <= 1e-8 (e = Z - Mx obeys e' = Ne)"});
+}
+
+// (UIO-Cond_d) on the plant sampled at the design's period h₀ = 1/sample_rate.
+void flowChecksDiscrete(const ObserverConfig& c, const LmiGridPoint&, std::vector<DesignCheck>& checks) {
+  const Matrix& N = c.cuio.N;
+  const double radius = spectralRadius(N);
+  checks.push_back({"N_schur", radius < 1.0, radius, "max |eig(N)| must be < 1 (discrete design)"});
+  const LinearSystem sys_d = zohDiscretize(c.plant, c.period());
+  const Matrix N_expected = c.cuio.M * sys_d.A - c.cuio.K * c.plant.C;
+  const double n_err = (N - N_expected).norm() / std::max(1.0, N.norm());
+  checks.push_back({"N_equals_MPhi_minus_KC", n_err < 1e-6, n_err,
+                    "relative |N - (M Phi - KC)|_F, Phi = exp(A / sample_rate)"});
+  const CuioResiduals res = cuioResiduals(sys_d, c.cuio);
+  checks.push_back({"MGamma_v_zero", res.md <= kCuioIdentityTolerance, res.md,
+                    "relative |M Gamma_v|/(|M||Gamma_v|) must be <= 1e-8 (UIO-Cond_d)"});
+  checks.push_back({"error_identity", res.lc <= kCuioIdentityTolerance, res.lc,
+                    "relative |LC - M Phi + NM| must be <= 1e-8 (eps_{k+1} = N eps_k)"});
+}
+
+}  // namespace
+
+std::vector<DesignCheck> checkObserverDesign(const ObserverConfig& c) {
+  std::vector<DesignCheck> checks;
+  const Matrix& M = c.cuio.M;
+  const LmiGridPoint pt{c.reset.lambda_f, c.reset.lambda_j, c.reset.tau_j};
+  const Matrix H = jumpMatrixH(c.reset.A_R, M);  // (error-dynamic)
+
+  const bool discrete = c.domain == DesignDomain::kDiscrete;
+  if (discrete) {
+    flowChecksDiscrete(c, pt, checks);
+  } else {
+    flowChecksContinuous(c, checks);
+  }
   const bool grid_ok = pt.lambda_f > 0.0 && pt.tau_j > 0.0 && pt.lambda_j > 0.0 && pt.lambda_j <= 1.0;
   checks.push_back({"grid_point", grid_ok, pt.lambda_f,
                     "reset/lambda_f > 0, 0 < reset/lambda_j <= 1, reset/tau_j > 0 (Theorem 1)"});
-  const Theorem1Margins m = theorem1Margins(N, c.reset.P, c.reset.F, H, pt);
+  const Theorem1Margins m = theorem1Margins(theorem1DataOf(c), c.reset.P, c.reset.F, H, pt);
   checks.push_back({"P_positive_definite", m.p > 0.0, m.p, "min eig(P) must be > 0"});
   checks.push_back({"P_conditioning", m.p_ratio >= kMinPConditionRatio, m.p_ratio,
                     "min eig(P)/max eig(P) must be >= 1e-8 (else P is numerically singular and "
                     "the margins certify nothing)"});
-  checks.push_back({"LMI-stab1", m.lmi1 > 0.0, m.lmi1,
-                    "-max eig(N'P + PN + lambda_f P + F) must be > 0"});
+  checks.push_back({discrete ? "LMI-stab1_d" : "LMI-stab1", m.lmi1 > 0.0, m.lmi1,
+                    discrete ? "min over the certified periods h_i of min eig(exp(-lambda_f h_i) P - h_i F - N_i'P N_i) must be > 0"
+                             : "-max eig(N'P + PN + lambda_f P + F) must be > 0"});
+  if (discrete && c.sample_jitter > 0.0) {
+    const Theorem1Data d = theorem1DataOf(c);
+    const JitterCertificate j = jitterCertificateGap(c.plant.A, M, d.N_samples, d.periods, c.reset.P, c.reset.F, pt.lambda_f);
+    checks.push_back({"jitter_gaps", j.covered, j.worst_gap,
+                      "LMI-stab1_d between the certified periods: margin at the grid minus the gap bound "
+                      "(remainder " + formatShort(j.remainder_bound) + ") must be > 0"});
+  }
   checks.push_back({"LMI-stab2", m.lmi2 >= 0.0, m.lmi2,
                     "min eig([[lambda_j P + tau_j F, (Q - QM + PM)'], [Q - QM + PM, P]]) must be >= 0"});
   const Vector evF = Eigen::SelfAdjointEigenSolver<Matrix>(c.reset.F).eigenvalues();

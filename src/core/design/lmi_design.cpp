@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "reset_uio/core/common/errors.h"
@@ -143,6 +144,74 @@ Theorem1Margins theorem1Margins(const Matrix& N, const Matrix& P, const Matrix& 
   return m;
 }
 
+Theorem1Margins theorem1MarginsDiscrete(const std::vector<Matrix>& N_samples,
+                                        const std::vector<double>& periods, const Matrix& P,
+                                        const Matrix& F, const Matrix& H, const LmiGridPoint& pt) {
+  Theorem1Margins m = theorem1Margins(P, P, F, H, pt);  // lmi2, p; lmi1 replaced below
+  m.lmi1 = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < N_samples.size() && i < periods.size(); ++i) {
+    const Matrix& N = N_samples[i];
+    const double rho = std::exp(-pt.lambda_f * periods[i]);                 // ρ_i = e^{-λ_f h_i}
+    m.lmi1 = std::min(m.lmi1, minEig(rho * P - periods[i] * F - N.transpose() * P * N));  // (LMI-stab1_d)
+  }
+  return m;
+}
+
+Theorem1Margins theorem1Margins(const Theorem1Data& d, const Matrix& P, const Matrix& F,
+                                const Matrix& H, const LmiGridPoint& pt) {
+  return d.discrete() ? theorem1MarginsDiscrete(d.N_samples, d.periods, P, F, H, pt)
+                      : theorem1Margins(d.N, P, F, H, pt);
+}
+
+std::vector<double> jitterPeriods(double h, double jitter, int inner) {
+  if (!(h > 0.0) || !std::isfinite(h)) throw Error(ErrorKind::kConfig, "h", "must be finite and > 0");
+  if (!(jitter >= 0.0 && jitter < 1.0)) throw Error(ErrorKind::kConfig, "jitter", "must be in [0, 1)");
+  if (inner < 0) throw Error(ErrorKind::kConfig, "inner", "must be >= 0");
+  if (jitter == 0.0) return {h};
+  const double lo = h * (1.0 - jitter), hi = h * (1.0 + jitter);
+  std::vector<double> out;
+  for (int i = 0; i <= inner + 1; ++i) out.push_back(lo + (hi - lo) * i / (inner + 1));
+  out.back() = hi;
+  return out;
+}
+
+JitterCertificate jitterCertificateGap(const Matrix& A, const Matrix& M,
+                                       const std::vector<Matrix>& N_samples,
+                                       const std::vector<double>& periods, const Matrix& P,
+                                       const Matrix& F, double lambda_f) {
+  if (N_samples.empty() || N_samples.size() != periods.size())
+    throw Error(ErrorKind::kSize, "N_samples", "needs one N per period, at least one");
+  for (size_t i = 1; i < periods.size(); ++i)
+    if (!(periods[i] > periods[i - 1])) throw Error(ErrorKind::kConfig, "periods", "must be ascending");
+  auto W = [&](size_t i) {  // W(h_i) = ρ_i P - h_i F - N_iᵀPN_i
+    return minEig(std::exp(-lambda_f * periods[i]) * P - periods[i] * F -
+                  N_samples[i].transpose() * P * N_samples[i]);
+  };
+  const double normA = A.operatorNorm(), normM = M.operatorNorm(), normP = P.operatorNorm();
+  const double normF = F.operatorNorm();
+  const double growth = normM * normA * std::exp(normA * periods.back());  // ‖M‖‖A‖e^{‖A‖h_max}
+  JitterCertificate c;
+  std::vector<double> margin(periods.size());
+  for (size_t i = 0; i < periods.size(); ++i) margin[i] = W(i);
+  c.grid_margin = *std::min_element(margin.begin(), margin.end());
+  c.worst_gap = c.grid_margin;
+  for (size_t i = 0; i + 1 < periods.size(); ++i) {
+    // Each h of the gap is within δ/2 of one end: bound W there from that end.
+    const double half = 0.5 * (periods[i + 1] - periods[i]);
+    const double delta = growth * half;                                   // ‖N(h) - N(h_end)‖₂ ≤ Δ
+    const double drho = lambda_f * std::exp(-lambda_f * periods[i]) * half;  // |ρ(h) - ρ(h_end)|
+    auto remainder = [&](size_t end) {
+      return 2.0 * (P * N_samples[end]).operatorNorm() * delta + normP * delta * delta + drho * normP +
+             half * normF;  // |h - h_end| ‖F‖
+    };
+    const double ra = remainder(i), rb = remainder(i + 1);
+    c.remainder_bound = std::max({c.remainder_bound, ra, rb});
+    c.worst_gap = std::min({c.worst_gap, margin[i] - ra, margin[i + 1] - rb});
+  }
+  c.covered = c.worst_gap > 0.0;
+  return c;
+}
+
 std::string certificationIssue(const Theorem1Margins& m, double t, double margin) {
   const auto num = formatShort;
   if (!(t > margin)) return "SDP margin t = " + num(t) + " <= lmi/margin " + num(margin);
@@ -165,7 +234,25 @@ void Theorem1Data::validate() const {
   requireFinite(M, "M");
   requireFinite(E, "E");
   requireFinite(C, "C");
-  if (!isHurwitz(N)) throw Error(ErrorKind::kNotHurwitz, "N", "N = MA - KC must be Hurwitz for Theorem 1");
+  if (discrete()) {
+    if (N_samples.size() != periods.size() || N_samples.empty())
+      throw Error(ErrorKind::kSize, "N_samples", "needs one N per entry of periods (" +
+                                                     std::to_string(periods.size()) + "), got " +
+                                                     std::to_string(N_samples.size()));
+    if (!isSchur(N)) throw Error(ErrorKind::kNotHurwitz, "N", "the discrete N = M*Phi - K*C must be Schur for Theorem 1");
+    for (size_t i = 0; i < N_samples.size(); ++i) {
+      const std::string name = "N_samples[" + std::to_string(i) + "]";
+      requireShape(N_samples[i], n, n, name);
+      requireFinite(N_samples[i], name);
+      if (!isSchur(N_samples[i]))
+        throw Error(ErrorKind::kNotHurwitz, name,
+                    "is not Schur (spectral radius " + formatShort(spectralRadius(N_samples[i])) + ")");
+      if (!(periods[i] > 0.0) || !std::isfinite(periods[i]))
+        throw Error(ErrorKind::kConfig, "periods[" + std::to_string(i) + "]", "must be finite and > 0");
+    }
+  } else if (!isHurwitz(N)) {
+    throw Error(ErrorKind::kNotHurwitz, "N", "N = MA - KC must be Hurwitz for Theorem 1");
+  }
   if (numericalRank(E) != E.cols())
     throw Error(ErrorKind::kRank, "E", "must have full column rank so that Q = R E+ recovers R = QE");
 }
@@ -219,7 +306,7 @@ LmiSolution finish(const Theorem1Data& d, const LmiGridPoint& pt, const LmiOptio
   s.Q = s.R * d.E.completeOrthogonalDecomposition().pseudoInverse();  // Q = R E⁺
   s.A_R = s.P.llt().solve(s.Q);                                        // A_R = P⁻¹Q
   s.H = jumpMatrixH(s.A_R, d.M);                                       // (error-dynamic)
-  s.margins = theorem1Margins(d.N, s.P, s.F, s.H, pt);
+  s.margins = theorem1Margins(d, s.P, s.F, s.H, pt);
   s.reason = certificationIssue(s.margins, s.t, o.margin);
   s.feasible = s.reason.empty();
   s.f_indefinite = isIndefinite(s.F);

@@ -1,5 +1,9 @@
 #include "core/design/lmi_sdp.h"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 #include "reset_uio/core/common/errors.h"
 
 namespace reset_uio {
@@ -68,6 +72,33 @@ namespace {
 Matrix sym(const Matrix& A) { return 0.5 * (A + A.transpose()); }
 }  // namespace
 
+namespace {
+
+// (LMI-stab1_d) of sample i with margin: [[ρ_i P - h_i F, N_iᵀP], [P N_i, P]] - tI ⪰ 0,
+// ρ_i = e^{-λ_f h_i}: V_{k+1} ≤ ρ_i V_k - h_i εᵀFε by the Schur complement (P ≻ 0).
+LmiBlock discreteFlowBlock(const Theorem1Data& d, const LmiGridPoint& pt, size_t i) {
+  const Theorem1Layout L = theorem1Layout(d);
+  const long n = L.n, m = L.size();
+  const Matrix& N = d.N_samples[i];
+  const double rho = std::exp(-pt.lambda_f * d.periods[i]);  // ρ_i = e^{-λ_f h_i}
+  auto flowP = [&](const Matrix& P) -> Matrix {
+    Matrix S(2 * n, 2 * n);
+    const Matrix PN = P * N;
+    S << rho * P, PN.transpose(), PN, P;
+    return sym(S);
+  };
+  const auto P_basis = traceFreeBasis(n), S_basis = symmetricBasis(n);
+  const Matrix I = Matrix::Identity(n, n);
+  LmiBlock b{"LMI-stab1_d[" + std::to_string(i) + "]", flowP(I / n),
+             std::vector<Matrix>(m, Matrix::Zero(2 * n, 2 * n))};
+  for (long k = 0; k < L.nP(); ++k) b.F[k] = flowP(P_basis[k]);
+  for (long k = 0; k < L.nF(); ++k) b.F[L.offF() + k].topLeftCorner(n, n) = -d.periods[i] * S_basis[k];
+  b.F[L.t()] = -Matrix::Identity(2 * n, 2 * n);
+  return b;
+}
+
+}  // namespace
+
 SdpProblem maxMarginProblem(const Theorem1Data& d, const LmiGridPoint& pt) {
   const Theorem1Layout L = theorem1Layout(d);
   const long n = L.n, m = L.size();
@@ -78,6 +109,7 @@ SdpProblem maxMarginProblem(const Theorem1Data& d, const LmiGridPoint& pt) {
   // Block 1, (LMI-stab1) with margin: -(NᵀP + PN + λ_f P + F) - tI ⪰ 0.
   // Block 2, (LMI-stab2) with margin: [[λ_j P + τ_j F, (PM - RC)ᵀ], [PM - RC, P]] - tI ⪰ 0.
   // Block 3: P - tI ⪰ 0.
+  // Discrete data: block 1 is replaced by one (LMI-stab1_d) block per period.
   auto lmi1P = [&](const Matrix& P) -> Matrix {
     return sym(-(d.N.transpose() * P + P * d.N + pt.lambda_f * P));
   };
@@ -117,7 +149,13 @@ SdpProblem maxMarginProblem(const Theorem1Data& d, const LmiGridPoint& pt) {
   b1.F[L.t()] = -I;
   b2.F[L.t()] = -I2;
   b3.F[L.t()] = -I;
-  prob.blocks = {b1, b2, b3};
+  if (!d.discrete()) {
+    prob.blocks = {b1, b2, b3};
+    return prob;
+  }
+  for (size_t i = 0; i < d.N_samples.size(); ++i) prob.blocks.push_back(discreteFlowBlock(d, pt, i));
+  prob.blocks.push_back(b2);
+  prob.blocks.push_back(b3);
   return prob;
 }
 
@@ -166,7 +204,9 @@ SdpProblem objectiveProblem(const Theorem1Data& d, const LmiGridPoint& pt, LmiOb
     for (long k = 0; k < L.nF(); ++k) prob.cost(L.offF() + k) = S[k].trace();  // trace F
   } else {  // kMinJump: min s
     addVariables(prob, 1);
-    const LmiBlock jump = jumpNormBlock(prob.blocks[1], L.n, L.size());
+    const auto stab2 = std::find_if(prob.blocks.begin(), prob.blocks.end(),
+                                    [](const LmiBlock& b) { return b.name == "LMI-stab2"; });
+    const LmiBlock jump = jumpNormBlock(*stab2, L.n, L.size());
     prob.blocks.push_back(jump);
     prob.cost(L.size()) = 1.0;
   }

@@ -82,8 +82,7 @@ Matrix lqrObserverGain(const Matrix& MA, const Matrix& C, const Matrix& Q, const
   return care.X * C.transpose() * R.llt().solve(Matrix::Identity(R.rows(), R.cols()));
 }
 
-CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& E,
-                        const Matrix& K) {
+CuioDesign cuioMatrices(const LinearSystem& sys, const Matrix& Y, const Matrix& E, const Matrix& K) {
   const int n = sys.n(), p = sys.p();
   requireShape(K, n, p, "K");
   requireFinite(K, "K");
@@ -95,6 +94,12 @@ CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& 
   d.N = d.M * sys.A - K * sys.C;                                     // N = MA - KC
   d.G = d.M * sys.B;                                                 // G = MB
   d.L = K * (Matrix::Identity(p, p) + sys.C * E) - d.M * sys.A * E;  // L = K(I+CE) - MAE
+  return d;
+}
+
+CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& E,
+                        const Matrix& K) {
+  CuioDesign d = cuioMatrices(sys, Y, E, K);
   if (!isHurwitz(d.N))
     throw Error(ErrorKind::kNotHurwitz, "N",
                 "N = MA - KC is not Hurwitz (max Re λ = " + std::to_string(spectralAbscissa(d.N)) +

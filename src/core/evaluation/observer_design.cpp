@@ -7,6 +7,7 @@
 
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/common/number_text.h"
+#include "reset_uio/core/design/discrete_uio_design.h"
 
 namespace reset_uio {
 
@@ -31,7 +32,46 @@ ObserverConfig observerConfigFor(const LinearSystem& plant, const CuioDesign& cu
   return config;
 }
 
+ObserverConfig observerConfigFor(const PlantConfig& plant, const CuioDesign& cuio, const LmiSolution& s) {
+  ObserverConfig config = observerConfigFor(plant.sys, cuio, s);
+  config.domain = plant.domain;
+  if (plant.domain == DesignDomain::kDiscrete) {  // the rate and jitter the certificate is for
+    config.sample_rate = plant.sample_rate;
+    config.sample_jitter = plant.sample_jitter;
+  }
+  return config;
+}
+
 namespace {
+
+// Periods of the discrete certificate inside [h₀(1 - j), h₀(1 + j)]: the end points and two
+// inner points (jitterCertificateGap bounds the gaps between them).
+constexpr int kJitterInnerPeriods = 2;
+
+// The C-UIO of the plant file's domain: (UIO-Cond) or, sampled, (UIO-Cond_d) at 1/sample_rate.
+CuioDesign designPlantCuio(const PlantConfig& plant) {
+  if (plant.domain == DesignDomain::kContinuous) return designCuio(plant.sys, plant.Y, plant.gain);
+  return designDiscreteCuio(plant.sys, plant.period(), plant.Y, plant.discrete_gain);
+}
+
+// Theorem 1's data in the design's domain: the discrete flow at every certified period.
+Theorem1Data theorem1DataFor(const PlantConfig& plant, const CuioDesign& cuio) {
+  Theorem1Data data{cuio.N, cuio.M, cuio.E, plant.sys.C};
+  if (plant.domain == DesignDomain::kContinuous) return data;
+  data.periods = jitterPeriods(plant.period(), plant.sample_jitter, kJitterInnerPeriods);
+  for (double h : data.periods) data.N_samples.push_back(discreteCuioAt(plant.sys, cuio, h).N);
+  return data;
+}
+
+// A discrete design is ranked on samples at its own rate (the exact path has no sample instants).
+void requireSamplingOfDomain(const PlantConfig& plant, const SamplingOptions& sampling) {
+  if (plant.domain == DesignDomain::kContinuous) return;
+  if (!sampling.sampled() || std::abs(sampling.sample_rate - plant.sample_rate) > 1e-9 * plant.sample_rate)
+    throw Error(ErrorKind::kConfig, "sample_rate",
+                "the discrete design at " + formatShort(plant.sample_rate) +
+                    " Hz is ranked by the sampled Monte Carlo at that rate, got " +
+                    (sampling.sampled() ? formatShort(sampling.sample_rate) + " Hz" : std::string("the exact path")));
+}
 
 // Grid points whose SDP margin passed but whose P is nearly singular (not certified,
 // lmi_design.h): one warning with their count and the worst conditioning.
@@ -130,10 +170,11 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
                             const DesignProgress& progress) {
   options.validate(plant.sys.n());  // bad options fail before the first SDP
   DesignResult r;
-  r.cuio = designCuio(plant.sys, plant.Y, plant.gain);  // (UIO-Cond)
+  requireSamplingOfDomain(plant, options.monte_carlo.sampling);
+  r.cuio = designPlantCuio(plant);  // (UIO-Cond) or (UIO-Cond_d)
   r.warnings = r.cuio.warnings;
 
-  const Theorem1Data data{r.cuio.N, r.cuio.M, r.cuio.E, plant.sys.C};
+  const Theorem1Data data = theorem1DataFor(plant, r.cuio);
   const std::vector<LmiSolution> grid = solveGrid(data, options.lmi.grid, options.lmi.options, progress.grid);
   r.grid_points = grid.size();
   r.best_margin = -1e300;
@@ -159,7 +200,7 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
     DesignCandidate& c = r.feasible[i];
     if (!rankable(c.lmi)) continue;
     std::vector<RunComparison> runs;  // kept for the best so far only (the report's histograms)
-    c.mc = runMonteCarlo(observerConfigFor(plant.sys, r.cuio, c.lmi), options.monte_carlo, {}, &runs);
+    c.mc = runMonteCarlo(observerConfigFor(plant, r.cuio, c.lmi), options.monte_carlo, {}, &runs);
     c.ranked = true;
     if (r.chosen == r.feasible.size() ||
         ranksBetter(c.mc, r.feasible[r.chosen].mc, options.criterion, options.reset_penalty)) {
@@ -168,7 +209,7 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
     }
     if (progress.ranking) progress.ranking(++ranked, r.rankable);
   }
-  r.observer = observerConfigFor(plant.sys, r.cuio, r.best().lmi);
+  r.observer = observerConfigFor(plant, r.cuio, r.best().lmi);
   writeNotes(r, options, r.observer);
   return r;
 }
@@ -178,7 +219,7 @@ void chooseDesign(const PlantConfig& plant, const DesignOptions& options, size_t
     throw Error(ErrorKind::kConfig, "chosen", "not a ranked point of the design");
   r->chosen = chosen;
   r->chosen_runs.clear();
-  r->observer = observerConfigFor(plant.sys, r->cuio, r->best().lmi);
+  r->observer = observerConfigFor(plant, r->cuio, r->best().lmi);
   r->feasible[chosen].mc = runMonteCarlo(r->observer, options.monte_carlo, {}, &r->chosen_runs);
   writeNotes(*r, options, r->observer);
 }

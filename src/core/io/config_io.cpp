@@ -1,5 +1,7 @@
 #include "reset_uio/core/io/config_io.h"
 
+#include <cmath>
+
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/observer/reset_observer.h"
 #include "reset_uio/core/io/yaml_fields.h"
@@ -12,12 +14,13 @@ namespace {
 // plant.yaml: the top level also holds the sections and sampling keys parseDesignOptions
 // reads (design_options_io.cpp).
 const KnownKeys kPlantFileKeys = {"A", "B", "C", "D", "uio", "lmi", "monte_carlo", "sample_rate", "noise_sigma"};
-const KnownKeys kPlantUioKeys = {"Y", "gain"};
+const KnownKeys kPlantUioKeys = {"Y", "gain", "domain", "sample_jitter"};
 const KnownKeys kGainKeys = {"method", "Q", "R", "K", "weight", "noise_sigma", "initial_state_box",
                              "x_hat0", "initial_set"};
 const KnownKeys kBoxKeys = {"lower", "upper"};
 // observer.yaml (observerConfigToYaml writes these; notes: is free-form).
-const KnownKeys kObserverFileKeys = {"plant", "uio", "reset", "notes", "sample_rate", "noise_sigma"};
+const KnownKeys kObserverFileKeys = {"domain", "plant", "uio", "reset", "notes", "sample_rate", "sample_jitter",
+                                     "noise_sigma"};
 const KnownKeys kSystemKeys = {"A", "B", "C", "D"};
 const KnownKeys kObserverUioKeys = {"Y", "E", "M", "K", "N", "G", "L"};
 const KnownKeys kResetKeys = {"P", "F", "A_R", "H", "lambda_f", "lambda_j", "tau_j", "margin"};
@@ -62,6 +65,48 @@ GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, Un
   return gain;
 }
 
+// uio/gain of a discrete design (uio/domain: discrete): lqr {Q, R}, given {K}, min_variance
+// {noise_sigma: σ or [σ_1 .. σ_p], default the plant's noise_sigma} or deadbeat. Without a
+// method: min_variance when a σ is declared, deadbeat otherwise (noise-free data).
+DiscreteGainSpec readDiscreteGain(const YAML::Node& uio, long n, long p, double declared_sigma,
+                                  UnknownKeys unknown) {
+  DiscreteGainSpec gain;
+  const YAML::Node node = uio["gain"];
+  const bool given = node.IsDefined() && node.IsMap() && node["K"].IsDefined();
+  const std::string fallback = given ? "given" : declared_sigma > 0.0 ? "min_variance" : "deadbeat";
+  if (node.IsDefined() && !node.IsNull() && !node.IsMap())
+    throw Error(ErrorKind::kConfig, "uio/gain", "expected a mapping {method, ...}");
+  if (node.IsMap()) checkKeys(node, "uio/gain", kGainKeys, unknown);
+  const std::string method = node.IsMap() ? readString(node, "method", "uio/gain", fallback) : fallback;
+  if (method == "lqr") {
+    gain.method = DiscreteGainSpec::Method::kLqr;
+    if (node["Q"]) gain.Q = readMatrix(node, "Q", "uio/gain", n, n);
+    if (node["R"]) gain.R = readMatrix(node, "R", "uio/gain", p, p);
+  } else if (method == "given") {
+    gain.method = DiscreteGainSpec::Method::kGiven;
+    gain.K = readMatrix(node, "K", "uio/gain", n, p);
+  } else if (method == "min_variance") {
+    gain.method = DiscreteGainSpec::Method::kMinVariance;
+    const YAML::Node sigma = node.IsMap() ? node["noise_sigma"] : YAML::Node();
+    if (sigma.IsDefined() && sigma.IsSequence()) {
+      gain.noise_sigma = readVector(node, "noise_sigma", "uio/gain", p);
+    } else {
+      gain.noise_sigma = Vector::Constant(1, sigma.IsDefined() ? readDouble(node, "noise_sigma", "uio/gain")
+                                                                : declared_sigma);
+      if (!(gain.noise_sigma(0) > 0.0))
+        throw Error(ErrorKind::kConfig, "uio/gain/noise_sigma",
+                    "method min_variance needs the sensor noise: uio/gain/noise_sigma or the plant's "
+                    "noise_sigma > 0 (deadbeat is the noise-free gain)");
+    }
+  } else if (method == "deadbeat") {
+    gain.method = DiscreteGainSpec::Method::kDeadbeat;
+  } else {
+    throw Error(ErrorKind::kConfig, "uio/gain/method",
+                "for uio/domain: discrete must be lqr, given, min_variance or deadbeat (got '" + method + "')");
+  }
+  return gain;
+}
+
 }  // namespace
 
 LinearSystem parseLinearSystem(const YAML::Node& node, const std::string& path) {
@@ -94,7 +139,19 @@ PlantConfig parsePlantConfig(const YAML::Node& root, UnknownKeys unknown) {
   cfg.Y = uio["Y"] ? readMatrix(uio, "Y", "uio", cfg.sys.n(), cfg.sys.p())
                    : Matrix::Zero(cfg.sys.n(), cfg.sys.p());
   const double declared_sigma = readDouble(root, "noise_sigma", "", 0.0);
-  cfg.gain = readGain(uio, cfg.sys.n(), cfg.sys.p(), declared_sigma, unknown);
+  cfg.domain = designDomainFromString(readString(uio, "domain", "uio", "continuous"), "uio/domain");
+  if (cfg.domain == DesignDomain::kContinuous) {
+    cfg.gain = readGain(uio, cfg.sys.n(), cfg.sys.p(), declared_sigma, unknown);
+    return cfg;
+  }
+  cfg.sample_rate = readDouble(root, "sample_rate", "", 0.0);
+  if (!(cfg.sample_rate > 0.0) || !std::isfinite(cfg.sample_rate))
+    throw Error(ErrorKind::kConfig, "sample_rate",
+                "uio/domain: discrete designs for the plant's sample rate: set sample_rate (Hz, > 0)");
+  cfg.sample_jitter = readDouble(uio, "sample_jitter", "uio", 0.0);
+  if (!(cfg.sample_jitter >= 0.0 && cfg.sample_jitter < 0.5))
+    throw Error(ErrorKind::kConfig, "uio/sample_jitter", "must be in [0, 0.5) (relative to the period)");
+  cfg.discrete_gain = readDiscreteGain(uio, cfg.sys.n(), cfg.sys.p(), declared_sigma, unknown);
   return cfg;
 }
 
@@ -133,7 +190,11 @@ ObserverConfig parseObserverConfig(const YAML::Node& root, UnknownKeys unknown) 
     for (const auto& item : root["notes"])
       cfg.notes[item.first.as<std::string>()] = item.second.IsScalar() ? item.second.Scalar() : "";
   cfg.sample_rate = readDouble(root, "sample_rate", "", 0.0);
+  cfg.sample_jitter = readDouble(root, "sample_jitter", "", 0.0);
   cfg.noise_sigma = readDouble(root, "noise_sigma", "", 0.0);
+  cfg.domain = designDomainFromString(readString(root, "domain", "", "continuous"));
+  if (cfg.domain == DesignDomain::kDiscrete && cfg.cuio.K.size() == 0)  // N(h) = M Φ(h) - K C per period
+    throw Error(ErrorKind::kConfig, "uio/K", "a discrete design needs its gain K (the map is rebuilt per sample period)");
   cfg.validate();
   return cfg;
 }
@@ -146,6 +207,7 @@ std::string observerConfigToYaml(const ObserverConfig& cfg) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
+  if (cfg.domain != DesignDomain::kContinuous) out << YAML::Key << "domain" << YAML::Value << toString(cfg.domain);
   out << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
   emitMatrix(out, "A", cfg.plant.A);
   emitMatrix(out, "B", cfg.plant.B);
@@ -172,6 +234,7 @@ std::string observerConfigToYaml(const ObserverConfig& cfg) {
   out << YAML::Key << "margin" << YAML::Value << cfg.reset.margin;
   out << YAML::EndMap;
   if (cfg.sample_rate > 0.0) out << YAML::Key << "sample_rate" << YAML::Value << cfg.sample_rate;
+  if (cfg.sample_jitter > 0.0) out << YAML::Key << "sample_jitter" << YAML::Value << cfg.sample_jitter;
   if (cfg.noise_sigma > 0.0) out << YAML::Key << "noise_sigma" << YAML::Value << cfg.noise_sigma;
   if (!cfg.notes.empty()) {
     out << YAML::Key << "notes" << YAML::Value << YAML::BeginMap;

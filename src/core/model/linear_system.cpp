@@ -1,6 +1,9 @@
 #include "reset_uio/core/model/linear_system.h"
 
 #include <Eigen/Eigenvalues>
+#include <complex>
+#include <functional>
+#include <limits>
 #include <sstream>
 
 #include "reset_uio/core/common/errors.h"
@@ -60,20 +63,42 @@ double spectralAbscissa(const Matrix& M) {
 
 bool isHurwitz(const Matrix& M) { return spectralAbscissa(M) < 0.0; }
 
-bool isDetectable(const Matrix& A, const Matrix& C) {
+double spectralRadius(const Matrix& M) {
+  if (M.size() == 0) return 0.0;
+  if (!M.allFinite()) return std::numeric_limits<double>::infinity();
+  return Eigen::EigenSolver<Matrix>(M, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+bool isSchur(const Matrix& M) { return spectralRadius(M) < 1.0; }
+
+namespace {
+
+// rank([λI - A; C]) < n for some eigenvalue λ of A that `unstable` selects (PBH).
+bool hasHiddenMode(const Matrix& A, const Matrix& C,
+                   const std::function<bool(std::complex<double>)>& unstable) {
   const long nx = A.rows();
   const Eigen::VectorXcd lambda = Eigen::EigenSolver<Matrix>(A, false).eigenvalues();
   for (long k = 0; k < lambda.size(); ++k) {
-    if (lambda(k).real() < -1e-12) continue;  // stable modes need not be observable
+    if (!unstable(lambda(k))) continue;  // stable modes need not be observable
     Eigen::MatrixXcd pbh(nx + C.rows(), nx);  // PBH: [λI - A; C]
     pbh.topRows(nx) = lambda(k) * Eigen::MatrixXcd::Identity(nx, nx) - A.cast<std::complex<double>>();
     pbh.bottomRows(C.rows()) = C.cast<std::complex<double>>();
     Eigen::JacobiSVD<Eigen::MatrixXcd> svd(pbh);
     const auto& sv = svd.singularValues();
     const double tol = 1e-9 * std::max(1.0, sv(0));
-    if (sv(nx - 1) <= tol) return false;
+    if (sv(nx - 1) <= tol) return true;
   }
-  return true;
+  return false;
+}
+
+}  // namespace
+
+bool isDetectable(const Matrix& A, const Matrix& C) {
+  return !hasHiddenMode(A, C, [](std::complex<double> l) { return l.real() >= -1e-12; });
+}
+
+bool isDetectableDiscrete(const Matrix& A, const Matrix& C) {
+  return !hasHiddenMode(A, C, [](std::complex<double> l) { return std::abs(l) >= 1.0 - 1e-12; });
 }
 
 }  // namespace reset_uio

@@ -30,6 +30,15 @@ DiscreteStep discretize(const Matrix& A, const Matrix& B, double h) {
   return step;
 }
 
+LinearSystem zohDiscretize(const LinearSystem& sys, double h) {
+  sys.validate();
+  if (!(h > 0.0) || !std::isfinite(h)) throw Error(ErrorKind::kInput, "h", "sample period must be finite and > 0");
+  Matrix BD(sys.n(), sys.q() + sys.m());
+  BD << sys.B, sys.D;
+  const DiscreteStep step = discretize(sys.A, BD, h);  // Φ = e^{Ah}, Γ₀ = ∫₀ʰ e^{As}ds [B D]
+  return {step.Phi, step.Gamma0.leftCols(sys.q()), sys.C, step.Gamma0.rightCols(sys.m())};
+}
+
 const DiscreteStep& CachedDiscretizer::step(double h) {
   if (!valid_ || std::abs(h - cached_.h) > 1e-12 * std::max(1.0, std::abs(h))) {
     cached_ = discretize(A_, B_, h);

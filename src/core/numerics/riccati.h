@@ -29,4 +29,15 @@ struct DareSolution {
 // P = Φ P Φᵀ - Φ P Cᵀ (C P Cᵀ + R)⁻¹ C P Φᵀ + Q is solveDare(Φᵀ, Cᵀ, Q, R).X.
 DareSolution solveDare(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R);
 
+// The DARE with a cross term S (n×k):
+//     X = AᵀXA - (AᵀXB + S)(R + BᵀXB)⁻¹(AᵀXB + S)ᵀ + Q,
+// SB02OD with JOBL = 'N'. R need only be symmetric positive SEMI-definite: the extended
+// pencil (JOBB = 'B') never inverts R, only R + BᵀXB must be nonsingular at the solution
+// (the minimum-variance UIO's R = J R_w Jᵀ is singular, discrete_uio_design.h). The filter
+// form P = APAᵀ - (APCᵀ + S)(CPCᵀ + R)⁻¹(APCᵀ + S)ᵀ + Q is solveDare(Aᵀ, Cᵀ, Q, R, S).X.
+// Throws Error(kSize) naming the matrix, Error(kRiccati, "R") if R has a negative
+// eigenvalue, Error(kRiccati, "DARE") if SB02OD fails or the residual exceeds 1e-8.
+DareSolution solveDare(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R,
+                       const Matrix& S);
+
 }  // namespace reset_uio

@@ -17,6 +17,21 @@ void requireSymmetric(const Matrix& M, const std::string& name) {
 }
 }  // namespace
 
+const char* toString(DesignDomain domain) {
+  return domain == DesignDomain::kDiscrete ? "discrete" : "continuous";
+}
+
+DesignDomain designDomainFromString(const std::string& name, const std::string& field) {
+  for (DesignDomain d : {DesignDomain::kContinuous, DesignDomain::kDiscrete})
+    if (name == toString(d)) return d;
+  throw Error(ErrorKind::kConfig, field, "unknown domain '" + name + "' (expected continuous or discrete)");
+}
+
+double errorDecayRate(const ObserverConfig& config) {
+  if (config.domain == DesignDomain::kContinuous) return spectralAbscissa(config.cuio.N);
+  return std::log(spectralRadius(config.cuio.N)) * config.sample_rate;  // ρ(N)^{t/h₀} = e^{α t}
+}
+
 void ObserverConfig::validate() const {
   plant.validate();
   for (const auto& [value, name] : {std::pair{sample_rate, "sample_rate"}, std::pair{noise_sigma, "noise_sigma"}})
@@ -40,8 +55,18 @@ void ObserverConfig::validate() const {
   requireSymmetric(reset.F, "reset/F");
   if (Eigen::SelfAdjointEigenSolver<Matrix>(reset.P, Eigen::EigenvaluesOnly).eigenvalues().minCoeff() <= 0.0)
     throw Error(ErrorKind::kConfig, "reset/P", "must be positive definite");
-  if (!isHurwitz(cuio.N))
+  if (domain == DesignDomain::kDiscrete) {
+    if (!(sample_rate > 0.0))
+      throw Error(ErrorKind::kConfig, "sample_rate", "a discrete design needs the rate it was made for (Hz > 0)");
+    if (!(std::isfinite(sample_jitter) && sample_jitter >= 0.0 && sample_jitter < 0.5))
+      throw Error(ErrorKind::kConfig, "sample_jitter", "must lie in [0, 0.5) (relative to the period)");
+    if (!isSchur(cuio.N))
+      throw Error(ErrorKind::kNotHurwitz, "uio/N", "is not Schur (spectral radius " +
+                                                      std::to_string(spectralRadius(cuio.N)) +
+                                                      " >= 1): the discrete C-UIO error would not converge");
+  } else if (!isHurwitz(cuio.N)) {
     throw Error(ErrorKind::kNotHurwitz, "uio/N", "is not Hurwitz: the C-UIO error would not converge");
+  }
   const Matrix M_expected = Matrix::Identity(n, n) + cuio.E * plant.C;
   if ((M_expected - cuio.M).norm() > 1e-6 * std::max(1.0, cuio.M.norm()))
     throw Error(ErrorKind::kConfig, "uio/M", "does not equal I + E C (UIO-Cond)");

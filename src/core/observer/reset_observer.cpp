@@ -16,7 +16,7 @@ ResetObserver::ResetObserver(const CuioDesign& cuio, const Matrix& C, const Matr
   requireShape(cuio.L, n, p, "L");
   inputMap_.resize(n, cuio.G.cols() + p);
   inputMap_ << cuio.G, cuio.L;
-  flow_ = CachedDiscretizer(cuio.N, inputMap_);
+  flow_ = ObserverFlow::continuous(cuio.N, inputMap_);
   if (A_R.size() > 0) {
     requireShape(A_R, n, n, "A_R");
     jumpZ_ = cuio.M - A_R * cuio.E * C;                                   // (R-Obs)
@@ -26,6 +26,11 @@ ResetObserver::ResetObserver(const CuioDesign& cuio, const Matrix& C, const Matr
   work_ = Vector::Zero(n);
   w0_ = Vector::Zero(inputMap_.cols());
   w1_ = w0_;
+}
+
+ResetObserver::ResetObserver(const ObserverConfig& config, bool with_reset)
+    : ResetObserver(config.cuio, config.plant.C, with_reset ? config.reset.A_R : Matrix()) {
+  flow_ = ObserverFlow(config, FlowInputs::kInputAndOutput);
 }
 
 void ResetObserver::initialize(const Vector& x_hat0, const Vector& y0) {

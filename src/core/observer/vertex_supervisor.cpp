@@ -25,13 +25,18 @@ void SupervisorOptions::validate() const {
 
 VertexSupervisor::VertexSupervisor(const Matrix& N, const Matrix& P, const Matrix& F,
                                    const Matrix& H, SupervisorOptions options)
-    : P_(P), F_(F), H_(H), options_(options), flow_(N, Matrix::Zero(N.rows(), 0)) {
+    : P_(P), F_(F), H_(H), options_(options), flow_(ObserverFlow::continuous(N, Matrix::Zero(N.rows(), 0))) {
   const long n = N.rows();
   requireShape(N, n, n, "N");
   requireShape(P, n, n, "P");
   requireShape(F, n, n, "F");
   requireShape(H, n, n, "H");
   options_.validate();
+}
+
+VertexSupervisor::VertexSupervisor(const ObserverConfig& config, SupervisorOptions options)
+    : VertexSupervisor(config.cuio.N, config.reset.P, config.reset.F, config.H, options) {
+  flow_ = ObserverFlow(config, FlowInputs::kNone);
 }
 
 void VertexSupervisor::setOptions(const SupervisorOptions& options) {
@@ -149,8 +154,12 @@ double VertexSupervisor::flowToEvent(double h, double time_tol) {
   // Without an event inside the step this is flow(h) + two law checks: no heap allocation
   // (laws 1, 2) as the end state goes to end_. Locating an event costs one e^{N s} per
   // evaluation of its margin (event_location.h).
+  if (flow_.discrete()) {  // resets at the sample instants only
+    flow(h);
+    return h;
+  }
   end_.noalias() = flow_.step(h).Phi * vertices_;
-  const auto at = [&](double s) -> Matrix { return (flow_.A() * s).exp() * vertices_; };
+  const auto at = [&](double s) -> Matrix { return (flow_.N() * s).exp() * vertices_; };
   const auto lawMargin = [&](const Matrix& E, double s) {
     const LawValue law = lawAt(E, t_ + s);
     return signedMargin(law.holds(), law.lhs - law.rhs);

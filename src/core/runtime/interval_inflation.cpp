@@ -57,11 +57,20 @@ Matrix fadingGain(const Matrix& N, const Matrix& L, double T_f) {
   return (Matrix::Identity(n, n) - A).inverse() * G;  // (I - A)⁻¹ ≥ 0: the tail folded in
 }
 
-SamplingErrorBound::SamplingErrorBound(const ObserverConfig& config)
-    : T_f_(1.0 / (kFadingDecayShare * -spectralAbscissa(config.cuio.N))) {
+SamplingErrorBound::SamplingErrorBound(const ObserverConfig& config) {
   const Matrix& N = config.cuio.N;
-  G_f_ = fadingGain(N, config.cuio.L, T_f_);  // throws for N not Hurwitz (checked first)
   const long n = N.rows(), p = config.plant.p();
+  delta_ = Vector::Zero(p);
+  delta_bar_ = Vector::Zero(p);
+  recent_ = Matrix::Zero(p, kRobustSteps);
+  robust_bar_ = Vector::Zero(p);
+  if (config.domain == DesignDomain::kDiscrete) {  // the exact sampled model: no chord error
+    G_f_ = Matrix::Zero(n, p);
+    unit_ = Vector::Zero(n);
+    return;
+  }
+  T_f_ = 1.0 / (kFadingDecayShare * -spectralAbscissa(N));
+  G_f_ = fadingGain(N, config.cuio.L, T_f_);  // throws for N not Hurwitz (checked first)
   if (config.reset.A_R.size() > 0) {
     H_abs_ = config.H.cwiseAbs();
     const Matrix I = Matrix::Identity(n, n);
@@ -71,10 +80,6 @@ SamplingErrorBound::SamplingErrorBound(const ObserverConfig& config)
   lambda_ = 0.5 / Eigen::SelfAdjointEigenSolver<Matrix>(P).eigenvalues().maxCoeff();
   P_abs_ = P.cwiseAbs();
   unit_ = P.inverse().diagonal().cwiseMax(0.0).cwiseSqrt();
-  delta_ = Vector::Zero(p);
-  delta_bar_ = Vector::Zero(p);
-  recent_ = Matrix::Zero(p, kRobustSteps);
-  robust_bar_ = Vector::Zero(p);
 }
 
 void SamplingErrorBound::restart() {

@@ -24,15 +24,15 @@ double weight(long count, double dt, double window) {
 
 }  // namespace
 
-double noiseGateWindow(const Matrix& N) {
-  const double alpha = spectralAbscissa(N);
+double noiseGateWindow(const ObserverConfig& config) {
+  const double alpha = errorDecayRate(config);
   return alpha < 0.0 && std::isfinite(alpha) ? 0.25 / -alpha : 1.0;  // T_g = 1 / (4 |α(N)|)
 }
 
 NoiseEstimator::NoiseEstimator(const ObserverConfig& config, double window)
     : config_(config),
       window_(window),
-      gate_window_(noiseGateWindow(config.cuio.N)),
+      gate_window_(noiseGateWindow(config)),
       hold_time_(16.0 * gate_window_) {  // 4 / |α(N)|: the outlier's tail is down to e^{-4}
   if (!(std::isfinite(window) && window > 0.0))
     throw Error(ErrorKind::kConfig, "noise_sigma_window",

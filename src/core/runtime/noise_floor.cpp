@@ -5,6 +5,7 @@
 
 #include "reset_uio/core/common/errors.h"
 #include "core/numerics/lyapunov.h"
+#include "reset_uio/core/runtime/sampled_noise.h"
 
 namespace reset_uio {
 
@@ -30,7 +31,9 @@ double autoResetFloor(const ObserverConfig& config, double noise_sigma, double k
     throw Error(ErrorKind::kConfig, "reset_floor_kappa",
                 "must be a finite number > 0, got " + std::to_string(kappa));
   if (noise_sigma == 0.0) return 0.0;
-  const Matrix Sigma = stationaryErrorCovariance(config.cuio.N, config.cuio.L, noise_sigma);
+  const Matrix Sigma = config.domain == DesignDomain::kDiscrete  // Σ of the sampled error at h₀
+                           ? Matrix(noise_sigma * noise_sigma * estimateNoiseCovariance(config, config.period()))
+                           : stationaryErrorCovariance(config.cuio.N, config.cuio.L, noise_sigma);
   return kappa * (config.reset.P * Sigma).trace();  // V_floor = κ trace(P Σ)
 }
 

@@ -44,16 +44,16 @@ void EstimatorOptions::validate(int n) const {
 SampledEstimator::SampledEstimator(const ObserverConfig& config, const EstimatorOptions& options)
     : config_(config),
       options_(options),
-      observer_(config.cuio, config.plant.C, config.reset.A_R),
-      baseline_(config.cuio, config.plant.C),
-      supervisor_(config.cuio.N, config.reset.P, config.reset.F, config.H, options.supervisor),
+      observer_(config, true),
+      baseline_(config, false),
+      supervisor_(config, options.supervisor),
       t_last_reset_(std::numeric_limits<double>::quiet_NaN()) {
   if (options_.x_hat0.size() == 0) options_.x_hat0 = Vector::Zero(n());
   const EstimatorOptions first = options_;
   commit(first, derive(first));  // the start-up options by the same checks as any change
   x_hat_ = options_.x_hat0;
   x_hat_baseline_ = options_.x_hat0;
-  vertex_flow_ = CachedDiscretizer(config_.cuio.N, Matrix::Zero(n(), 0));
+  vertex_flow_ = ObserverFlow(config_, FlowInputs::kNone);
   sampling_ = SamplingErrorBound(config_);  // N Hurwitz (ObserverConfig::validate)
   noise_term_ = NoiseIntervalTerm(config_);
 }
@@ -310,7 +310,7 @@ EstimatorStep SampledEstimator::advance(const Sample& sample, const Vector& u) {
   const double dt = sample.t - t_last_;
   baseline_.flow(dt, u, y_last_, sample.y);   // (C-Obs), u held, y linear between samples
   const DiscreteStep& whole = vertex_flow_.step(dt);
-  vertex_work_.noalias() = whole.Phi * baseline_vertices_;  // the C-UIO's e_vi ← e^{N dt} e_vi
+  vertex_work_.noalias() = whole.Phi * baseline_vertices_;  // the C-UIO's e_vi ← e^{N dt} e_vi (or N(dt) e_vi)
   baseline_vertices_.swap(vertex_work_);
   sampling_.addStep(dt, sample.y, y_last_, y_before_, dt_last_, noiseSigmaInUse(), options_.interval_noise_k);
   if (options_.interval_noise_k > 0.0 && noiseSigmaInUse() > 0.0) noise_term_.addStep(dt);  // Σ₁ at the period

@@ -5,6 +5,7 @@
 
 #include "reset_uio/core/common/errors.h"
 #include "core/numerics/lyapunov.h"
+#include "reset_uio/core/observer/observer_flow.h"
 
 namespace reset_uio {
 
@@ -16,6 +17,8 @@ constexpr double kPeriodTolerance = 0.05;  // relative move of h̄ before the mo
 DiscreteStep noiseStep(const ObserverConfig& config, double h) {
   if (!(std::isfinite(h) && h > 0.0))
     throw Error(ErrorKind::kInput, "dt", "the sample period must be finite and > 0");
+  if (config.domain == DesignDomain::kDiscrete)  // ε_{k+1} = N(h) ε_k + L(h) n_k: Γ₀ = L, Γ₁ = 0
+    return ObserverFlow(config, FlowInputs::kOutput).step(h);
   return discretize(config.cuio.N, config.cuio.L, h);  // y linear: Γ₀, Γ₁
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/common/number_text.h"
 #include "reset_uio/core/observer/hull_interval.h"
 #include "reset_uio/core/model/initial_box.h"
 #include "reset_uio/core/observer/reset_observer.h"
@@ -56,6 +57,10 @@ Vector signalAt(const SignalFn& fn, double t, long size, const char* name) {
 
 SimulationResult simulate(const ObserverConfig& config, const SimulationOptions& options) {
   const long n = config.plant.n(), q = config.plant.q(), m = config.plant.m();
+  if (config.domain == DesignDomain::kDiscrete)  // its map exists at the sample instants only
+    throw Error(ErrorKind::kConfig, "domain",
+                "a discrete design (" + formatShort(config.sample_rate) +
+                    " Hz) runs on samples: simulate it with --sample-rate (simulateSampled), not the exact path");
   options.validate(static_cast<int>(n));
   const Matrix& C = config.plant.C;
   // x̂(0) given (empty = 0), or from y(0) = C x(0) without noise (σ = 0: the face through y(0))

@@ -6,6 +6,10 @@
 // with Q = P A_R, F indefinite, (LMI-stab3) with the best tau_w — and that the observer's
 // jump (R-Obs) gives e+ = H e with H = A_R - A_R M + M. Eigenvalues in double precision;
 // no SDP solve, a few microseconds for the paper example.
+// A discrete design (domain: discrete) is checked in its own time: N Schur, N = MΦ - KC,
+// MΓ_v = 0 and LC - MΦ + NM = 0 on the plant sampled at 1/sample_rate (UIO-Cond_d),
+// (LMI-stab1_d) at the certified periods of ± sample_jitter and, with jitter, the gap bound
+// between them (jitter_gaps, lmi_design.h's jitterCertificateGap).
 #include <string>
 #include <vector>
 

@@ -11,6 +11,16 @@
 // t > margin and the eigenvalue re-check of the three LMIs in double precision agrees.
 // LmiOptions::objective picks another solution of the same LMIs after that solve
 // (max_sector: min trace F; min_jump: min ‖PH‖₂; both keeping t ≥ θ t*): lmi_sdp.h.
+//
+// Discrete flow (sampled data, discrete_uio_design.h; Theorem1Data::N_samples non-empty):
+// ε_{k+1} = N_i ε_k over a period h_i, and LMI-stab1 becomes, for every sample i,
+//   (LMI-stab1_d)  V_{k+1} ≤ ρ_i V_k - h_i ε_kᵀFε_k,  ρ_i = e^{-λ_f h_i}
+//   (λ_f and F keep their 1/s: the sample's share of the continuous V' ≤ -λ_f V - εᵀFε, so a
+//   grid and a sector of the continuous design mean the same here and τ_f = h_i),
+//   i.e. ρ_i P - h_i F - N_iᵀPN_i ≻ 0, posed by its Schur complement
+//   [[ρ_i P - h_i F, N_iᵀP], [P N_i, P]] - tI ⪰ 0,   one block per period, common P and F.
+// LMI-stab2 and LMI-stab3 (the jump, algebraic) are unchanged. A larger λ_f is a smaller
+// ρ_i, so skip_implied stays exact.
 
 #include <cstdint>
 #include <functional>
@@ -101,6 +111,11 @@ struct Theorem1Margins {
 };
 Theorem1Margins theorem1Margins(const Matrix& N, const Matrix& P, const Matrix& F,
                                 const Matrix& H, const LmiGridPoint& point);
+// The discrete flow (LMI-stab1_d): lmi1 = min_i λ_min(ρ_i P - h_i F - N_iᵀPN_i), ρ_i = e^{-λ_f h_i};
+// lmi2 and p as above. N_samples and periods of equal size ≥ 1.
+Theorem1Margins theorem1MarginsDiscrete(const std::vector<Matrix>& N_samples,
+                                        const std::vector<double>& periods, const Matrix& P,
+                                        const Matrix& F, const Matrix& H, const LmiGridPoint& point);
 
 constexpr double kMinPConditionRatio = 1e-8;
 // Why a solution with SDP margin t and re-checked margins m is not a certificate of
@@ -127,10 +142,46 @@ struct LmiSolution {
 };
 
 // The matrices of the C-UIO the LMIs need (uio_design.h): N, M, E and C.
+// Discrete flow: N_samples[i] = N(h_i) = MΦ(h_i) - KC at periods[i] (discreteCuioAt), and
+// N the nominal discrete N (one of them); empty N_samples = the continuous Theorem 1.
 struct Theorem1Data {
   Matrix N, M, E, C;
-  void validate() const;  // shapes, finite, N Hurwitz, E full column rank (for Q = R E⁺)
+  std::vector<Matrix> N_samples{};
+  std::vector<double> periods{};  // seconds, > 0, one per N_samples entry
+  bool discrete() const { return !N_samples.empty() || !periods.empty(); }
+  // Shapes, finite, E full column rank (for Q = R E⁺); N Hurwitz (continuous) or N and every
+  // N_i Schur and h_i > 0 (discrete), errors naming "N", "N_samples[i]" or "periods[i]".
+  void validate() const;
 };
+
+// Theorem 1's margins of a solution on the data's flow (continuous or discrete).
+Theorem1Margins theorem1Margins(const Theorem1Data& data, const Matrix& P, const Matrix& F,
+                                const Matrix& H, const LmiGridPoint& point);
+
+// Sample-time jitter: the periods h(1 - jitter), h(1 + jitter) and `inner` equally spaced
+// points between them, ascending. Error(kConfig, "jitter"/"inner"/"h") unless h > 0,
+// 0 ≤ jitter < 1, inner ≥ 0 (jitter = 0: the single period h).
+std::vector<double> jitterPeriods(double h, double jitter, int inner);
+
+// Does the common-P certificate on the grid periods cover every h in [h_min, h_max]?
+// W(h) = ρ(h)P - hF - N(h)ᵀPN(h), N(h) = MΦ(h) - KC. Every h of a gap [h_a, h_b] between
+// consecutive grid periods is within δ = (h_b - h_a)/2 of one end, say h_a:
+// ‖Φ(h) - Φ(h_a)‖₂ ≤ ‖A‖e^{‖A‖h_max}δ, so
+//   ‖N(h) - N(h_a)‖₂ ≤ Δ := ‖M‖‖A‖e^{‖A‖h_max}δ,
+//   |ρ(h) - ρ(h_a)| ≤ λ_f e^{-λ_f h_a} δ,
+//   W(h) ⪰ W(h_a) - (2‖PN(h_a)‖Δ + ‖P‖Δ² + |ρ(h) - ρ(h_a)|‖P‖ + |h - h_a|‖F‖) I.
+// covered ⇔ on every gap, λ_min(W) at each end exceeds its remainder.
+struct JitterCertificate {
+  bool covered = false;
+  double grid_margin = 0.0;      // min over the grid periods of λ_min(W(h_i))
+  double remainder_bound = 0.0;  // max over the gaps of the remainder above
+  double worst_gap = 0.0;        // min over the gaps of (margin at its better end - remainder)
+};
+// A (continuous plant matrix), M, N_samples[i] = N(periods[i]) on the periods ascending.
+JitterCertificate jitterCertificateGap(const Matrix& A, const Matrix& M,
+                                       const std::vector<Matrix>& N_samples,
+                                       const std::vector<double>& periods, const Matrix& P,
+                                       const Matrix& F, double lambda_f);
 
 // One grid point. Throws only on malformed data; an infeasible point is a result.
 LmiSolution solveTheorem1(const Theorem1Data& data, const LmiGridPoint& point,

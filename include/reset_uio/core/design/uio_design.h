@@ -9,6 +9,7 @@
 
 #include "reset_uio/core/model/cuio_design.h"
 #include "reset_uio/core/model/linear_system.h"
+#include "reset_uio/core/observer/observer_config.h"
 
 namespace reset_uio {
 
@@ -27,12 +28,28 @@ struct GainSpec {
   bool initial_vertices = false;        // W₀ over the box corners, not uniform on the box
 };
 
+// The gain of a discrete design (discrete_uio_design.h says what each method computes).
+struct DiscreteGainSpec {
+  enum class Method { kLqr, kMinVariance, kDeadbeat, kGiven };
+  Method method = Method::kMinVariance;
+  Matrix Q, R;          // kLqr weights of the dual DARE (empty = identity)
+  Matrix K;             // kGiven
+  Vector noise_sigma;   // kMinVariance: σ_j of w per output (size p), or size 1 = all outputs
+  bool choose_Y = true; // kMinVariance: Y chosen with K (minVarianceY); false: the given Y
+};
+
 // The plant file's design input, typed (parsePlantConfig, config_io.h): the plant and its
-// uio: section.
+// uio: section. uio/domain: discrete asks for the discrete UIO of the plant sampled at
+// uio/sample_rate (Hz), certified for periods within ± uio/sample_jitter (relative), with
+// uio/gain read as a DiscreteGainSpec (methods lqr, min_variance, deadbeat, given).
 struct PlantConfig {
   LinearSystem sys;
   Matrix Y;
   GainSpec gain;
+  DesignDomain domain = DesignDomain::kContinuous;
+  double sample_rate = 0.0, sample_jitter = 0.0;
+  DiscreteGainSpec discrete_gain;
+  double period() const { return sample_rate > 0.0 ? 1.0 / sample_rate : 0.0; }
 };
 
 // Conditioning limits of CD, whose pseudo-inverse builds E: above kCdWarnCondition the
@@ -63,6 +80,10 @@ Matrix uioE(const LinearSystem& sys, const Matrix& Y);
 
 // LQR on the dual: X solves the CARE for ((MA)ᵀ, Cᵀ, Q, R), K = X Cᵀ R⁻¹.
 Matrix lqrObserverGain(const Matrix& MA, const Matrix& C, const Matrix& Q, const Matrix& R);
+
+// (UIO-Cond)'s M, N, G, L for a given K, unchecked: also the discrete C-UIO's on the sampled
+// plant (A, B) = (Φ, Γ_u), discrete_uio_design.h. Error(kSize/kNonFinite, "K").
+CuioDesign cuioMatrices(const LinearSystem& sys, const Matrix& Y, const Matrix& E, const Matrix& K);
 
 // Completes (UIO-Cond) for a given K: N, G, L. Throws kNotHurwitz if N is not Hurwitz.
 CuioDesign cuioFromGain(const LinearSystem& sys, const Matrix& Y, const Matrix& E,

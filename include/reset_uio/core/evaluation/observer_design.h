@@ -1,11 +1,15 @@
 #pragma once
 // The design pipeline of `ruio_design design`, as one core function a test can call:
-//   1. the C-UIO of (UIO-Cond) from the plant's uio: section (uio_design.h);
-//   2. Theorem 1 (τ_f = 1) at every point of the (λ_f, λ_j, τ_j) grid (lmi_design.h);
+//   1. the C-UIO of (UIO-Cond) from the plant's uio: section (uio_design.h), or with
+//      uio/domain: discrete the discrete UIO (UIO-Cond_d) at the plant's sample_rate
+//      (discrete_uio_design.h);
+//   2. Theorem 1 (τ_f = 1) at every point of the (λ_f, λ_j, τ_j) grid (lmi_design.h): for a
+//      discrete design (LMI-stab1_d) at the periods of ± uio/sample_jitter, one common P, F;
 //   3. the feasible points with F indefinite (a jump sector exists) ranked by the Monte
 //      Carlo comparison with the C-UIO (monte_carlo.h) under a RankCriterion;
 //   4. the best as an ObserverConfig (its notes carry the margins, LMI-stab3 verdict and
 //      Monte Carlo summary written to observer.yaml).
+// A discrete design needs the sampled Monte Carlo at its own rate: Error(kConfig, "sample_rate").
 // No grid point feasible, or none with F indefinite: Error(kInfeasible, "lmi/grid"), after
 // the stages' callbacks have seen the grid (so a caller can still report it).
 #include <functional>
@@ -82,5 +86,7 @@ void chooseDesign(const PlantConfig& plant, const DesignOptions& options, size_t
 // The R-UIO of one grid solution on the plant: (P, F, A_R, λ's, t) and H from the solution.
 ObserverConfig observerConfigFor(const LinearSystem& plant, const CuioDesign& cuio,
                                  const LmiSolution& solution);
+// ... in the plant file's domain: a discrete design also carries its sample_rate and jitter.
+ObserverConfig observerConfigFor(const PlantConfig& plant, const CuioDesign& cuio, const LmiSolution& solution);
 
 }  // namespace reset_uio

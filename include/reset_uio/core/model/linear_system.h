@@ -35,7 +35,15 @@ int numericalRank(const Matrix& M);
 double spectralAbscissa(const Matrix& M);
 bool isHurwitz(const Matrix& M);
 
+// Largest modulus of the eigenvalues; Schur (discrete-time stable) ⇔ < 1.
+double spectralRadius(const Matrix& M);
+bool isSchur(const Matrix& M);
+
 // PBH test: (C, A) detectable ⇔ rank([λI - A; C]) = n for every eigenvalue λ, Re λ ≥ 0.
 bool isDetectable(const Matrix& A, const Matrix& C);
+
+// Discrete PBH test: (C, A) detectable ⇔ rank([λI - A; C]) = n for every eigenvalue λ
+// with |λ| ≥ 1 (the modes of x_{k+1} = A x_k that do not decay).
+bool isDetectableDiscrete(const Matrix& A, const Matrix& C);
 
 }  // namespace reset_uio

@@ -16,6 +16,11 @@ struct DiscreteStep {
 // Precondition: h ≥ 0 finite; A square, B with A.rows() rows.
 DiscreteStep discretize(const Matrix& A, const Matrix& B, double h);
 
+// The sampled plant x_{k+1} = Φ x_k + Γ_u u_k + Γ_v v_k, y_k = C x_k with u, v held over
+// each period h (exact ZOH): {A = Φ, B = Γ_u, C, D = Γ_v}, [Γ_u Γ_v] = ∫₀ʰ e^{As} ds [B D]
+// from one exponential of [A, [B D]]. Error(kInput, "h") unless h > 0 finite; sys.validate().
+LinearSystem zohDiscretize(const LinearSystem& sys, double h);
+
 // Keeps the last step's matrices: a stream at a fixed rate pays one exponential in all.
 class CachedDiscretizer {
  public:

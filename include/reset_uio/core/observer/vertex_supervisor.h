@@ -14,10 +14,14 @@
 //   (lyap-trm2), so Theorem 3's argument holds). flowToEvent locates the first allowed instant.
 // Use per sample: flow(dt); d = decide(); if (d.reset) jump();  The node (SampledEstimator)
 // and the offline simulator use flowToEvent() instead, which locates the reset instant
-// inside the step.
+// inside the step. A discrete design (observer_flow.h) flows e_vi ← N(h) e_vi per sample
+// and is supervised at the sample instants only (Theorems 2-3 in discrete time: V_i(k) ≤
+// (1 - ε) V_i(τ_k)): flowToEvent then flows the whole sample.
 #include <vector>
 
 #include "reset_uio/core/numerics/discretization.h"
+#include "reset_uio/core/observer/observer_config.h"
+#include "reset_uio/core/observer/observer_flow.h"
 #include "reset_uio/core/model/initial_box.h"  // the vertex errors e_vi(0) initialize() takes
 #include "reset_uio/core/model/reset_law.h"
 
@@ -49,6 +53,8 @@ class VertexSupervisor {
  public:
   VertexSupervisor(const Matrix& N, const Matrix& P, const Matrix& F, const Matrix& H,
                    SupervisorOptions options = {});
+  // The design's N (in its domain), P, F and H.
+  VertexSupervisor(const ObserverConfig& config, SupervisorOptions options = {});
 
   // Starts at time t0 with the vertex errors as columns (n×N_v) and no reset yet.
   void initialize(const Matrix& vertex_errors, double t0 = 0.0);
@@ -57,6 +63,7 @@ class VertexSupervisor {
   void jump();                      // e_vi ← H e_vi, k ← k + 1, τ per the re-arm rule
   // Flows at most h seconds, stopping at the first reset instant inside the step (located
   // to `time_tol` by a bracketing root finder, event_location.h); returns the time flowed.
+  // Discrete: the whole sample (a reset only at its end).
   // decide() is then due. No heap allocation when no event falls inside the step (laws 1, 2).
   double flowToEvent(double h, double time_tol = 1e-10);
 
@@ -92,7 +99,7 @@ class VertexSupervisor {
 
   Matrix P_, F_, H_;
   SupervisorOptions options_;
-  CachedDiscretizer flow_;   // of N (no input)
+  ObserverFlow flow_;        // of N (no input), in the design's domain
   Matrix vertices_;
   double t0_ = 0.0, t_ = 0.0, tau_ = 0.0;
   bool tau_armed_ = false, need_exit_ = false;

@@ -26,6 +26,9 @@
 // Assumption: y is C² within each step and the sampled δ_k bounds the step's chord error
 // (the rate resolves y's curvature); under it the bound is rigorous. It stays bounded:
 // the jump's part decays between jumps, and |H| of the paper example is ≈ a projection.
+// A discrete design (observer_flow.h) has no sampling term (zero): its map is the plant's
+// exact sampled model for u and v held over each step (zero-order hold), so the hull is exact
+// there; v varying inside a step leaks M Γ_v-orthogonal terms that this does not bound.
 //
 // Noise term. n_k ~ N(0, σ² I) white on each sampled y: the C-UIO's noise part (noise_estimate.h)
 //   ζ_{k+1} = Φ ζ_k + (Γ₀ - Γ₁) n_k + Γ₁ n_{k+1},  ξ_k = ζ_k - Γ₁ n_k,

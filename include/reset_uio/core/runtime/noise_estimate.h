@@ -77,8 +77,9 @@ constexpr long kNoiseMinSamples = 50;               // used samples before σ̂ 
 constexpr double kNoiseGateDelta = 0.01;           // δ: transient share of ‖r‖² allowed
 constexpr double kNoiseOutlier = 16.0;              // s > kNoiseOutlier · v is an outlier
 
-// T_g of the gate's EWMAs S, B: 1 / (4 |α(N)|), α(N) = max Re λ(N) (1 s if N is not Hurwitz).
-double noiseGateWindow(const Matrix& N);
+// T_g of the gate's EWMAs S, B: 1 / (4 |α|), α = errorDecayRate (max Re λ(N), or ln ρ(N) / h₀
+// for a discrete design; 1 s if the error does not decay).
+double noiseGateWindow(const ObserverConfig& config);
 
 // R₁ = E[r rᵀ] / σ² of the sampled C-UIO at period h (above): residualCovariance, sampled_noise.h.
 

@@ -6,6 +6,8 @@
 // so VertexSupervisor allows a reset only while max_i V_i > V_floor (SupervisorOptions::v_floor).
 // σ is taken as the intensity of continuous white noise (as in the `gain` objective, §2.7);
 // sampled noise of std σ at f Hz has intensity σ²/f, which κ absorbs (chosen at 100 Hz).
+// A discrete design has the sampled error's own Σ = σ² Σ₁ at its period h₀ (sampled_noise.h):
+// V_floor = κ E[eᵀPe] at stationarity.
 #include "reset_uio/core/observer/observer_config.h"
 
 namespace reset_uio {
@@ -17,7 +19,7 @@ constexpr double kDefaultResetFloorKappa = 1.0;
 // or not finite; the Lyapunov solver's errors otherwise.
 Matrix stationaryErrorCovariance(const Matrix& N, const Matrix& L, double noise_sigma);
 
-// κ · trace(P Σ) with the config's N, L and P; 0 for σ = 0. Error naming noise_sigma or
+// κ · trace(P Σ) with the config's N, L and P (discrete: Σ = σ² Σ₁(h₀)); 0 for σ = 0. Error naming noise_sigma or
 // reset_floor_kappa (κ must be finite and > 0).
 double autoResetFloor(const ObserverConfig& config, double noise_sigma, double kappa);
 

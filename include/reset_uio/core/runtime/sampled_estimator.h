@@ -183,7 +183,7 @@ class SampledEstimator {
   double unit_floor_ = 0.0;               // trace(P Σ) at σ = 1: V_floor = κ σ̂² unit_floor_
   double t_floor_update_ = 0.0;
   bool floor_from_estimate_ = false;      // v_floor was set from σ̂ (at t_floor_update_)
-  CachedDiscretizer vertex_flow_;         // of N: the C-UIO's vertices, the sampling bound's flow
+  ObserverFlow vertex_flow_;              // of N: the C-UIO's vertices, in the design's domain
   Matrix baseline_vertices_, vertex_work_;
   SamplingErrorBound sampling_;
   NoiseIntervalTerm noise_term_;

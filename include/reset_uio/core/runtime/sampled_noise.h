@@ -9,6 +9,8 @@
 // and at stationarity, per σ²:
 //   the residual r = y - C x̂ = D_r n_k - C ξ_k:  R₁ = D_r D_rᵀ + C Ξ₁ Cᵀ,  D_r = I + C E - C Γ₁;
 //   the estimate's error x̂ - x = ξ_k + (Γ₁ - E) n_k:  Σ₁ = Ξ₁ + (Γ₁ - E)(Γ₁ - E)ᵀ.
+// A discrete design (observer_flow.h) is the same model with Φ = N(h), Γ₀ = L(h), Γ₁ = 0:
+// ε_{k+1} = N ε_k + L n_k, x̂ - x = ε_k - E n_k, r = (I + C E) n_k - C ε_k.
 #include <limits>
 
 #include "reset_uio/core/numerics/discretization.h"

@@ -76,6 +76,8 @@ struct SimulationResult {
   Trajectory trajectory;
 };
 
+// The exact (continuous) path; Error(kConfig, "domain") for a discrete design, which has a
+// map at its sample instants only (simulateSampled runs it).
 SimulationResult simulate(const ObserverConfig& config, const SimulationOptions& options);
 
 }  // namespace reset_uio
