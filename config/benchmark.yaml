@@ -1,5 +1,7 @@
 # ruio_design benchmark config/benchmark.yaml --report=doc/benchmark.md (which estimator for which plant): the
-# C-UIO, the R-UIO (design's pick, the auto reset floor of each sigma) and the Kalman
+# C-UIO, the R-UIO (design's pick, the auto reset floor of each sigma), the sampled-data
+# R-UIO and its C-UIO (the discrete design at the plant's rate: min_variance for noisy cells,
+# deadbeat or the optimal fastest start for noise-free ones) and the Kalman
 # baselines on the same sampled, noisy runs. Per plant: the plant YAML (its monte_carlo:
 # box, the uncertain set and half_width of x_hat0: zero, slab_k), the observer design wrote
 # for it, the rate, the run length, the transient window and the unknown inputs v
@@ -14,6 +16,8 @@ plants:
   - name: paper                  # the paper's example; v enters x1' (D = [-1, 0, 0])
     plant: paper_example_plant.yaml
     observer: paper_benchmark_observer.yaml
+    sampled_observer: paper_sampled_observer.yaml     # the sampled-data R-UIO (sigma > 0 cells)
+    noise_free_observer: paper_noise_free_observer.yaml   # its noise-free design (sigma = 0 cells)
     sample_rate: 100
     t_end: 60
     transient: 10
@@ -26,6 +30,8 @@ plants:
   - name: dc_motor               # v = load torque, N m (0.1 x the paper's amplitudes)
     plant: dc_motor_plant.yaml
     observer: dc_motor_observer.yaml
+    sampled_observer: dc_motor_sampled_observer.yaml     # the sampled-data R-UIO (sigma > 0 cells)
+    noise_free_observer: dc_motor_noise_free_observer.yaml   # its noise-free design (sigma = 0 cells)
     sample_rate: 100
     t_end: 30
     transient: 5
@@ -38,6 +44,8 @@ plants:
   - name: vehicle_lateral        # v = crosswind force, kN (0.2 x the paper's amplitudes)
     plant: vehicle_lateral_plant.yaml
     observer: vehicle_lateral_observer.yaml
+    sampled_observer: vehicle_lateral_sampled_observer.yaml     # the sampled-data R-UIO (sigma > 0 cells)
+    noise_free_observer: vehicle_lateral_noise_free_observer.yaml   # its noise-free design (sigma = 0 cells)
     sample_rate: 100
     t_end: 30
     transient: 5

@@ -23,6 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_run import plt  # noqa: E402  (matplotlib with the Agg backend)
 
 STYLE = {"C-UIO": ("tab:orange", "s"), "R-UIO": ("tab:blue", "o"),
+         "sampled C-UIO": ("tab:brown", "D"), "sampled R-UIO": ("tab:purple", "P"),
          "augmented KF": ("tab:green", "^"), "GDM": ("tab:red", "v")}
 FLOOR = 1e-6  # relative to a panel's largest value
 ROWS = [("transient_l2", "transient ‖e‖₂"), ("steady_rms", "steady RMS ‖e‖"), ("v_hat_rms", "v̂ RMS error")]

@@ -43,7 +43,7 @@ int readQueueSize(const YAML::Node& node, const std::string& key, const std::str
 // The observer.yaml sections only, so node-only keys never reach the core loader.
 YAML::Node observerSections(const YAML::Node& root) {
   YAML::Node sections(YAML::NodeType::Map);
-  for (const char* key : {"plant", "uio", "reset", "notes"})
+  for (const char* key : {"plant", "uio", "reset", "notes", "domain", "sample_rate", "sample_jitter"})
     if (root[key]) sections[key] = root[key];
   return sections;
 }

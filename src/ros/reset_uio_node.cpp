@@ -272,7 +272,7 @@ void ResetUioNode::onEstimated(const ProcessedSample& s) {
       ROS_WARN_THROTTLE(kLogPeriod, "reset_uio_node: waiting for u on %s (B != 0)", uTopics().c_str());
     return reject(step, "y");
   }
-  if (step.reason == RejectReason::kGap) {
+  if (step.reason == RejectReason::kGap || step.reason == RejectReason::kOffRate) {
     diagnostics_.countRejected(step.reason);
     ROS_WARN_STREAM_THROTTLE(kLogPeriod, "reset_uio_node: " << step.detail << ": reinitialised");
   }

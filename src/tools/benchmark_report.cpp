@@ -35,7 +35,40 @@ const EstimatorCellMetrics* find(const BenchmarkCell& c, const std::string& name
   return nullptr;
 }
 
-bool isKalman(const std::string& name) { return name != "C-UIO" && name != "R-UIO"; }
+bool isKalman(const std::string& name) { return name == "augmented KF" || name == "GDM"; }
+
+constexpr double kGdmFactor = 1.05;  // the sampled R-UIO's goals: within 5 % of GDM
+
+// Per plant, the sampled R-UIO's goals against GDM, its own C-UIO and the augmented KF:
+// noise-free transient ≤ 1.05× GDM's; σ > 0 steady RMS ≤ 1.05× GDM's and transient ≤ GDM's;
+// never worse than its C-UIO (transient and steady, 2 % tolerance on the steady RMS);
+// transient within 2× of the augmented KF's. Empty without the sampled columns.
+std::string sampledGoals(const BenchmarkRun& run, const BenchmarkPlant& plant) {
+  int free_cells = 0, free_ok = 0, noisy = 0, steady_ok = 0, transient_ok = 0, cells = 0, own_ok = 0, kf_ok = 0;
+  for (const BenchmarkCell* c : plantCells(run, plant.name)) {
+    const EstimatorCellMetrics *r = find(*c, "sampled R-UIO"), *b = find(*c, "sampled C-UIO"), *g = find(*c, "GDM"),
+                               *kf = find(*c, "augmented KF");
+    if (!r || !b || !g || !kf) continue;
+    ++cells;
+    own_ok += r->transient_l2 <= b->transient_l2 * (1.0 + 1e-9) && r->steady_rms <= kSteadyRmsTolerance * b->steady_rms;
+    kf_ok += r->transient_l2 <= kKalmanFactor * kf->transient_l2;
+    if (c->noise_sigma == 0.0) {
+      ++free_cells;
+      free_ok += r->transient_l2 <= kGdmFactor * g->transient_l2;
+      continue;
+    }
+    ++noisy;
+    steady_ok += r->steady_rms <= kGdmFactor * g->steady_rms;
+    transient_ok += r->transient_l2 <= g->transient_l2;
+  }
+  if (cells == 0) return "";
+  std::ostringstream out;
+  out << "Sampled R-UIO: noise-free transient ≤ 1.05× GDM's in " << free_ok << "/" << free_cells
+      << "; σ > 0: steady RMS ≤ 1.05× GDM's in " << steady_ok << "/" << noisy << ", transient ≤ GDM's in "
+      << transient_ok << "/" << noisy << "; never worse than its C-UIO in " << own_ok << "/" << cells
+      << "; transient within 2× of the augmented KF's in " << kf_ok << "/" << cells << ".";
+  return out.str();
+}
 
 // Per plant: in how many cells the R-UIO's transient ‖e‖₂ beats the C-UIO's, its steady RMS
 // stays within 2 % of the C-UIO's, and (with Kalman columns) its transient ‖e‖₂ is within 2×
@@ -61,6 +94,8 @@ std::string winCounts(const BenchmarkRun& run, const BenchmarkPlant& plant) {
       << " cells, steady RMS within 2 % of the C-UIO's in " << quiet << "/" << cells;
   if (with_kalman) out << ", transient ‖e‖₂ within 2× of the better Kalman filter's in " << near_kalman << "/" << with_kalman;
   out << ".";
+  const std::string sampled = sampledGoals(run, plant);
+  if (!sampled.empty()) out << " " << sampled;
   return out.str();
 }
 
@@ -84,7 +119,8 @@ std::string fullTable(const BenchmarkRun& run, const BenchmarkPlant& plant) {
     for (const EstimatorCellMetrics& e : c->estimators)
       md << "| " << c->signal << " | " << formatShort(c->noise_sigma) << " | " << e.estimator << " | "
          << number(e.transient_l2) << " | " << number(e.transient_l2_max) << " | " << number(e.steady_rms) << " | "
-         << number(e.v_hat_rms) << " | " << (e.estimator == "R-UIO" ? formatShort(e.resets) : "-") << " | "
+         << number(e.v_hat_rms) << " | "
+         << (e.estimator == "R-UIO" || e.estimator == "sampled R-UIO" ? formatShort(e.resets) : "-") << " | "
          << formatFixed(e.cpu_us_per_sample, 2) << " |\n";
   return md.str();
 }

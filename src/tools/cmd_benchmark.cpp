@@ -87,7 +87,7 @@ int run(const std::vector<std::string>& args) {
   if (cli.has("trials")) run.suite.options.trials = static_cast<int>(cli.getInt("trials", 1, 1, 1000000));
   run.command = "ruio_design benchmark";
   for (const std::string& a : args) run.command += " " + a;
-  const std::vector<BenchmarkEstimatorKind> kinds = defaultBenchmarkEstimators();
+  const std::vector<BenchmarkEstimatorKind> kinds = benchmarkEstimatorsFor(run.suite.plants);
   for (const BenchmarkEstimatorKind& k : kinds) run.estimators.push_back(k.name);
 
   int total = 0;

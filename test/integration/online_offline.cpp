@@ -124,6 +124,10 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
   std::string observer, params, plant_file;
   ASSERT_TRUE(pnh.getParam("observer", observer) && pnh.getParam("params", params) &&
               pnh.getParam("plant", plant_file));
+  // A discrete design (online_offline_discrete.test) has no exact path: simulate runs it on the
+  // samples (--sample-rate), where its resets fall on the very sample stamps.
+  bool sampled = false;
+  pnh.param("sampled", sampled, false);
   const std::string tool = findTool();
   ASSERT_FALSE(tool.empty()) << "ruio_design not found on CMAKE_PREFIX_PATH";
   const Stream stream = paperStream(plant_file);
@@ -197,7 +201,9 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
   std::map<std::string, double> worst_of;
   for (const auto& [prefix, count] : kBlocks) {
     ASSERT_EQ(offline[prefix].size(), online[prefix].size()) << prefix;
-    ASSERT_GT(online[prefix].size(), 900u) << prefix;
+    // v̂ is given once the vertex bound says the transient is over: 2.7 s into the discrete
+    // design's run (its quiet gain is slower), 0.1 s into the continuous one's.
+    ASSERT_GT(online[prefix].size(), prefix == "v_hat_" && sampled ? 700u : 900u) << prefix;
     double& w = worst_of[prefix];
     for (const auto& [t, x] : online[prefix]) {
       const auto it = offline[prefix].find(t);
@@ -218,13 +224,13 @@ TEST(OnlineOffline, NodeEqualsReplayAndSimulate) {
   // offline, exact: reset instants located inside a step
   const nlohmann::json sim = nlohmann::json::parse(runCommand(
       tool + " simulate " + observer + " --x0=-5,-5,10 --box-lower=-5,-5,10 --box-upper=-5,5,10"
-             " --xhat0=0,0,0 --t-end=10 --dt=0.01 --json"));  // x_hat0 as in the node's params
+             " --xhat0=0,0,0 --t-end=10 --dt=0.01 --json" + (sampled ? " --sample-rate=100" : "")));
   const auto& times = sim["reset"]["reset_times"];
   ASSERT_GE(times.size(), 1u);
   ASSERT_EQ(times.size(), resets.size());
   double worst_instant = 0.0;
   for (size_t k = 0; k < resets.size(); ++k) {  // the issue asks for one sample period
-    EXPECT_NEAR(resets[k].t, times[k].get<double>(), kH) << "reset " << k + 1;
+    EXPECT_NEAR(resets[k].t, times[k].get<double>(), sampled ? 1e-9 : kH) << "reset " << k + 1;
     worst_instant = std::max(worst_instant, std::abs(resets[k].t - times[k].get<double>()));
   }
   ROS_INFO("online_offline: %zu samples, max |x_hat online - replay| = %.3g (Kalman %.3g, "

@@ -84,11 +84,11 @@ std::vector<DesignCheck> checkObserverDesign(const ObserverConfig& c) {
                     discrete ? "min over the certified periods h_i of min eig(exp(-lambda_f h_i) P - h_i F - N_i'P N_i) must be > 0"
                              : "-max eig(N'P + PN + lambda_f P + F) must be > 0"});
   if (discrete && c.sample_jitter > 0.0) {
-    const Theorem1Data d = theorem1DataOf(c);
-    const JitterCertificate j = jitterCertificateGap(c.plant.A, M, d.N_samples, d.periods, c.reset.P, c.reset.F, pt.lambda_f);
+    const JitterCertificate j = jitterCover(c.plant, c.cuio, c.period(), c.sample_jitter, c.reset.P, c.reset.F, pt.lambda_f);
     checks.push_back({"jitter_gaps", j.covered, j.worst_gap,
-                      "LMI-stab1_d between the certified periods: margin at the grid minus the gap bound "
-                      "(remainder " + formatShort(j.remainder_bound) + ") must be > 0"});
+                      "LMI-stab1_d for every period of sample_rate +- sample_jitter: the margin on " +
+                          std::to_string(j.periods) + " periods minus the gap bound between them (remainder " +
+                          formatShort(j.remainder_bound) + ") must be > 0"});
   }
   checks.push_back({"LMI-stab2", m.lmi2 >= 0.0, m.lmi2,
                     "min eig([[lambda_j P + tau_j F, (Q - QM + PM)'], [Q - QM + PM, P]]) must be >= 0"});

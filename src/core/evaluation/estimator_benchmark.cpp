@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/common/number_text.h"
 #include "reset_uio/core/baselines/kalman_baselines.h"
 #include "reset_uio/core/observer/output_initialization.h"
 #include "reset_uio/core/observer/reset_observer.h"
@@ -33,7 +34,7 @@ Vector trialStart(const TrialInputs& in, const Matrix& C, const Vector& y0) {
 class CuioColumn : public BenchmarkEstimator {
  public:
   CuioColumn(const ObserverConfig& config, const TrialInputs& in)
-      : observer_(config.cuio, config.plant.C), C_(config.plant.C), in_(in) {}
+      : observer_(config, false), C_(config.plant.C), in_(in) {}  // the design's domain
   void process(const Sample& s) override {
     if (started_) observer_.flow(s.t - t_last_, s.u, y_last_, s.y);
     else observer_.initialize(trialStart(in_, C_, s.y), s.y);
@@ -143,6 +144,17 @@ void BenchmarkPlant::validate() const {
                 "must be finite and longer than the transient (the steady RMS needs samples after it)");
   if (signals.empty()) throw Error(ErrorKind::kConfig, plantPath(*this, "signals"), "needs at least one signal");
   monte_carlo.validate(observer.plant.n());
+  for (const std::optional<ObserverConfig>* o : {&sampled_observer, &noise_free_observer}) {
+    if (!*o) continue;
+    const std::string field = plantPath(*this, o == &sampled_observer ? "sampled_observer" : "noise_free_observer");
+    (*o)->validate();
+    if ((*o)->domain != DesignDomain::kDiscrete)
+      throw Error(ErrorKind::kConfig, field, "must be a discrete design (domain: discrete)");
+    if (std::abs((*o)->sample_rate - sample_rate) > 1e-9 * sample_rate)
+      throw Error(ErrorKind::kConfig, field,
+                  "designed for " + formatShort((*o)->sample_rate) + " Hz, the plant is sampled at " +
+                      formatShort(sample_rate) + " Hz");
+  }
   for (const BenchmarkSignal& s : signals) {
     if (s.name.empty()) throw Error(ErrorKind::kConfig, plantPath(*this, "signals"), "a signal without a name");
     if (s.parts.empty())
@@ -164,23 +176,45 @@ void BenchmarkOptions::validate() const {
       throw Error(ErrorKind::kConfig, "noise_sigmas", "every sigma must be finite and >= 0 (units of y)");
 }
 
+using ColumnPtr = std::unique_ptr<BenchmarkEstimator>;
+
 std::vector<BenchmarkEstimatorKind> defaultBenchmarkEstimators() {
-  return {{"C-UIO", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
-             return std::make_unique<CuioColumn>(c, in);
+  return {{"C-UIO", [](const BenchmarkPlant& p, const TrialInputs& in) -> ColumnPtr {
+             return std::make_unique<CuioColumn>(p.observer, in);
            }},
-          {"R-UIO", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
-             return std::make_unique<RuioColumn>(c, in);
+          {"R-UIO", [](const BenchmarkPlant& p, const TrialInputs& in) -> ColumnPtr {
+             return std::make_unique<RuioColumn>(p.observer, in);
            }},
-          {"augmented KF", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
+          {"augmented KF", [](const BenchmarkPlant& p, const TrialInputs& in) -> ColumnPtr {
              AugmentedKalmanOptions o;  // the default q_v and Var v(0) (augmented_kalman.h)
              o.noise_sigma = in.sampling.noise_sigma;
-             return std::make_unique<FilterColumn<AugmentedKalman>>(std::make_unique<AugmentedKalman>(c.plant, o), c,
-                                                                    in);
+             return std::make_unique<FilterColumn<AugmentedKalman>>(
+                 std::make_unique<AugmentedKalman>(p.observer.plant, o), p.observer, in);
            }},
-          {"GDM", [](const ObserverConfig& c, const TrialInputs& in) -> std::unique_ptr<BenchmarkEstimator> {
+          {"GDM", [](const BenchmarkPlant& p, const TrialInputs& in) -> ColumnPtr {
              return std::make_unique<FilterColumn<GillijnsDeMoor>>(
-                 std::make_unique<GillijnsDeMoor>(c.plant, in.sampling.noise_sigma), c, in);
+                 std::make_unique<GillijnsDeMoor>(p.observer.plant, in.sampling.noise_sigma), p.observer, in);
            }}};
+}
+
+std::vector<BenchmarkEstimatorKind> benchmarkEstimatorsFor(const std::vector<BenchmarkPlant>& plants) {
+  std::vector<BenchmarkEstimatorKind> kinds = defaultBenchmarkEstimators();
+  for (const BenchmarkPlant& p : plants)
+    if (!p.sampled_observer) return kinds;
+  const auto after_ruio = kinds.begin() + 2;
+  kinds.insert(after_ruio, {{"sampled C-UIO", [](const BenchmarkPlant& p, const TrialInputs& in) -> ColumnPtr {
+                               return std::make_unique<CuioColumn>(p.sampledFor(in.sampling.noise_sigma), in);
+                             }},
+                            {"sampled R-UIO", [](const BenchmarkPlant& p, const TrialInputs& in) -> ColumnPtr {
+                               return std::make_unique<RuioColumn>(p.sampledFor(in.sampling.noise_sigma), in);
+                             }}});
+  return kinds;
+}
+
+const ObserverConfig& BenchmarkPlant::sampledFor(double noise_sigma) const {
+  if (!sampled_observer)
+    throw Error(ErrorKind::kConfig, "plants/" + name + "/sampled_observer", "missing (the sampled columns need it)");
+  return noise_sigma == 0.0 && noise_free_observer ? *noise_free_observer : *sampled_observer;
 }
 
 TrialInputs benchmarkTrialInputs(const BenchmarkPlant& plant, const BenchmarkSignal& signal, double noise_sigma,
@@ -230,7 +264,7 @@ std::vector<EstimatorCellMetrics> runBenchmarkTrial(const BenchmarkPlant& plant,
   };
   std::vector<Column> columns;
   for (const BenchmarkEstimatorKind& kind : kinds)
-    columns.push_back({kind.make(config, in), SampledMetrics(h, in.sampling.transient, sim.settling)});
+    columns.push_back({kind.make(plant, in), SampledMetrics(h, in.sampling.transient, sim.settling)});
 
   Vector u_held = signalAt(sim.u, 0.0, q, "u");
   for (long k = 0; k <= steps; ++k) {  // the loop of simulateSampled

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/design/discrete_uio_design.h"
 #include "reset_uio/core/design/gain_optimizer.h"
 #include "reset_uio/core/common/number_text.h"
 #include "reset_uio/core/observer/output_initialization.h"
@@ -59,7 +60,63 @@ Matrix designInitialErrorMoment(const PlantConfig& plant, const DesignOptions& o
                                       start.vertices.rowwise().maxCoeff());
 }
 
+namespace {
+
+// A discrete candidate: the design's K at its Y, as a given gain (the design is not redone).
+GainCandidate discreteCandidate(const std::string& name, const PlantConfig& plant, const DiscreteGainSpec& spec) {
+  const CuioDesign d = designDiscreteCuio(plant.sys, plant.period(), plant.Y, spec);
+  GainCandidate c{name, plant.gain, {}, d.Y};
+  c.discrete.method = DiscreteGainSpec::Method::kGiven;
+  c.discrete.K = d.K;
+  return c;
+}
+
+std::vector<GainCandidate> discreteGainCandidates(const PlantConfig& plant, const DesignOptions& options,
+                                                  GainChoice choice) {
+  if (choice == GainChoice::kDeclared) return {discreteCandidate("declared", plant, plant.discrete_gain)};
+  if (choice == GainChoice::kLqr) {
+    DiscreteGainSpec lqr;
+    lqr.method = DiscreteGainSpec::Method::kLqr;
+    lqr.Q = plant.gain.Q;
+    lqr.R = plant.gain.R;
+    return {discreteCandidate("lqr", plant, lqr)};
+  }
+  const double sigma = options.monte_carlo.sampling.sampled() ? options.monte_carlo.sampling.noise_sigma : 0.0;
+  const Vector noise = plant.discrete_gain.noise_sigma.size() ? plant.discrete_gain.noise_sigma : Vector::Constant(1, sigma);
+  DiscreteGainSpec opt;  // (Opt-gain_d) at the design's start and σ, Y and K together
+  opt.method = DiscreteGainSpec::Method::kOptimal;
+  opt.noise_sigma = noise;
+  opt.W0 = designInitialErrorMoment(plant, options);
+  opt.weight = plant.discrete_gain.weight;
+  opt.sample_jitter = plant.sample_jitter;
+  if (choice == GainChoice::kOptimal)  // noise-free: the fastest start alone
+    return {discreteCandidate("optimal w=" + formatShort(opt.weight), plant, opt)};
+  if (!(sigma > 0.0))
+    throw Error(ErrorKind::kConfig, "gain",
+                "joint needs the sampled Monte Carlo with noise_sigma > 0: it trades the transient for the "
+                "noise (noise-free, --gain=optimal is the fastest start)");
+  DiscreteGainSpec mv;
+  mv.method = DiscreteGainSpec::Method::kMinVariance;
+  mv.noise_sigma = noise;
+  const GainCandidate optimal = discreteCandidate("min_variance", plant, mv);
+  std::vector<GainCandidate> out;
+  if (plant.discrete_gain.method == DiscreteGainSpec::Method::kMinVariance) {
+    out.push_back({"min_variance (declared)", plant.gain, optimal.discrete, optimal.Y});
+  } else {  // the declared gain first: it is the reference C-UIO
+    out.push_back(discreteCandidate("declared", plant, plant.discrete_gain));
+    out.push_back(optimal);
+  }
+  for (double factor : kDiscreteJointWeights) {
+    opt.weight = factor * plant.discrete_gain.weight;
+    out.push_back(discreteCandidate("optimal w=" + formatShort(opt.weight), plant, opt));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<GainCandidate> gainCandidates(const PlantConfig& plant, const DesignOptions& options, GainChoice choice) {
+  if (plant.domain == DesignDomain::kDiscrete) return discreteGainCandidates(plant, options, choice);
   if (choice == GainChoice::kDeclared) return {{"declared", plant.gain}};
   const CuioDesign lqr = lqrCuio(plant.sys, plant.Y, plant.gain);
   if (choice == GainChoice::kLqr) return {{"lqr", givenSpec(lqr.K)}};
@@ -116,6 +173,10 @@ GainDesignResult designObserverWithGain(const PlantConfig& plant, const DesignOp
   for (size_t g = 0; g < out.candidates.size(); ++g) {
     PlantConfig p = plant;
     p.gain = out.candidates[g].spec;
+    if (plant.domain == DesignDomain::kDiscrete) {
+      p.discrete_gain = out.candidates[g].discrete;
+      p.Y = out.candidates[g].Y;
+    }
     try {
       out.designs.push_back(designObserver(p, options, progress));
       plants.push_back(p);

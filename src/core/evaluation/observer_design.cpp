@@ -63,6 +63,20 @@ Theorem1Data theorem1DataFor(const PlantConfig& plant, const CuioDesign& cuio) {
   return data;
 }
 
+// A discrete point is certified for every period of ± sample_jitter only where the jitter
+// cover holds between the SDP's periods (what check verifies): the others are not feasible.
+void requireJitterCover(const PlantConfig& plant, const CuioDesign& cuio, std::vector<LmiSolution>& grid) {
+  if (plant.domain == DesignDomain::kContinuous || plant.sample_jitter == 0.0) return;
+  for (LmiSolution& s : grid) {
+    if (!s.feasible) continue;
+    const JitterCertificate j =
+        jitterCover(plant.sys, cuio, plant.period(), plant.sample_jitter, s.P, s.F, s.point.lambda_f);
+    if (j.covered) continue;
+    s.feasible = false;
+    s.reason = "LMI-stab1_d not covered between the certified periods (gap bound " + formatShort(j.worst_gap) + ")";
+  }
+}
+
 // A discrete design is ranked on samples at its own rate (the exact path has no sample instants).
 void requireSamplingOfDomain(const PlantConfig& plant, const SamplingOptions& sampling) {
   if (plant.domain == DesignDomain::kContinuous) return;
@@ -175,7 +189,8 @@ DesignResult designObserver(const PlantConfig& plant, const DesignOptions& optio
   r.warnings = r.cuio.warnings;
 
   const Theorem1Data data = theorem1DataFor(plant, r.cuio);
-  const std::vector<LmiSolution> grid = solveGrid(data, options.lmi.grid, options.lmi.options, progress.grid);
+  std::vector<LmiSolution> grid = solveGrid(data, options.lmi.grid, options.lmi.options, progress.grid);
+  requireJitterCover(plant, r.cuio, grid);
   r.grid_points = grid.size();
   r.best_margin = -1e300;
   for (const LmiSolution& s : grid) {

@@ -55,6 +55,7 @@ const char* toString(RejectReason reason) {
     case RejectReason::kStampNotIncreasing: return "stamp_not_increasing";
     case RejectReason::kStampInFuture: return "stamp_in_future";
     case RejectReason::kGap: return "gap";
+    case RejectReason::kOffRate: return "off_rate";
     case RejectReason::kNumerical: return "numerical";
   }
   return "unknown";

@@ -31,8 +31,8 @@ namespace {
 
 // The suite file's keys (a typo must not silently fall back to a default).
 const KnownKeys kSuiteKeys = {"trials", "seed", "noise_sigmas", "x_hat0", "plants"};
-const KnownKeys kSuitePlantKeys = {"name",   "plant",     "observer", "sample_rate",
-                                   "t_end",  "transient", "x_hat0",   "signals"};
+const KnownKeys kSuitePlantKeys = {"name",   "plant",     "observer", "sampled_observer", "noise_free_observer",
+                                   "sample_rate", "t_end",  "transient", "x_hat0",   "signals"};
 
 }  // namespace
 
@@ -81,10 +81,23 @@ BenchmarkSuite loadBenchmarkSuite(const std::string& path) {
     const auto same = [](const Matrix& a, const Matrix& b) {
       return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
     };
-    if (!same(plant.sys.A, p.observer.plant.A) || !same(plant.sys.C, p.observer.plant.C) ||
-        !same(plant.sys.D, p.observer.plant.D))
-      throw Error(ErrorKind::kConfig, where + "/observer",
-                  observer_file + " was not designed for " + plant_file + " (A, C or D differ)");
+    const auto designedFor = [&](const ObserverConfig& o, const std::string& key, const std::string& file) {
+      if (!same(plant.sys.A, o.plant.A) || !same(plant.sys.C, o.plant.C) || !same(plant.sys.D, o.plant.D))
+        throw Error(ErrorKind::kConfig, where + "/" + key,
+                    file + " was not designed for " + plant_file + " (A, C or D differ)");
+    };
+    designedFor(p.observer, "observer", observer_file);
+    for (const char* key : {"sampled_observer", "noise_free_observer"}) {  // the sampled columns' designs
+      if (!node[key]) continue;
+      const std::string file = resolve(readString(node, key, where, ""));
+      const bool sampled = std::string(key) == "sampled_observer";
+      (sampled ? p.sampled_observer_file : p.noise_free_observer_file) = file;
+      (sampled ? p.sampled_observer : p.noise_free_observer) = loadObserverConfig(file);
+      designedFor(sampled ? *p.sampled_observer : *p.noise_free_observer, key, file);
+    }
+    if (p.noise_free_observer && !p.sampled_observer)
+      throw Error(ErrorKind::kConfig, where + "/sampled_observer", "missing: noise_free_observer is the noise-free "
+                  "companion of a sampled_observer");
     p.monte_carlo = parseMonteCarloSection(plant_root, plant.sys.C);
     const SamplingOptions declared = parseSamplingKeys(plant_root);
     p.sample_rate = readPositive(node, "sample_rate", where, declared.sampled() ? declared.sample_rate : 100.0);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "reset_uio/core/common/errors.h"
+#include "reset_uio/core/design/gain_optimizer.h"
 #include "reset_uio/core/observer/reset_observer.h"
 #include "reset_uio/core/io/yaml_fields.h"
 
@@ -65,8 +66,21 @@ GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, Un
   return gain;
 }
 
+// uio/gain/noise_sigma of a discrete design: σ or [σ_1 .. σ_p] (each ≥ 0), default the plant's.
+Vector readDiscreteSigma(const YAML::Node& node, long p, double declared_sigma) {
+  const YAML::Node sigma = node.IsMap() ? node["noise_sigma"] : YAML::Node();
+  const Vector s = sigma.IsDefined() && sigma.IsSequence()
+                       ? readVector(node, "noise_sigma", "uio/gain", p)
+                       : Vector::Constant(1, sigma.IsDefined() ? readDouble(node, "noise_sigma", "uio/gain") : declared_sigma);
+  for (long j = 0; j < s.size(); ++j)
+    if (!(s(j) >= 0.0) || !std::isfinite(s(j)))
+      throw Error(ErrorKind::kConfig, "uio/gain/noise_sigma", "every sigma must be finite and >= 0 (units of y)");
+  return s;
+}
+
 // uio/gain of a discrete design (uio/domain: discrete): lqr {Q, R}, given {K}, min_variance
-// {noise_sigma: σ or [σ_1 .. σ_p], default the plant's noise_sigma} or deadbeat. Without a
+// {noise_sigma: σ or [σ_1 .. σ_p], default the plant's noise_sigma}, deadbeat, or optimal
+// {weight, noise_sigma, initial_state_box, x_hat0} (Opt-gain_d). Without a
 // method: min_variance when a σ is declared, deadbeat otherwise (noise-free data).
 DiscreteGainSpec readDiscreteGain(const YAML::Node& uio, long n, long p, double declared_sigma,
                                   UnknownKeys unknown) {
@@ -87,22 +101,26 @@ DiscreteGainSpec readDiscreteGain(const YAML::Node& uio, long n, long p, double 
     gain.K = readMatrix(node, "K", "uio/gain", n, p);
   } else if (method == "min_variance") {
     gain.method = DiscreteGainSpec::Method::kMinVariance;
-    const YAML::Node sigma = node.IsMap() ? node["noise_sigma"] : YAML::Node();
-    if (sigma.IsDefined() && sigma.IsSequence()) {
-      gain.noise_sigma = readVector(node, "noise_sigma", "uio/gain", p);
-    } else {
-      gain.noise_sigma = Vector::Constant(1, sigma.IsDefined() ? readDouble(node, "noise_sigma", "uio/gain")
-                                                                : declared_sigma);
-      if (!(gain.noise_sigma(0) > 0.0))
-        throw Error(ErrorKind::kConfig, "uio/gain/noise_sigma",
-                    "method min_variance needs the sensor noise: uio/gain/noise_sigma or the plant's "
-                    "noise_sigma > 0 (deadbeat is the noise-free gain)");
-    }
+    gain.noise_sigma = readDiscreteSigma(node, p, declared_sigma);
+    if (!(gain.noise_sigma.minCoeff() > 0.0))
+      throw Error(ErrorKind::kConfig, "uio/gain/noise_sigma",
+                  "method min_variance needs the sensor noise: uio/gain/noise_sigma or the plant's "
+                  "noise_sigma > 0 (deadbeat is the noise-free gain)");
   } else if (method == "deadbeat") {
     gain.method = DiscreteGainSpec::Method::kDeadbeat;
+  } else if (method == "optimal") {  // (Opt-gain_d): W₀ of the box about x_hat0 (default 0)
+    gain.method = DiscreteGainSpec::Method::kOptimal;
+    gain.noise_sigma = readDiscreteSigma(node, p, declared_sigma);
+    gain.weight = readDouble(node, "weight", "uio/gain", gain.weight);
+    const YAML::Node box = requireKey(node, "initial_state_box", "uio/gain");
+    checkKeys(box, "uio/gain/initial_state_box", kBoxKeys, unknown);
+    const Vector lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
+    const Vector upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
+    const Vector x_hat0 = node["x_hat0"] ? readVector(node, "x_hat0", "uio/gain", n) : Vector::Zero(n);
+    gain.W0 = initialErrorMomentUniformBox(x_hat0, lower, upper);
   } else {
     throw Error(ErrorKind::kConfig, "uio/gain/method",
-                "for uio/domain: discrete must be lqr, given, min_variance or deadbeat (got '" + method + "')");
+                "for uio/domain: discrete must be lqr, given, min_variance, deadbeat or optimal (got '" + method + "')");
   }
   return gain;
 }
@@ -152,6 +170,7 @@ PlantConfig parsePlantConfig(const YAML::Node& root, UnknownKeys unknown) {
   if (!(cfg.sample_jitter >= 0.0 && cfg.sample_jitter < 0.5))
     throw Error(ErrorKind::kConfig, "uio/sample_jitter", "must be in [0, 0.5) (relative to the period)");
   cfg.discrete_gain = readDiscreteGain(uio, cfg.sys.n(), cfg.sys.p(), declared_sigma, unknown);
+  cfg.discrete_gain.sample_jitter = cfg.sample_jitter;
   return cfg;
 }
 

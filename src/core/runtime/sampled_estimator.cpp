@@ -232,7 +232,24 @@ EstimatorStep SampledEstimator::process(const Sample& sample) {
     step.detail = out.str() + (step.detail.empty() ? "" : "; " + step.detail);
     return step;
   }
+  if (const std::string off = offRate(sample.t - t_last_); !off.empty()) {
+    EstimatorStep step = start(sample, RejectReason::kOffRate);
+    step.detail = off + (step.detail.empty() ? "" : "; " + step.detail);
+    return step;
+  }
   return advance(sample, sample.u.size() == 0 ? Vector(Vector::Zero(q())) : sample.u);  // checked: B = 0
+}
+
+std::string SampledEstimator::offRate(double h) const {
+  if (config_.domain != DesignDomain::kDiscrete) return "";
+  const double h0 = config_.period(), j = config_.sample_jitter;
+  const double lo = h0 * (1.0 - j) * (1.0 - kOffRateSlack), hi = h0 * (1.0 + j) * (1.0 + kOffRateSlack);
+  if (h >= lo && h <= hi) return "";
+  std::ostringstream out;
+  out << "the discrete design is for " << config_.sample_rate << " Hz +- " << 100.0 * j << " % (periods "
+      << 1e3 * h0 * (1.0 - j) << " - " << 1e3 * h0 * (1.0 + j) << " ms), this sample came " << 1e3 * h
+      << " ms after the last (" << 1.0 / h << " Hz)";
+  return out.str();
 }
 
 void SampledEstimator::checkStart(const EstimatorOptions& options) const {

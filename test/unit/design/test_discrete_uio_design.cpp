@@ -248,3 +248,41 @@ TEST(DiscreteTheorem1, CertificateReChecksByEigenvaluesAndCoversTheJitter) {
   broken.N_samples[1] = 2.0 * Matrix::Identity(3, 3);
   expectErrorNaming("N_samples[1]", [&] { solveTheorem1(broken, point); });
 }
+
+TEST(DiscreteCuio, OptimalGainFindsTheOneStepStartNoiseFree) {
+  // (Opt-gain_d) without noise: the error of a start from y(0) lies in ker C (x2 here), where
+  // e_1 = MΦ e_0 whatever K is; Y can make it 0, so J = h·trace Stein(N, W₀) comes down to
+  // its k = 0 term h·trace W₀, far below the deadbeat gain's (N³ = 0 but N e_0 ≠ 0).
+  const PlantConfig plant = test::paperPlant();
+  const double h = 0.01;
+  DiscreteGainSpec opt;
+  opt.method = DiscreteGainSpec::Method::kOptimal;
+  opt.W0 = Matrix::Zero(3, 3);
+  opt.W0(1, 1) = 25.0 / 3.0;  // x2 uniform on [-5, 5]
+  const CuioDesign d = designDiscreteCuio(plant.sys, h, plant.Y, opt);
+  auto J = [&](const CuioDesign& c) {
+    Matrix X = opt.W0, term = opt.W0;
+    for (int k = 0; k < 2000; ++k) {  // Σ_k N^k W₀ N^kᵀ by its series (independent of the Stein solver)
+      term = c.N * term * c.N.transpose();
+      X += term;
+    }
+    return h * X.trace();
+  };
+  EXPECT_LT(J(d), 1.01 * h * opt.W0.trace()) << d.N;
+  EXPECT_LT((d.N * Vector::Unit(3, 1)).norm(), 0.1);
+  const CuioDesign db = designDiscreteCuio(plant.sys, h, plant.Y, gainOf(DiscreteGainSpec::Method::kDeadbeat));
+  EXPECT_LT(J(d), 0.6 * J(db));  // the deadbeat gain: about twice the one-step start
+  // With noise and a large weight it tends to the minimum variance.
+  opt.noise_sigma = vec({0.05});
+  opt.weight = 1e5;
+  const CuioDesign quiet = designDiscreteCuio(plant.sys, h, plant.Y, opt);
+  const CuioDesign mv = designDiscreteCuio(plant.sys, h, plant.Y, gainOf(DiscreteGainSpec::Method::kMinVariance));
+  const Matrix R_w = 0.0025 * Matrix::Identity(2, 2);
+  EXPECT_LT(discreteErrorCovariance(quiet, plant.sys.C, R_w).trace(), 1.1 * discreteErrorCovariance(mv, plant.sys.C, R_w).trace());
+  // Bad input named.
+  opt.W0 = Matrix::Zero(2, 2);
+  expectErrorNaming("uio/gain/W0", [&] { designDiscreteCuio(plant.sys, h, plant.Y, opt); });
+  opt.W0 = Matrix::Identity(3, 3);
+  opt.weight = -1.0;
+  expectErrorNaming("uio/gain/weight", [&] { designDiscreteCuio(plant.sys, h, plant.Y, opt); });
+}

@@ -112,7 +112,7 @@ TEST(ConfigYaml, UnknownKeysAreNamedByTheLoadersOnly) {
   obs["reset_law"] = 1;  // a node key beside the observer sections
   EXPECT_NO_THROW(parseObserverConfig(obs));
   EXPECT_EQ(messageOf([&] { parseObserverConfig(obs, UnknownKeys::kReject); }),
-            "unknown key 'reset_law' (known keys: plant, uio, reset, notes, sample_rate, noise_sigma)");
+            "unknown key 'reset_law' (known keys: domain, plant, uio, reset, notes, sample_rate, sample_jitter, noise_sigma)");
   obs = YAML::Load(observerConfigToYaml(cfg));
   obs["plant"]["d"] = YAML::Load("[[1]]");
   EXPECT_EQ(messageOf([&] { parseObserverConfig(obs, UnknownKeys::kReject); }),

@@ -129,7 +129,7 @@ TEST(EstimatorBenchmark, FromOutputStartsEveryEstimatorFromTheFirstMeasurement) 
     }
     for (const BenchmarkEstimatorKind& kind : defaultBenchmarkEstimators()) {
       SCOPED_TRACE(kind.name + " " + benchmarkStartName(start));
-      std::unique_ptr<BenchmarkEstimator> e = kind.make(plant.observer, in);
+      std::unique_ptr<BenchmarkEstimator> e = kind.make(plant, in);
       e->process(first);
       if (kind.name == "C-UIO" || kind.name == "R-UIO" || start == InitialEstimate::kFromOutput)
         EXPECT_LT((e->estimate() - expected).norm(), 1e-9);
@@ -237,8 +237,8 @@ TEST(EstimatorBenchmark, InputEstimateErrorIsTheRmsOfTheHeldInputAfterTheTransie
   const BenchmarkPlant plant = tinyPaperPlant();
   const BenchmarkOptions o = tinyOptions(1);
   const std::vector<BenchmarkEstimatorKind> kinds = {
-      {"zero", [](const ObserverConfig& c, const TrialInputs&) -> std::unique_ptr<BenchmarkEstimator> {
-         return std::make_unique<ZeroEstimator>(c.plant.n());
+      {"zero", [](const BenchmarkPlant& p, const TrialInputs&) -> std::unique_ptr<BenchmarkEstimator> {
+         return std::make_unique<ZeroEstimator>(p.observer.plant.n());
        }}};
   const auto run = runBenchmarkTrial(plant, plant.signals[0], 0.0, 0, o, kinds);
   ASSERT_EQ(run.size(), 1u);
@@ -383,6 +383,54 @@ TEST(EstimatorBenchmark, TheSuiteFileLoadsAndBadFilesAreNamed) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kIo);
   }
+}
+
+TEST(EstimatorBenchmark, SampledColumnsRunTheDiscreteDesignOfTheCellsNoise) {
+  // The suite's three plants carry a sampled and a noise-free discrete design: two more
+  // columns after the R-UIO, the noise-free design in the σ = 0 cells.
+  const BenchmarkSuite suite = loadBenchmarkSuite(sourcePath("config/benchmark.yaml"));
+  const std::vector<BenchmarkEstimatorKind> kinds = benchmarkEstimatorsFor(suite.plants);
+  ASSERT_EQ(kinds.size(), 6u);
+  EXPECT_EQ(kinds[2].name, "sampled C-UIO");
+  EXPECT_EQ(kinds[3].name, "sampled R-UIO");
+  EXPECT_EQ(defaultBenchmarkEstimators().size(), 4u);
+  EXPECT_EQ(benchmarkEstimatorsFor({tinyPaperPlant()}).size(), 4u);  // a plant without one: the four
+  BenchmarkPlant plant = tinyPaperPlant(InitialEstimate::kFromOutput);
+  plant.sampled_observer = suite.plants[0].sampled_observer;
+  plant.noise_free_observer = suite.plants[0].noise_free_observer;
+  plant.t_end = 40.0;  // the quiet gain's time constant is about a second, from a box of ±20
+  plant.transient = 20.0;
+  ASSERT_TRUE(plant.sampled_observer && plant.noise_free_observer);
+  EXPECT_EQ(&plant.sampledFor(0.0), &*plant.noise_free_observer);
+  EXPECT_EQ(&plant.sampledFor(0.05), &*plant.sampled_observer);
+  const BenchmarkOptions o = tinyOptions(1);
+  const auto noisy = runBenchmarkTrial(plant, plant.signals[0], 0.05, 0, o, kinds);
+  // The discrete minimum-variance design: the sampled C-UIO at GDM's steady RMS (5 %), half
+  // the continuous C-UIO's; the resets do not raise it.
+  EXPECT_LT(column(noisy, "sampled C-UIO").steady_rms, 1.05 * column(noisy, "GDM").steady_rms);
+  EXPECT_LT(column(noisy, "sampled C-UIO").steady_rms, 0.6 * column(noisy, "C-UIO").steady_rms);
+  EXPECT_LT(column(noisy, "sampled R-UIO").steady_rms, 1.02 * column(noisy, "sampled C-UIO").steady_rms);
+  // Noise-free the fast discrete design is exact after its first samples.
+  const auto exact = runBenchmarkTrial(plant, plant.signals[0], 0.0, 0, o, kinds);
+  EXPECT_LT(column(exact, "sampled R-UIO").steady_rms, 1e-9);
+  EXPECT_LT(column(exact, "sampled R-UIO").transient_l2, 1.05 * column(exact, "GDM").transient_l2);
+  // A discrete design made for another rate, or a continuous one, is refused naming both rates.
+  plant.sample_rate = 50.0;
+  expectErrorNaming("designed for 100 Hz, the plant is sampled at 50 Hz", [&] { plant.validate(); });
+  plant.sample_rate = 100.0;
+  plant.sampled_observer = paperObserver();
+  expectErrorNaming("plants/paper/sampled_observer", [&] { plant.validate(); });
+  // The suite file: a noise-free design needs its sampled one; a wrong plant is named.
+  TempDir dir;
+  const std::string p = sourcePath("config/paper_example_plant.yaml"), obs = sourcePath("config/paper_example_observer.yaml");
+  write(dir.file("s.yaml"), "trials: 1\nplants:\n  - {name: a, plant: " + p + ", observer: " + obs +
+                                ", noise_free_observer: " + sourcePath("config/paper_noise_free_observer.yaml") +
+                                ", t_end: 2, transient: 1, signals: {zero: {type: constant}}}\n");
+  expectErrorNaming("plants/1/sampled_observer", [&] { loadBenchmarkSuite(dir.file("s.yaml")); });
+  write(dir.file("t.yaml"), "trials: 1\nplants:\n  - {name: a, plant: " + p + ", observer: " + obs +
+                                ", sampled_observer: " + sourcePath("config/dc_motor_sampled_observer.yaml") +
+                                ", t_end: 2, transient: 1, signals: {zero: {type: constant}}}\n");
+  expectErrorNaming("plants/1/sampled_observer", [&] { loadBenchmarkSuite(dir.file("t.yaml")); });
 }
 
 }  // namespace

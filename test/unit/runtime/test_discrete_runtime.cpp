@@ -14,6 +14,7 @@
 #include "reset_uio/core/evaluation/observer_design.h"
 #include "reset_uio/core/io/config_io.h"
 #include "reset_uio/core/io/design_options_io.h"
+#include "reset_uio/core/runtime/sampled_estimator.h"
 #include "reset_uio/core/simulation/sampled_plant.h"
 #include "reset_uio/core/simulation/sampled_simulation.h"
 #include "reset_uio/core/simulation/simulator.h"
@@ -91,7 +92,7 @@ TEST(DiscreteRuntime, PlantFileKeysAreReadAndChecked) {
   expectErrorNaming("uio/domain", [&] { parsePlantConfig(with("domain: discrete", "domain: sampled"), UnknownKeys::kReject); });
   expectErrorNaming("sample_rate", [&] { parsePlantConfig(with("sample_rate: 100", "sample_rate: 0"), UnknownKeys::kReject); });
   expectErrorNaming("uio/sample_jitter", [&] { parsePlantConfig(with("sample_jitter: 0.2", "sample_jitter: 0.7"), UnknownKeys::kReject); });
-  expectErrorNaming("uio/gain/method", [&] { parsePlantConfig(with("min_variance", "optimal"), UnknownKeys::kReject); });
+  expectErrorNaming("uio/gain/method", [&] { parsePlantConfig(with("min_variance", "kalman"), UnknownKeys::kReject); });
   expectErrorNaming("uio/gain/noise_sigma", [&] {
     parsePlantConfig(with("noise_sigma: 0.05", "noise_sigma: 0"), UnknownKeys::kReject);
   });
@@ -179,4 +180,26 @@ TEST(DiscreteRuntime, NoisyRunSitsAtTheMinimumVarianceFloorAndResetsDoNotHurtIt)
             << paper.reset.steady_rms << ", transient C-UIO " << paper.baseline.transient_l2 << " R-UIO "
             << paper.reset.transient_l2 << "\n";
   EXPECT_LT(run.reset.steady_rms, 0.6 * paper.reset.steady_rms);
+}
+
+TEST(DiscreteRuntime, AStreamOffTheDesignsRateRestartsNamingBothRates) {
+  // 100 Hz ± 20 %: 11 ms flows, 20 ms (50 Hz) restarts at that sample with both rates named.
+  const ObserverConfig& c = designed().result.observer;
+  SampledEstimator est(c, test::paperOptions());
+  const Vector u = Vector::Zero(1), y = (Vector(2) << 1.0, 2.0).finished();
+  EXPECT_EQ(est.process({0.0, u, y}).status, SampleStatus::kInitialized);
+  const EstimatorStep on = est.process({0.011, u, y});
+  EXPECT_EQ(on.status, SampleStatus::kFlowed);
+  EXPECT_EQ(on.reason, RejectReason::kNone);
+  const EstimatorStep off = est.process({0.031, u, y});
+  EXPECT_EQ(off.reason, RejectReason::kOffRate);
+  EXPECT_NE(off.status, SampleStatus::kRejected);  // a restart at this sample, as a gap
+  EXPECT_NE(off.detail.find("100 Hz"), std::string::npos) << off.detail;
+  EXPECT_NE(off.detail.find("(50 Hz)"), std::string::npos) << off.detail;
+  EXPECT_EQ(est.process({0.041, u, y}).reason, RejectReason::kNone);  // back on the rate
+  EXPECT_STREQ(toString(RejectReason::kOffRate), "off_rate");
+  // The continuous design has no rate to be off.
+  SampledEstimator paper(test::paperObserver(), test::paperOptions());
+  paper.process({0.0, u, y});
+  EXPECT_EQ(paper.process({0.02, u, y}).reason, RejectReason::kNone);
 }

@@ -90,7 +90,10 @@ TEST(CliBenchmark, ReportWithDataAndPictures) {
   EXPECT_NE(md.find("(img/bench_paper.png)"), std::string::npos);  // relative to the Markdown
   EXPECT_NE(md.find("| slow_sine | 0.2 | R-UIO | "), std::string::npos);
   EXPECT_NE(md.find("| slow_sine | 0.2 | GDM | "), std::string::npos);
-  EXPECT_NE(md.find("transient ‖e‖₂: C-UIO / R-UIO / augmented KF / GDM"), std::string::npos);
+  EXPECT_NE(md.find("transient ‖e‖₂: C-UIO / R-UIO / sampled C-UIO / sampled R-UIO / augmented KF / GDM"),
+            std::string::npos);
+  EXPECT_NE(md.find("| slow_sine | 0.2 | sampled R-UIO | "), std::string::npos);  // the suite has the discrete designs
+  EXPECT_NE(md.find("Sampled R-UIO: noise-free transient"), std::string::npos);
   expectPng(dir.file("img/bench_paper.png"), 10000);
   expectPng(dir.file("img/bench_vehicle_lateral.png"), 10000);
   const std::string csv = slurp(dir.file("bench_data/cells.csv"));

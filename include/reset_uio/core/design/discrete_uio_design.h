@@ -27,10 +27,20 @@
 //  kDeadbeat    every eigenvalue of N at 0 (SLICOT SB01BD pole assignment on the dual pair
 //               ((MΦ)ᵀ, Cᵀ)): N nilpotent, so noise-free ε_k = N^k ε_0 = 0 from k = n on.
 //               Modes of MΦ that C does not see stay where they are (listed in warnings).
+//  kOptimal     Y and K together for the transient and the noise (the discrete counterpart of
+//               gain_optimizer.h): min over (Y, K) of
+//                 J(Y, K) = h·trace X + w·trace cov(e),  X = N X Nᵀ + W₀   (Opt-gain_d)
+//               h·trace X = h Σ_k E‖e_k‖² noise-free, the sampled ‖e‖₂² of the start's error
+//               (W₀ its moment), cov(e) at R_w (0 without noise_sigma: the transient alone);
+//               L-BFGS (Ceres, central differences over the 2np entries) from the minimum-
+//               variance (Y, K) (from the given Y, with noise) and from the deadbeat one, the
+//               better kept, every iterate with N Schur. Noise-free it finds the fastest
+//               start: e_1 = MΦ e_0 for e_0 ∈ ker C whatever K is, so Y alone decides it.
 //  kGiven       K as given (n×p).
 #include <string>
 #include <vector>
 
+#include "reset_uio/core/design/lmi_design.h"
 #include "reset_uio/core/design/uio_design.h"
 
 namespace reset_uio {
@@ -66,6 +76,17 @@ CuioDesign discreteCuioFromGain(const LinearSystem& sys_d, const Matrix& Y, cons
 // (Γ_v(h) is a different matrix); the residual |MΓ_v(h)|/(|M||Γ_v(h)|) is added to warnings
 // when above kCuioIdentityTolerance. Error(kNotHurwitz, "N") if N(h) is not Schur.
 CuioDesign discreteCuioAt(const LinearSystem& sys, const CuioDesign& d, double h);
+
+// The jitter cover of a discrete design's P, F (lmi_design.h's jitterCertificateGap) on
+// periods across [h₀(1 - jitter), h₀(1 + jitter)]: the SDP certifies a few of them, the cover
+// bounds every period between. Its remainder is linear in the spacing, so the periods double
+// from kJitterCoverPeriods up to kJitterCoverMaxPeriods while the margin on them is positive
+// and the gaps are not covered (a stiff plant's bound needs a fine grid). jitter = 0: h₀ alone
+// (covered when W(h₀) ≻ 0). Errors: discreteCuioAt's.
+constexpr int kJitterCoverPeriods = 33;
+constexpr int kJitterCoverMaxPeriods = 4097;
+JitterCertificate jitterCover(const LinearSystem& sys, const CuioDesign& d, double h0, double jitter,
+                              const Matrix& P, const Matrix& F, double lambda_f);
 
 // Steady cov(e) = P_ε + E R_w Eᵀ, P_ε = N P_ε Nᵀ + L R_w Lᵀ (solveDiscreteLyapunov).
 // R_w p×p symmetric ≥ 0. Error(kNotHurwitz, "N") if N is not Schur, kSize naming "R_w".

@@ -176,6 +176,7 @@ struct JitterCertificate {
   double grid_margin = 0.0;      // min over the grid periods of λ_min(W(h_i))
   double remainder_bound = 0.0;  // max over the gaps of the remainder above
   double worst_gap = 0.0;        // min over the gaps of (margin at its better end - remainder)
+  int periods = 0;               // how many periods the bound used (jitterCover sets it)
 };
 // A (continuous plant matrix), M, N_samples[i] = N(periods[i]) on the periods ascending.
 JitterCertificate jitterCertificateGap(const Matrix& A, const Matrix& M,

@@ -30,12 +30,17 @@ struct GainSpec {
 
 // The gain of a discrete design (discrete_uio_design.h says what each method computes).
 struct DiscreteGainSpec {
-  enum class Method { kLqr, kMinVariance, kDeadbeat, kGiven };
+  enum class Method { kLqr, kMinVariance, kDeadbeat, kOptimal, kGiven };
   Method method = Method::kMinVariance;
   Matrix Q, R;          // kLqr weights of the dual DARE (empty = identity)
   Matrix K;             // kGiven
   Vector noise_sigma;   // kMinVariance: σ_j of w per output (size p), or size 1 = all outputs
   bool choose_Y = true; // kMinVariance: Y chosen with K (minVarianceY); false: the given Y
+  // kOptimal: W₀ = E[e(0)e(0)ᵀ] of the known start (n×n) and the weight w (seconds) of the
+  // steady variance against the transient, J(Y, K) = h·trace Stein(N, W₀) + w·trace cov(e).
+  Matrix W0;
+  double weight = 1.0;
+  double sample_jitter = 0.0;  // kOptimal: N(h) Schur also at h(1 ± jitter) (a fast N is fragile)
 };
 
 // The plant file's design input, typed (parsePlantConfig, config_io.h): the plant and its

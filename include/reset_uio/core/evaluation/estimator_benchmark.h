@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ struct BenchmarkPlant {
   InitialEstimate x_hat0_mode = InitialEstimate::kFromOutput;  // see benchmarkStartFromString
   std::string plant_file, observer_file;  // where they came from (loadBenchmarkSuite), for the report
   ObserverConfig observer;        // the R-UIO of design (its C-UIO is the C-UIO column)
+  // The sampled-data R-UIO (domain: discrete) at this plant's rate, the "sampled" columns:
+  // sampled_observer (designed for noise, min_variance) in the σ > 0 cells, noise_free_observer
+  // (deadbeat or the optimal fastest start; if given, else sampled_observer) in the noise-free
+  // ones, as a user picks the design for the σ the sensor has. Empty: no sampled columns
+  // (benchmarkEstimatorsFor).
+  std::optional<ObserverConfig> sampled_observer, noise_free_observer;
+  std::string sampled_observer_file, noise_free_observer_file;
+  // The sampled design of a cell of noise σ (the noise-free one at σ = 0 when there is one).
+  const ObserverConfig& sampledFor(double noise_sigma) const;
   MonteCarloOptions monte_carlo;  // the plant's monte_carlo: section (box, half_width, uncertain)
   double sample_rate = 100.0;     // Hz
   double t_end = 60.0;            // seconds per run
@@ -100,7 +110,7 @@ class BenchmarkEstimator {
 
 struct BenchmarkEstimatorKind {
   std::string name;  // the table's column, e.g. "R-UIO"
-  std::function<std::unique_ptr<BenchmarkEstimator>(const ObserverConfig&, const TrialInputs&)> make;
+  std::function<std::unique_ptr<BenchmarkEstimator>(const BenchmarkPlant&, const TrialInputs&)> make;
 };
 
 // In this order: C-UIO (the R-UIO's ResetObserver without A_R, as SampledEstimator's
@@ -109,6 +119,9 @@ struct BenchmarkEstimatorKind {
 // and "GDM" (gillijns_de_moor.h), both started as KalmanBaselines starts them (x̂(0), P0 =
 // initialCovariance over the trial's box) and giving v̂.
 std::vector<BenchmarkEstimatorKind> defaultBenchmarkEstimators();
+// The default four and, when every plant has a sampled_observer, "sampled C-UIO" (its C-UIO:
+// the discrete map alone) and "sampled R-UIO" (the SampledEstimator on it) after the R-UIO.
+std::vector<BenchmarkEstimatorKind> benchmarkEstimatorsFor(const std::vector<BenchmarkPlant>& plants);
 
 struct EstimatorCellMetrics {
   std::string estimator;

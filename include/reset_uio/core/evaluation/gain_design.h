@@ -7,6 +7,10 @@
 //   joint     candidates {lqr, optimal at w·kJointWeights...}, each with its own grid of
 //             Theorem 1 and Monte Carlo (designObserver), every (gain, grid point) pair
 //             ranked by ranksBetterJoint; the best pair is the design.
+// A discrete design (uio/domain: discrete) has its own candidates: declared; lqr (the dual
+// DARE); optimal = (Opt-gain_d) at the Monte Carlo's W₀ and σ, w = uio/gain's weight; joint =
+// the declared gain (the reference), min_variance (Y chosen with K) and (Opt-gain_d) at
+// w·kDiscreteJointWeights (Y and K together, discrete_uio_design.h).
 // W₀ is that of the start the Monte Carlo uses: from_output's (the x(0) box cut by the slab
 // |C x - y(0)| ≤ slab_k σ at y(0) = C c, c the box centre; initialVertexSet), as the
 // uniform moment of its bounding box; given: the uniform moment of the whole box about x̂(0).
@@ -33,9 +37,16 @@ const char* toString(GainChoice choice);
 // The noise-weight variants of joint, as multiples of uio/gain's weight (default 1).
 constexpr double kJointWeights[] = {1.0, 10.0, 100.0, 1000.0};
 
+// ... and of a discrete design's (Opt-gain_d), whose steady variance costs far more than the
+// continuous J's noise term at the same w (a sample's noise enters undamped through E).
+constexpr double kDiscreteJointWeights[] = {10.0, 100.0, 1000.0, 10000.0};
+
 struct GainCandidate {
-  std::string name;  // "lqr", "optimal w=10"
+  std::string name;  // "lqr", "optimal w=10", "min_variance q=0.1"
   GainSpec spec;     // method kGiven with the candidate's K
+  // A discrete design's candidate (uio/domain: discrete): method kGiven with its K, at its Y.
+  DiscreteGainSpec discrete{};
+  Matrix Y{};
 };
 
 // W₀ of the Monte Carlo's start (above); Error naming the monte_carlo field.

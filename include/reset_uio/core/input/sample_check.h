@@ -20,7 +20,7 @@ struct Sample {
 
 enum class SampleStatus { kInitialized, kFlowed, kReset, kRejected };
 
-// Why a sample was rejected, or (kGap, kReinitRequested) why it restarted the observer.
+// Why a sample was rejected, or (kGap, kOffRate) why it restarted the observer.
 enum class RejectReason {
   kNone,
   kOutputSize,        // y.size() != p
@@ -42,6 +42,8 @@ enum class RejectReason {
   kStampNotIncreasing,// t ≤ the last accepted t
   kStampInFuture,     // t too far ahead of the caller's clock (set by the caller)
   kGap,               // t - t_{k-1} > max_gap: restarted at this sample (not a rejection)
+  kOffRate,           // a discrete design's period outside its certified interval (beyond rounding):
+                      // restarted at this sample, the detail naming both rates (sampled_estimator.h)
   kNumerical          // the estimate would turn non-finite: restarted at the next sample
 };
 constexpr int kRejectReasonCount = static_cast<int>(RejectReason::kNumerical) + 1;

@@ -8,6 +8,10 @@
 //   located inside the interval (VertexSupervisor::flowToEvent, as the offline simulator
 //   does), where the observer and all vertices jump together (e⁺ = H e, y(t_j) on the
 //   line between the samples), then the flow goes on to t_k.
+// A discrete design (domain: discrete) flows only over the periods it is certified for: a
+// sample more than kOffRateSlack beyond h₀(1 ± sample_jitter) after the last restarts the
+// observers at it (RejectReason::kOffRate, like a gap), the detail naming the design's rate and
+// the sample's, so a stream at another rate is refused sample by sample, never run uncertified.
 // The first sample (and the first after reinitialize() or a gap > max_gap) only starts
 // the observers at x̂(0) and the vertices at e_vi(0) = x̂(0) - v_i: over the box corners
 // with x̂(0) given, or, with x_hat0_mode from_output, x̂(0) and the v_i from that sample's
@@ -41,6 +45,9 @@
 namespace reset_uio {
 
 constexpr double kDefaultMaxGap = 1.0;  // seconds between samples before a restart
+// Relative: a discrete design's period tolerance beyond its certified jitter, the stamps'
+// rounding only (nanosecond stamps of a 100 Hz stream: 1e-7); real stamps need sample_jitter.
+constexpr double kOffRateSlack = 1e-6;
 constexpr double kNoiseFloorUpdatePeriod = 1.0;  // s between floor updates from σ̂ (auto)
 
 struct EstimatorOptions {
@@ -154,6 +161,7 @@ class SampledEstimator {
   SampleRules rules(const Sample& sample) const;
   EstimatorStep start(const Sample& sample, RejectReason why);  // detail: initial_set_.note
   void checkStart(const EstimatorOptions& options) const;        // from_output's work limit
+  std::string offRate(double h) const;  // why h is off a discrete design's periods ("" when on)
   double checkMagnitudes(const EstimatorOptions& options) const; // M; x̂(0), box within it
   EstimatorStep advance(const Sample& sample, const Vector& u);
   // What setOptions derives from `next` before it commits anything (throws Error if refused).
