@@ -20,7 +20,8 @@ and prints a summary table: resets (t, law, max V before -> after), ||e||_2 and 
 settling time of R-UIO and C-UIO, and the improvement in percent.
 The Kalman baselines (doc/kalman.md) are drawn and summarised beside them when the run has
 them: the CSV columns x_hat_kf_1.. and x_hat_gdm_1.. (`simulate --sample-rate`), or the
-node's ~kalman_estimate and ~gdm_estimate topics in the bag.
+node's ~kalman_estimate and ~gdm_estimate topics in the bag; so are the sampled-data R-UIO
+and its C-UIO of a second node, /reset_uio_sampled (paper_example.launch sampled:=true).
 
 The CSV columns are those of doc/design.md, "CSV files": t, x_1.., x_hat_1.., x_hat_baseline_1..,
 e_1.., V_1.., s_1.., e_v<j>_<i> (the older names x1, xhat1, ev1_1 are read too), and the
@@ -49,6 +50,8 @@ BAG_TOPICS = {
     "baseline": "/reset_uio/baseline_estimate",
     "kalman": "/reset_uio/kalman_estimate",
     "gdm": "/reset_uio/gdm_estimate",
+    "sampled": "/reset_uio_sampled/estimate",            # paper_example.launch sampled:=true
+    "sampled_baseline": "/reset_uio_sampled/baseline_estimate",
     "resets": "/reset_uio/reset_events",
     "lyapunov": "/reset_uio/lyapunov",
     "design": "/reset_uio/design",
@@ -88,7 +91,11 @@ LEGACY_COLUMNS = [(re.compile(r"^xhat_baseline(\d+)$"), r"x_hat_baseline_\1"), (
 
 # The Kalman baselines' columns of `simulate --sample-rate --csv` and their labels.
 KALMAN_COLUMNS = {"kalman": "x_hat_kf_", "gdm": "x_hat_gdm_"}
-KALMAN_LABELS = {"kalman": ("augmented KF", "tab:green"), "gdm": ("Gillijns-De Moor", "tab:purple")}
+KALMAN_LABELS = {"kalman": ("augmented KF", "tab:green"), "gdm": ("Gillijns-De Moor", "tab:purple"),
+                 "sampled": ("sampled R-UIO", "tab:brown"), "sampled_baseline": ("sampled C-UIO", "tab:gray")}
+# The other estimators a bag may carry beside the R-UIO: the Kalman baselines and a second
+# reset_uio_node on the discrete design (its R-UIO and its C-UIO).
+BAG_EXTRAS = ("kalman", "gdm", "sampled", "sampled_baseline")
 
 
 def column_name(name):
@@ -165,7 +172,7 @@ def read_bag(path):
     truth = {round(stamp(m), 6): np.array(m.data) for m in series["truth"]}
     base = {round(stamp(m), 6): np.array(m.x_hat) for m in series["baseline"]}
     filters = {key: {round(stamp(m), 6): np.array(m.x_hat) for m in series[key]}
-               for key in KALMAN_COLUMNS if series[key]}
+               for key in BAG_EXTRAS if series[key]}
     rows = [(stamp(m), truth.get(round(stamp(m), 6)), np.array(m.x_hat), base.get(round(stamp(m), 6)))
             for m in series["estimate"]]
     rows = [r for r in rows if r[1] is not None and r[3] is not None

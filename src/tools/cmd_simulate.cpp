@@ -22,7 +22,7 @@ const char* kUsage =
     "         [--rearm=immediate|fresh]\n"
     "         [--min-reset-interval=S]\n"
     "         [--t-end=T] [--dt=S] [--settling-threshold=0.02] [--relative-settling]\n"
-    "         [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N] [--transient=T]\n"
+    "         [--sample-rate=HZ [--noise-sigma=S] [--noise-seed=N] [--transient=T] [--sample-jitter=J]\n"
     "          [--reset-floor=V] [--kalman=none|augmented|gdm|both] [--q-v=Q]]\n"
     "         [--u=SIGNAL] [--v=SIGNAL] [--csv=FILE] [--json]\n\n"
     "Simulates the plant with the C-UIO (baseline) and the R-UIO from the same x(0), exactly:\n"
@@ -47,7 +47,9 @@ const char* kUsage =
     "auto reset floor applies (--reset-floor=V sets V_floor instead, 0 = off); the indices\n"
     "are then over the samples (trapezoid rule) and --json adds \"transient_l2\" (||e||2\n"
     "over [0, T], --transient, default 10 s) and \"steady_rms\" (RMS of ||e|| over t > T) to\n"
-    "both observers and a \"sampling\" object.\n"
+    "both observers and a \"sampling\" object. --sample-jitter=J (relative, in [0, 0.5)): period k\n"
+    "is h(1 + U(-J, J)), the plant stepped exactly over it, the stamps its sums (seeded by\n"
+    "--noise-seed): what a discrete design's certificate over sample_jitter is for.\n"
     "--kalman (sampled path only, default both): the Kalman baselines on the same samples,\n"
     "the augmented-state Kalman filter (v a random walk of intensity Q, --q-v, default 1\n"
     "(units of v)^2/s) and the Gillijns-De Moor filter (no model of v; it estimates v too)\n"
@@ -128,7 +130,8 @@ int run(const std::vector<std::string>& args) {
         out[key]["steady_rms"] = numberOrNull(m->steady_rms);
       }
       out["sampling"] = {{"sample_rate", samp.sample_rate}, {"noise_sigma", samp.noise_sigma},
-                         {"noise_seed", samp.noise_seed}, {"transient", samp.transient}};
+                         {"noise_seed", samp.noise_seed}, {"transient", samp.transient},
+                         {"sample_jitter", samp.sample_jitter}};
       out["kalman"] = {{"mode", toString(samp.kalman.mode)}, {"q_v", samp.kalman.q_v}};
       for (auto [key, m] : {std::pair{"augmented", &r.kalman}, std::pair{"gdm", &r.gdm}})
         if (*m)

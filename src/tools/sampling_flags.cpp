@@ -11,8 +11,8 @@
 
 namespace reset_uio::tools {
 
-const char* const kSamplingFlags[7] = {"sample-rate", "noise-sigma", "noise-seed", "transient",
-                                      "reset-floor", "u", "v"};
+const char* const kSamplingFlags[8] = {"sample-rate", "noise-sigma", "noise-seed", "transient",
+                                      "reset-floor", "u", "v", "sample-jitter"};
 
 SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o) {
   o.sample_rate = cli.getDouble("sample-rate", o.sample_rate);
@@ -24,6 +24,8 @@ SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o) {
   o.noise_seed = static_cast<std::uint64_t>(cli.getInt("noise-seed", static_cast<long>(o.noise_seed), 0));
   o.transient = cli.getDouble("transient", o.transient);
   if (cli.has("reset-floor")) o.reset_floor = cli.getDouble("reset-floor", 0.0);
+  o.sample_jitter = cli.getDouble("sample-jitter", o.sample_jitter);
+  if (cli.has("sample-jitter") && !o.sampled()) throw UsageError("--sample-jitter needs --sample-rate");
   o.validate();
   return o;
 }

@@ -24,7 +24,7 @@ namespace reset_uio::tools {
 // sample rate <= 0 or NaN, Error naming noise_sigma / transient (reported under the flag).
 SamplingOptions samplingFromFlags(const CliArgs& cli, SamplingOptions o);
 // The value flags above, for CliArgs.
-extern const char* const kSamplingFlags[7];
+extern const char* const kSamplingFlags[8];
 
 // --kalman=none|augmented|gdm|both (default `fallback`) and --q-v=Q (the augmented filter's
 // random-walk intensity of v, default kDefaultKalmanQv) of simulate and replay: the Kalman

@@ -5,12 +5,14 @@
 
 namespace reset_uio {
 
-void SampledMetrics::add(long k, const Vector& e) {
-  const double sq = e.squaredNorm(), t = static_cast<double>(k) * h_;
+void SampledMetrics::add(long k, const Vector& e) { addAt(k, static_cast<double>(k) * h_, e); }
+
+void SampledMetrics::addAt(long k, double t, const Vector& e) {
+  const double sq = e.squaredNorm();
   if (k == 0) {
     threshold_ = settling_.relative ? settling_.threshold * std::sqrt(sq) : settling_.threshold;
   } else {
-    const double area = 0.5 * h_ * (last_sq_ + sq);  // trapezoid over [t_{k-1}, t_k]
+    const double area = 0.5 * (t - last_t_) * (last_sq_ + sq);  // trapezoid over [t_{k-1}, t_k]
     l2_sq_ += area;
     if (t <= transient_ + 1e-9 * h_) transient_sq_ += area;
   }
@@ -20,6 +22,7 @@ void SampledMetrics::add(long k, const Vector& e) {
   }
   if (std::sqrt(sq) > threshold_) settling_time_ = t;
   last_sq_ = sq;
+  last_t_ = t;
 }
 
 RunMetrics SampledMetrics::result() const {

@@ -12,14 +12,15 @@ class SampledMetrics {
  public:
   SampledMetrics(double h, double transient, SettlingOptions settling)
       : h_(h), transient_(transient), settling_(settling) {}
-  // Samples in order k = 0, 1, 2, ...
+  // Samples in order k = 0, 1, 2, ... at t_k = k h, or at the given t_k (a jittered run).
   void add(long k, const Vector& e);
+  void addAt(long k, double t, const Vector& e);
   RunMetrics result() const;  // steady_rms is NaN without a sample after the transient
 
  private:
   double h_, transient_;
   SettlingOptions settling_;
-  double threshold_ = 0.0, last_sq_ = 0.0, l2_sq_ = 0.0, transient_sq_ = 0.0;
+  double threshold_ = 0.0, last_sq_ = 0.0, last_t_ = 0.0, l2_sq_ = 0.0, transient_sq_ = 0.0;
   double steady_sum_ = 0.0, settling_time_ = 0.0;
   long steady_count_ = 0;
 };

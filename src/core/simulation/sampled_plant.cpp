@@ -24,6 +24,7 @@ SampledPlant::SampledPlant(const LinearSystem& sys, double h, const Vector& x0,
   requireShape(x0, sys_.n(), 1, "x0");
   requireFinite(x0, "x0");
   step_ = discretize(sys_.A, inputMatrix(sys_), h);
+  varying_ = CachedDiscretizer(sys_.A, inputMatrix(sys_));
 }
 
 Vector SampledPlant::output() {
@@ -35,12 +36,19 @@ Vector SampledPlant::output() {
   return y;
 }
 
-void SampledPlant::step(const Vector& u, const Vector& v) {
+void SampledPlant::step(const Vector& u, const Vector& v) { advance(step_, u, v); }
+
+void SampledPlant::step(const Vector& u, const Vector& v, double h) {
+  if (!(std::isfinite(h) && h > 0.0)) throw Error(ErrorKind::kInput, "h", "a step must be finite and > 0");
+  advance(varying_.step(h), u, v);
+}
+
+void SampledPlant::advance(const DiscreteStep& step, const Vector& u, const Vector& v) {
   requireShape(u, sys_.q(), 1, "u");
   requireShape(v, sys_.m(), 1, "v");
   Vector w(u.size() + v.size());
   w << u, v;
-  x_ = step_.Phi * x_ + step_.Gamma0 * w;  // exact ZOH step
+  x_ = step.Phi * x_ + step.Gamma0 * w;  // exact ZOH step
 }
 
 }  // namespace reset_uio

@@ -2,6 +2,7 @@
 #include "reset_uio/core/simulation/sampled_simulation.h"
 
 #include <cmath>
+#include <random>
 
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/pipeline/sample_pipeline.h"
@@ -24,6 +25,8 @@ void SamplingOptions::validate() const {
     throw Error(ErrorKind::kConfig, "reset_floor", "must be a finite V_floor >= 0 (0 = off)");
   if (reset_floor && !sampled())
     throw Error(ErrorKind::kConfig, "reset_floor", "needs a sample rate (the floor is the sampled path's)");
+  if (!(std::isfinite(sample_jitter) && sample_jitter >= 0.0 && sample_jitter < 0.5))
+    throw Error(ErrorKind::kConfig, "sample_jitter", "must be in [0, 0.5) (relative to the period)");
   kalman.validate();
   if (kalman.mode != KalmanMode::kNone && !sampled())
     throw Error(ErrorKind::kConfig, "kalman", "needs a sample rate (the Kalman baselines are discrete filters)");
@@ -105,10 +108,10 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       result.start_note = estimator.initialSet().note;
     }
     const Vector& x = plant.state();
-    reset_metrics.add(k, estimator.estimate() - x);
-    base_metrics.add(k, estimator.baselineEstimate() - x);
-    if (kalman.augmented()) kf_metrics.add(k, kalman.augmented()->estimate() - x);
-    if (kalman.gdm()) gdm_metrics.add(k, kalman.gdm()->estimate() - x);
+    reset_metrics.addAt(k, t, estimator.estimate() - x);
+    base_metrics.addAt(k, t, estimator.baselineEstimate() - x);
+    if (kalman.augmented()) kf_metrics.addAt(k, t, kalman.augmented()->estimate() - x);
+    if (kalman.gdm()) gdm_metrics.addAt(k, t, kalman.gdm()->estimate() - x);
     if (options.record) {
       Trajectory& tr = result.trajectory;
       tr.t.push_back(t);
@@ -132,11 +135,18 @@ SimulationResult simulateSampled(const ObserverConfig& config, const SimulationO
       }
     }
   });
+  // The stamps: k h at the fixed rate, else the sums of the jittered periods (own seed stream).
+  std::mt19937_64 jitter_rng(sampling.noise_seed ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> jitter(-sampling.sample_jitter, sampling.sample_jitter);
+  double t = 0.0, t_prev = 0.0;
   for (; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * h;
     if (k > 0) {
-      v_held = signalAt(options.v, static_cast<double>(k - 1) * h, m, "v");
-      plant.step(u_held, v_held);
+      const double h_k = sampling.sample_jitter > 0.0 ? h * (1.0 + jitter(jitter_rng)) : h;
+      t_prev = t;
+      t = sampling.sample_jitter > 0.0 ? t + h_k : static_cast<double>(k) * h;
+      v_held = signalAt(options.v, t_prev, m, "v");
+      if (sampling.sample_jitter > 0.0) plant.step(u_held, v_held, h_k);
+      else plant.step(u_held, v_held);
     }
     pipeline.pushY(t, plant.output(), 0.0);  // flows with the u pushed at t_{k-1}
     u_held = signalAt(options.u, t, q, "u");  // held over [t_k, t_{k+1}]

@@ -75,6 +75,16 @@ SimulationOptions runOptions(double t_end) {
   return o;
 }
 
+// 100 Hz, σ = 0.05 (the design's), 10 s transient window.
+SamplingOptions noisySampling(std::uint64_t seed) {
+  SamplingOptions s;
+  s.sample_rate = 100.0;
+  s.noise_sigma = 0.05;
+  s.noise_seed = seed;
+  s.transient = 10.0;
+  return s;
+}
+
 }  // namespace
 
 TEST(DiscreteRuntime, PlantFileKeysAreReadAndChecked) {
@@ -155,11 +165,7 @@ TEST(DiscreteRuntime, SampledPathIsTheHandRecursionNoiseFree) {
 
 TEST(DiscreteRuntime, NoisyRunSitsAtTheMinimumVarianceFloorAndResetsDoNotHurtIt) {
   const ObserverConfig& c = designed().result.observer;
-  SamplingOptions sampling;
-  sampling.sample_rate = 100.0;
-  sampling.noise_sigma = 0.05;
-  sampling.noise_seed = 3;
-  sampling.transient = 10.0;
+  SamplingOptions sampling = noisySampling(3);
   SimulationOptions o = runOptions(40.0);
   o.record = false;
   sampling.kalman.mode = KalmanMode::kGdm;
@@ -202,4 +208,44 @@ TEST(DiscreteRuntime, AStreamOffTheDesignsRateRestartsNamingBothRates) {
   SampledEstimator paper(test::paperObserver(), test::paperOptions());
   paper.process({0.0, u, y});
   EXPECT_EQ(paper.process({0.02, u, y}).reason, RejectReason::kNone);
+}
+
+TEST(DiscreteRuntime, JitteredSamplesStayCertifiedAndMoveTheNumbersLittle) {
+  // ± 20 % uniform sample-time jitter, what the design certifies: the periods stay inside it,
+  // the certified interval covers the state nearly as often as at the fixed rate (within 3
+  // points), and the transient and steady indices move by at most 5 % (the unknown input leaks
+  // in by MΓ_v(h) ≠ 0, O(h|h - h₀|)).
+  const ObserverConfig& c = designed().result.observer;
+  const SamplingOptions fixed = noisySampling(5);
+  SamplingOptions jittered = fixed;
+  jittered.sample_jitter = 0.2;
+  const SimulationOptions o = runOptions(40.0);
+  const SimulationResult a = simulateSampled(c, o, fixed), b = simulateSampled(c, o, jittered);
+  auto coverage = [](const SimulationResult& r) {
+    long inside = 0;
+    for (size_t k = 0; k < r.trajectory.t.size(); ++k)
+      inside += ((r.trajectory.x[k] - r.trajectory.x_lower[k]).minCoeff() >= 0.0 &&
+                 (r.trajectory.x_upper[k] - r.trajectory.x[k]).minCoeff() >= 0.0);
+    return static_cast<double>(inside) / static_cast<double>(r.trajectory.t.size());
+  };
+  double longest = 0.0, shortest = 1.0;
+  for (size_t k = 1; k < b.trajectory.t.size(); ++k) {
+    longest = std::max(longest, b.trajectory.t[k] - b.trajectory.t[k - 1]);
+    shortest = std::min(shortest, b.trajectory.t[k] - b.trajectory.t[k - 1]);
+  }
+  EXPECT_GT(longest, 0.0115);  // the jitter is there ...
+  EXPECT_LT(shortest, 0.0085);
+  EXPECT_LE(longest, 0.012 + 1e-12);  // ... and inside the certified periods
+  EXPECT_GE(shortest, 0.008 - 1e-12);
+  // Measured 0.885 -> 0.867 on this run: the leak is outside the vertex hull (no bound on v).
+  EXPECT_GE(coverage(b), coverage(a) - 0.03) << coverage(a);
+  EXPECT_NEAR(b.reset.transient_l2, a.reset.transient_l2, 0.05 * a.reset.transient_l2);
+  EXPECT_NEAR(b.reset.steady_rms, a.reset.steady_rms, 0.05 * a.reset.steady_rms);
+  std::cout << "jitter 0 -> 20 %: transient " << a.reset.transient_l2 << " -> " << b.reset.transient_l2
+            << ", steady RMS " << a.reset.steady_rms << " -> " << b.reset.steady_rms << ", coverage "
+            << coverage(a) << " -> " << coverage(b) << ", resets " << a.resets.size() << " -> " << b.resets.size()
+            << "\n";
+  SamplingOptions bad = fixed;
+  bad.sample_jitter = 0.5;
+  expectErrorNaming("sample_jitter", [&] { simulateSampled(c, o, bad); });
 }

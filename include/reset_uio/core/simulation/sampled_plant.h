@@ -18,12 +18,17 @@ class SampledPlant {
 
   Vector output();                                 // y_k = C x_k + w_k
   void step(const Vector& u, const Vector& v);     // x_{k+1} = Φ x_k + Γ₀ [u; v]
+  // The same over another period h_k > 0 (sample-time jitter): Φ(h_k), Γ₀(h_k), cached per h.
+  void step(const Vector& u, const Vector& v, double h);
   const Vector& state() const { return x_; }
   double period() const { return step_.h; }
 
  private:
+  void advance(const DiscreteStep& step, const Vector& u, const Vector& v);
+
   LinearSystem sys_;
   DiscreteStep step_;
+  CachedDiscretizer varying_;  // of (A, [B D]), for step(u, v, h)
   Vector x_;
   double sigma_;
   std::mt19937_64 rng_;

@@ -24,6 +24,9 @@ struct SamplingOptions {
   double sample_rate = 0.0;       // Hz; 0 = the continuous simulate() (no samples)
   double noise_sigma = 0.0;       // std of the white noise on each y (units of y)
   std::uint64_t noise_seed = 1;   // the noise's seed (a run is reproducible from it)
+  // Relative sample-time jitter: period k is h(1 + U(-j, j)), uniform, seeded by noise_seed
+  // (its own stream); the plant steps exactly over it, the stamps are its sums. 0 = fixed rate.
+  double sample_jitter = 0.0;
   double transient = 10.0;        // seconds: the transient window [0, transient]
   std::optional<double> reset_floor;  // V_floor; empty = auto (noise_floor.h), 0 = off
   KalmanOptions kalman;           // Kalman baselines on the same samples; none by default
