@@ -9,6 +9,7 @@
 
 #include "reset_uio/core/common/errors.h"
 #include "reset_uio/core/common/number_text.h"
+#include "reset_uio/core/design/gain_optimizer.h"
 #include "reset_uio/core/numerics/discretization.h"
 #include "core/numerics/lyapunov.h"
 #include "core/numerics/pole_placement.h"
@@ -307,9 +308,13 @@ bool descendOptimal(const LinearSystem& sys, double h, const Matrix& Y_start, co
 }
 
 // (Opt-gain_d) from the minimum-variance start (with noise) and the deadbeat one.
-void optimalGain(const LinearSystem& sys, double h, const Matrix& Y_given, const DiscreteGainSpec& gain,
+void optimalGain(const LinearSystem& sys, double h, const Matrix& Y_given, const DiscreteGainSpec& spec,
                  Matrix* Y, Matrix* K) {
   const int n = sys.n(), p = sys.p();
+  DiscreteGainSpec gain = spec;
+  if (gain.W0.size() == 0 && gain.initial_lower.size())  // the plant file's box of x(0)
+    gain.W0 = initialErrorMomentUniformBox(gain.x_hat0.size() ? gain.x_hat0 : Vector::Zero(n), gain.initial_lower,
+                                           gain.initial_upper);
   requireShape(gain.W0, n, n, "uio/gain/W0");
   requireFinite(gain.W0, "uio/gain/W0");
   if (!(gain.weight >= 0.0) || !std::isfinite(gain.weight))

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "reset_uio/core/common/errors.h"
-#include "reset_uio/core/design/gain_optimizer.h"
 #include "reset_uio/core/observer/reset_observer.h"
 #include "reset_uio/core/io/yaml_fields.h"
 
@@ -114,10 +113,9 @@ DiscreteGainSpec readDiscreteGain(const YAML::Node& uio, long n, long p, double 
     gain.weight = readDouble(node, "weight", "uio/gain", gain.weight);
     const YAML::Node box = requireKey(node, "initial_state_box", "uio/gain");
     checkKeys(box, "uio/gain/initial_state_box", kBoxKeys, unknown);
-    const Vector lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
-    const Vector upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
-    const Vector x_hat0 = node["x_hat0"] ? readVector(node, "x_hat0", "uio/gain", n) : Vector::Zero(n);
-    gain.W0 = initialErrorMomentUniformBox(x_hat0, lower, upper);
+    gain.initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
+    gain.initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
+    if (node["x_hat0"]) gain.x_hat0 = readVector(node, "x_hat0", "uio/gain", n);
   } else {
     throw Error(ErrorKind::kConfig, "uio/gain/method",
                 "for uio/domain: discrete must be lqr, given, min_variance, deadbeat or optimal (got '" + method + "')");

@@ -108,6 +108,18 @@ TEST(DiscreteRuntime, PlantFileKeysAreReadAndChecked) {
   });
   const PlantConfig deadbeat = parsePlantConfig(with("gain: {method: min_variance}", "gain: {method: deadbeat}"), UnknownKeys::kReject);
   EXPECT_EQ(deadbeat.discrete_gain.method, DiscreteGainSpec::Method::kDeadbeat);
+  // optimal: W₀ from the file's box of x(0) (uniform about x_hat0, default 0), Y and K together.
+  const PlantConfig optimal = parsePlantConfig(
+      with("gain: {method: min_variance}",
+           "gain: {method: optimal, weight: 100, initial_state_box: {lower: [-5, -5, -5], upper: [5, 5, 5]}}"),
+      UnknownKeys::kReject);
+  EXPECT_EQ(optimal.discrete_gain.method, DiscreteGainSpec::Method::kOptimal);
+  EXPECT_DOUBLE_EQ(optimal.discrete_gain.weight, 100.0);
+  const CuioDesign d = designDiscreteCuio(optimal.sys, optimal.period(), optimal.Y, optimal.discrete_gain);
+  EXPECT_TRUE(isSchur(d.N));
+  expectErrorNaming("uio/gain/initial_state_box", [&] {
+    parsePlantConfig(with("gain: {method: min_variance}", "gain: {method: optimal}"), UnknownKeys::kReject);
+  });
 }
 
 TEST(DiscreteRuntime, DesignCertifiesTheJitterAndCheckAgrees) {

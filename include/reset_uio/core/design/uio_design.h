@@ -38,7 +38,8 @@ struct DiscreteGainSpec {
   bool choose_Y = true; // kMinVariance: Y chosen with K (minVarianceY); false: the given Y
   // kOptimal: W₀ = E[e(0)e(0)ᵀ] of the known start (n×n) and the weight w (seconds) of the
   // steady variance against the transient, J(Y, K) = h·trace Stein(N, W₀) + w·trace cov(e).
-  Matrix W0;
+  Matrix W0;             // empty: the uniform moment of the box below about x_hat0 (default 0)
+  Vector initial_lower, initial_upper, x_hat0;  // uio/gain/initial_state_box, uio/gain/x_hat0
   double weight = 1.0;
   double sample_jitter = 0.0;  // kOptimal: N(h) Schur also at h(1 ± jitter) (a fast N is fragile)
 };
