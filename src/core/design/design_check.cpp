@@ -15,16 +15,10 @@ namespace reset_uio {
 
 namespace {
 
-// Periods the discrete certificate covers: the end points of ± sample_jitter and two inner ones
-// (as design certifies them).
-constexpr int kCheckInnerPeriods = 2;
-
+// Theorem 1's data in the observer's domain (the discrete periods as design certified them).
 Theorem1Data theorem1DataOf(const ObserverConfig& c) {
-  Theorem1Data data{c.cuio.N, c.cuio.M, c.cuio.E, c.plant.C};
-  if (c.domain != DesignDomain::kDiscrete) return data;
-  data.periods = jitterPeriods(c.period(), c.sample_jitter, kCheckInnerPeriods);
-  for (double h : data.periods) data.N_samples.push_back(discreteCuioAt(c.plant, c.cuio, h).N);
-  return data;
+  if (c.domain != DesignDomain::kDiscrete) return {c.cuio.N, c.cuio.M, c.cuio.E, c.plant.C};
+  return discreteTheorem1Data(c.plant, c.cuio, c.period(), c.sample_jitter);
 }
 
 void flowChecksContinuous(const ObserverConfig& c, std::vector<DesignCheck>& checks) {

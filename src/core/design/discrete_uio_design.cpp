@@ -350,6 +350,13 @@ CuioDesign discreteCuioAt(const LinearSystem& sys, const CuioDesign& d, double h
   return out;
 }
 
+Theorem1Data discreteTheorem1Data(const LinearSystem& sys, const CuioDesign& d, double h0, double jitter) {
+  Theorem1Data data{d.N, d.M, d.E, sys.C};
+  data.periods = jitterPeriods(h0, jitter, kJitterLmiInnerPeriods);
+  for (double h : data.periods) data.N_samples.push_back(discreteCuioAt(sys, d, h).N);  // N(h) = MΦ(h) - KC
+  return data;
+}
+
 JitterCertificate jitterCover(const LinearSystem& sys, const CuioDesign& d, double h0, double jitter,
                               const Matrix& P, const Matrix& F, double lambda_f) {
   JitterCertificate c;

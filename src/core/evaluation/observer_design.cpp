@@ -44,10 +44,6 @@ ObserverConfig observerConfigFor(const PlantConfig& plant, const CuioDesign& cui
 
 namespace {
 
-// Periods of the discrete certificate inside [h₀(1 - j), h₀(1 + j)]: the end points and two
-// inner points (jitterCertificateGap bounds the gaps between them).
-constexpr int kJitterInnerPeriods = 2;
-
 // The C-UIO of the plant file's domain: (UIO-Cond) or, sampled, (UIO-Cond_d) at 1/sample_rate.
 CuioDesign designPlantCuio(const PlantConfig& plant) {
   if (plant.domain == DesignDomain::kContinuous) return designCuio(plant.sys, plant.Y, plant.gain);
@@ -56,11 +52,8 @@ CuioDesign designPlantCuio(const PlantConfig& plant) {
 
 // Theorem 1's data in the design's domain: the discrete flow at every certified period.
 Theorem1Data theorem1DataFor(const PlantConfig& plant, const CuioDesign& cuio) {
-  Theorem1Data data{cuio.N, cuio.M, cuio.E, plant.sys.C};
-  if (plant.domain == DesignDomain::kContinuous) return data;
-  data.periods = jitterPeriods(plant.period(), plant.sample_jitter, kJitterInnerPeriods);
-  for (double h : data.periods) data.N_samples.push_back(discreteCuioAt(plant.sys, cuio, h).N);
-  return data;
+  if (plant.domain == DesignDomain::kContinuous) return {cuio.N, cuio.M, cuio.E, plant.sys.C};
+  return discreteTheorem1Data(plant.sys, cuio, plant.period(), plant.sample_jitter);
 }
 
 // A discrete point is certified for every period of ± sample_jitter only where the jitter

@@ -25,6 +25,13 @@ const KnownKeys kSystemKeys = {"A", "B", "C", "D"};
 const KnownKeys kObserverUioKeys = {"Y", "E", "M", "K", "N", "G", "L"};
 const KnownKeys kResetKeys = {"P", "F", "A_R", "H", "lambda_f", "lambda_j", "tau_j", "margin"};
 
+// uio/gain/initial_state_box {lower, upper} (n entries each): the gain's box of x(0).
+void readGainBox(const YAML::Node& box, long n, UnknownKeys unknown, Vector* lower, Vector* upper) {
+  checkKeys(box, "uio/gain/initial_state_box", kBoxKeys, unknown);
+  *lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
+  *upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
+}
+
 // declared_sigma: the plant's top-level noise_sigma, the optimal gain's noise unless
 // uio/gain sets its own (one declaration of the sensor noise for the whole design).
 GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, UnknownKeys unknown) {
@@ -33,12 +40,8 @@ GainSpec readGain(const YAML::Node& uio, int n, int p, double declared_sigma, Un
   if (!node.IsDefined() || node.IsNull()) return gain;  // LQR with identity weights
   if (!node.IsMap()) throw Error(ErrorKind::kConfig, "uio/gain", "expected a mapping {method, ...}");
   checkKeys(node, "uio/gain", kGainKeys, unknown);
-  if (node["initial_state_box"].IsDefined()) {  // W₀'s box of x(0): optimal's, and cmd_gain's for any method
-    const YAML::Node box = node["initial_state_box"];
-    checkKeys(box, "uio/gain/initial_state_box", kBoxKeys, unknown);
-    gain.initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
-    gain.initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
-  }
+  if (node["initial_state_box"].IsDefined())  // W₀'s box of x(0): optimal's, and cmd_gain's for any method
+    readGainBox(node["initial_state_box"], n, unknown, &gain.initial_lower, &gain.initial_upper);
   if (node["x_hat0"]) gain.x_hat0 = readVector(node, "x_hat0", "uio/gain", n);
   const std::string method = readString(node, "method", "uio/gain", node["K"] ? "given" : "lqr");
   if (method == "lqr") {
@@ -111,10 +114,8 @@ DiscreteGainSpec readDiscreteGain(const YAML::Node& uio, long n, long p, double 
     gain.method = DiscreteGainSpec::Method::kOptimal;
     gain.noise_sigma = readDiscreteSigma(node, p, declared_sigma);
     gain.weight = readDouble(node, "weight", "uio/gain", gain.weight);
-    const YAML::Node box = requireKey(node, "initial_state_box", "uio/gain");
-    checkKeys(box, "uio/gain/initial_state_box", kBoxKeys, unknown);
-    gain.initial_lower = readVector(box, "lower", "uio/gain/initial_state_box", n);
-    gain.initial_upper = readVector(box, "upper", "uio/gain/initial_state_box", n);
+    readGainBox(requireKey(node, "initial_state_box", "uio/gain"), n, unknown, &gain.initial_lower,
+                &gain.initial_upper);
     if (node["x_hat0"]) gain.x_hat0 = readVector(node, "x_hat0", "uio/gain", n);
   } else {
     throw Error(ErrorKind::kConfig, "uio/gain/method",

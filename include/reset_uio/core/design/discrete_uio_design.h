@@ -77,6 +77,12 @@ CuioDesign discreteCuioFromGain(const LinearSystem& sys_d, const Matrix& Y, cons
 // when above kCuioIdentityTolerance. Error(kNotHurwitz, "N") if N(h) is not Schur.
 CuioDesign discreteCuioAt(const LinearSystem& sys, const CuioDesign& d, double h);
 
+// Theorem 1's data of a discrete design (LMI-stab1_d): N(h_i) at the end points of
+// h₀(1 ± jitter) and kJitterLmiInnerPeriods between (h₀ alone without jitter), the periods the
+// SDP certifies; design and check use this one set. Errors: jitterPeriods', discreteCuioAt's.
+constexpr int kJitterLmiInnerPeriods = 2;
+Theorem1Data discreteTheorem1Data(const LinearSystem& sys, const CuioDesign& d, double h0, double jitter);
+
 // The jitter cover of a discrete design's P, F (lmi_design.h's jitterCertificateGap) on
 // periods across [h₀(1 - jitter), h₀(1 + jitter)]: the SDP certifies a few of them, the cover
 // bounds every period between. Its remainder is linear in the spacing, so the periods double
